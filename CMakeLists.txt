@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.22)
+project(choreoseg VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Segment dance motion capture into choreographic primitives using its soundtrack")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CHOREOSEG_WERROR "Treat warnings in choreoseg's own targets as errors" ON)
+option(CHOREOSEG_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(CHOREOSEG_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(CHOREOSEG_BUILD_BENCHMARKS "Build the benchmark tools (needs libbenchmark-dev)" OFF)
+
+if(CHOREOSEG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(AUBIO REQUIRED IMPORTED_TARGET aubio)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+pkg_check_modules(SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings apply to our own targets only, never to the Debian headers we include.
+function(choreoseg_target_defaults target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(CHOREOSEG_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+add_subdirectory(audio)
+add_subdirectory(motion)
+add_subdirectory(fusion)
+add_subdirectory(tools)
+
+if(CHOREOSEG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,7 @@
+# Sources are globbed so that adding a file to the module needs no edit here.
+file(GLOB CHOREOSEG_AUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(choreoseg_audio STATIC ${CHOREOSEG_AUDIO_SOURCES})
+target_include_directories(choreoseg_audio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(choreoseg_audio PUBLIC PkgConfig::AUBIO PkgConfig::SNDFILE PkgConfig::FFTW3 PkgConfig::SAMPLERATE)
+choreoseg_target_defaults(choreoseg_audio)

@@ -1,0 +1,7 @@
+# Sources are globbed so that adding a file to the module needs no edit here.
+file(GLOB CHOREOSEG_FUSION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(choreoseg_fusion STATIC ${CHOREOSEG_FUSION_SOURCES})
+target_include_directories(choreoseg_fusion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(choreoseg_fusion PUBLIC choreoseg_audio choreoseg_motion Eigen3::Eigen)
+choreoseg_target_defaults(choreoseg_fusion)

@@ -1,0 +1,37 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Support code every suite may use: locating shared data, running the CLI.
+file(GLOB CHOREOSEG_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(choreoseg_test_support STATIC ${CHOREOSEG_TEST_SUPPORT})
+target_include_directories(choreoseg_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(choreoseg_test_support PUBLIC GTest::gtest)
+target_compile_definitions(choreoseg_test_support PUBLIC
+  CHOREOSEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CHOREOSEG_BINARY="$<TARGET_FILE:choreoseg>")
+choreoseg_target_defaults(choreoseg_test_support)
+
+# One executable per folder: tests/<suite>/*.cpp -> choreoseg_<suite>_tests.
+function(choreoseg_test_suite suite)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(choreoseg_${suite}_tests ${sources})
+  target_link_libraries(choreoseg_${suite}_tests PRIVATE ${ARGN} choreoseg_test_support GTest::gtest_main)
+  choreoseg_target_defaults(choreoseg_${suite}_tests)
+  gtest_discover_tests(choreoseg_${suite}_tests
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS ${suite})
+endfunction()
+
+choreoseg_test_suite(audio choreoseg_audio)
+choreoseg_test_suite(motion choreoseg_motion)
+choreoseg_test_suite(fusion choreoseg_fusion)
+choreoseg_test_suite(tools choreoseg_cli)
+# End-to-end tests run the built binary, so it must exist first.
+choreoseg_test_suite(cli choreoseg_cli nlohmann_json::nlohmann_json)
+if(TARGET choreoseg_cli_tests)
+  add_dependencies(choreoseg_cli_tests choreoseg)
+endif()

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Conventions every subcommand keeps: exit codes, errors that name the file, atomic output.
+#pragma once
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace choreoseg::cli {
+
+enum ExitCode : int {
+    kExitOk = 0,
+    kExitInputError = 1,   // input that cannot be processed; the message names the file
+    kExitUsageError = 2,   // bad flags or arguments
+    kExitCheckFailed = 3,  // a requested check (e.g. --check-bpm) did not agree
+};
+
+// An input that cannot be processed. what() is one line: "PATH[:LINE]: problem".
+class InputError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Throws InputError unless `path` names a readable regular file.
+void require_readable_file(const std::string& path);
+
+// Writes `content` to stdout when path is empty or "-"; otherwise to a temporary file in
+// the target's directory, flushed to disk, then renamed over the target, so a reader never
+// sees a half-written result. Throws InputError naming the path when it cannot.
+void write_output(const std::string& path, const std::string& content);
+
+// For subcommands whose issue has not landed: says so on stderr, returns kExitInputError.
+int not_built_yet(const std::string& command, int issue);
+
+// The subcommand chosen on the command line, run after parsing succeeds.
+using CommandRunner = std::function<int()>;
+
+}  // namespace choreoseg::cli

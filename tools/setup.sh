@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs what choreoseg needs (Debian 12 packages; a no-op when all are present)
+# and builds it in build/. Run as root, or with sudo available.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+# Build and runtime: the libraries choreoseg links, and the toolchain.
+BUILD_PACKAGES=(g++ cmake make pkg-config
+  libaubio-dev libsndfile1-dev libfftw3-dev libsamplerate0-dev libeigen3-dev
+  libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev)
+# Tests: mir_eval checks our beat metrics; sox and aubio-tools are peers and converters.
+TEST_PACKAGES=(python3 python3-mir-eval sox aubio-tools parallel)
+
+want=("${BUILD_PACKAGES[@]}")
+if [[ "${1:-}" == "--with-test-tools" ]]; then want+=("${TEST_PACKAGES[@]}"); fi
+
+missing=()
+for p in "${want[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  SUDO=""; [[ $(id -u) -ne 0 ]] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+BUILD_DIR="${CHOREOSEG_BUILD_DIR:-build}"
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release ${CHOREOSEG_CMAKE_ARGS:-} >/dev/null
+cmake --build "$BUILD_DIR" -j"$(nproc)"
