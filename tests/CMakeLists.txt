@@ -30,6 +30,10 @@ choreoseg_test_suite(audio choreoseg_audio)
 choreoseg_test_suite(motion choreoseg_motion)
 choreoseg_test_suite(fusion choreoseg_fusion)
 choreoseg_test_suite(tools choreoseg_cli)
+# The sample generator (tools/gen) is a library of its own; its tests link it.
+if(TARGET choreoseg_gen)
+  choreoseg_test_suite(gen choreoseg_gen choreoseg_cli)
+endif()
 # End-to-end tests run the built binary, so it must exist first.
 choreoseg_test_suite(cli choreoseg_cli nlohmann_json::nlohmann_json)
 if(TARGET choreoseg_cli_tests)

@@ -1,0 +1,18 @@
+# Benchmarks: each bench_<name>.cpp becomes its own Google Benchmark executable
+# choreoseg_bench_<name>. Off by default so CI and newcomers do not pay for them.
+if(NOT CHOREOSEG_BUILD_BENCHMARKS)
+  return()
+endif()
+find_package(benchmark REQUIRED)
+file(GLOB CHOREOSEG_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${CHOREOSEG_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  string(REPLACE "bench_" "" name ${name})
+  add_executable(choreoseg_bench_${name} ${src})
+  target_link_libraries(choreoseg_bench_${name} PRIVATE choreoseg_cli benchmark::benchmark)
+  if(TARGET choreoseg_gen)
+    target_link_libraries(choreoseg_bench_${name} PRIVATE choreoseg_gen)
+  endif()
+  target_compile_definitions(choreoseg_bench_${name} PRIVATE CHOREOSEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  choreoseg_target_defaults(choreoseg_bench_${name})
+endforeach()
