@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
     add_segment_command(app, selected);
     add_eval_command(app, selected);
     add_batch_command(app, selected);
+    add_report_command(app, selected);
+    add_plot_command(app, selected);
 
     try {
         app.parse(argc, argv);
