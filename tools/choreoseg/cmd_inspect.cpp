@@ -1,16 +1,127 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `choreoseg inspect MOCAP`: what a user needs to trust a mocap file (issue 4).
+// `choreoseg inspect MOCAP`: what a user needs to trust a mocap file (issue 4): its format,
+// size and rate, the body map and scale, and every motion detector's candidates.
+#include <cmath>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
 
 #include "choreoseg/commands.h"
+#include "choreoseg/motion/body_map.h"
+#include "choreoseg/motion/detectors.h"
+#include "choreoseg/motion/load.h"
+#include "choreoseg/motion/plausibility.h"
 
 namespace choreoseg::cli {
 
 namespace {
+
+namespace mo = choreoseg::motion;
+using json = nlohmann::ordered_json;
+
 struct InspectOptions {
     std::string mocap;
     std::string output;
+    std::string mocap_format = "auto";
+    std::optional<double> fps;
+    std::vector<std::string> joints;
+    std::string profile;
 };
+
+// Rounded for people reading the JSON; the candidates' frames are exact.
+double rounded(double v, int decimals = 4) {
+    const double k = std::pow(10.0, decimals);
+    return std::round(v * k) / k;
+}
+
+const char* axis_name(mo::Axis a) { return a == mo::Axis::X ? "x" : a == mo::Axis::Y ? "y" : "z"; }
+const char* side_name(mo::Side s) { return s == mo::Side::Left ? "left" : "right"; }
+
+json params_json(const mo::DetectorParams& p) {
+    return {{"theta_dif_threshold_deg", p.symmetry.theta_dif_threshold_deg},
+            {"min_run_s", p.symmetry.min_run_s},
+            {"contact_speed_hps", p.footsteps.contact_speed_hps},
+            {"release_speed_factor", p.footsteps.release_speed_factor},
+            {"liftoff_accel_hps2", p.footsteps.liftoff_accel_hps2},
+            {"floor_contact_height_h", p.footsteps.floor_contact_height_h},
+            {"min_contact_s", p.footsteps.min_contact_s},
+            {"min_swing_s", p.footsteps.min_swing_s},
+            {"motion_beat_smoothing_s", p.motion_beats.smoothing_s},
+            {"motion_beat_half_window_s", p.motion_beats.half_window_s},
+            {"feature_smoothing_s", p.features.smoothing_s}};
+}
+
+json inspect(const InspectOptions& o) {
+    const auto format = mo::parse_mocap_format(o.mocap_format);
+    mo::BodyMapOverrides overrides;
+    if (!o.profile.empty()) overrides = mo::read_body_profile(o.profile);
+    for (const auto& spec : o.joints) {
+        try {
+            mo::add_joint_override(overrides, spec);
+        } catch (const std::invalid_argument& e) {
+            throw CLI::ValidationError("--joint", e.what());
+        }
+    }
+    const mo::LoadedMocap in = mo::load_mocap(o.mocap, format.value_or(mo::MocapFormat::Auto), o.fps);
+    const mo::Motion& m = in.motion;
+    mo::BodyMap map;
+    try {
+        map = mo::resolve_body_map(m, overrides);
+    } catch (const mo::BodyMapError& e) {
+        throw InputError(o.mocap + ": " + e.what());
+    }
+    const mo::DetectorParams params;
+    const mo::MotionFeatures features = mo::compute_features(m, map, params.features);
+    const mo::MotionCandidates c = mo::detect_candidates(features, map, params);
+    const mo::SymmetryAnalysis sym = mo::analyse_symmetry(features, params);
+
+    json body = json::object(), found_by = json::object();
+    for (std::size_t r = 0; r < mo::kRoleCount; ++r) {
+        if (!map.joints[r]) continue;
+        const char* role = mo::role_name(static_cast<mo::Role>(r));
+        body[role] = m.joint_names[*map.joints[r]];
+        found_by[role] = map.found_by[r];
+    }
+    auto t = [&](std::size_t frame) { return rounded(m.time_s(frame)); };
+    json runs = json::array(), sym_candidates = json::array();
+    for (const auto& r : sym.runs)
+        runs.push_back({{"start_frame", r.start_frame}, {"end_frame", r.end_frame}, {"start_s", t(r.start_frame)},
+                        {"end_s", t(r.end_frame)}, {"symmetric", r.symmetric}});
+    for (const auto& s : c.symmetry)
+        sym_candidates.push_back({{"frame", s.frame}, {"time_s", t(s.frame)},
+                                  {"becomes", s.becomes_symmetric ? "symmetric" : "asymmetric"},
+                                  {"theta_dif_deg", rounded(s.theta_dif_deg, 2)}});
+    json steps = json::array(), contacts = {{"left", json::array()}, {"right", json::array()}};
+    for (const auto& s : c.footsteps) steps.push_back({{"frame", s.frame}, {"time_s", t(s.frame)}, {"foot", side_name(s.foot)}});
+    for (const auto& k : c.contacts)
+        contacts[side_name(k.foot)].push_back({{"start_frame", k.start_frame}, {"end_frame", k.end_frame},
+                                               {"start_s", t(k.start_frame)}, {"end_s", t(k.end_frame)}});
+    json beats = json::array();
+    for (const auto& b : c.motion_beats)
+        beats.push_back({{"frame", b.frame}, {"time_s", t(b.frame)}, {"weight_effort", rounded(b.weight_effort, 3)}});
+
+    return {{"file", in.path},
+            {"format", in.format},
+            {"frames", m.frame_count()},
+            {"fps", rounded(m.fps, 6)},
+            {"duration_s", rounded(m.duration_s())},
+            {"joint_count", m.joint_count()},
+            {"joints", m.joint_names},
+            {"body_map", body},
+            {"body_map_found_by", found_by},
+            {"up_axis", std::string(map.up_sign < 0 ? "-" : "") + axis_name(map.up_axis)},
+            {"units", map.units},
+            {"height", rounded(map.height, 3)},
+            {"floor", rounded(features.floor, 3)},
+            {"detectors",
+             {{"params", params_json(params)},
+              {"symmetry", {{"runs", runs}, {"candidates", sym_candidates}}},
+              {"footsteps", {{"candidates", steps}, {"contacts", contacts}}},
+              {"motion_beats", {{"candidates", beats}}}}},
+            {"warnings", mo::plausibility_warnings(features, map, params)}};
+}
+
 }  // namespace
 
 void add_inspect_command(CLI::App& app, CommandRunner& selected) {
@@ -18,10 +129,17 @@ void add_inspect_command(CLI::App& app, CommandRunner& selected) {
     auto* cmd = app.add_subcommand("inspect", "Show a mocap file's skeleton, body map and detector candidates");
     cmd->add_option("mocap", opts->mocap, "Mocap file (BVH, Dance-with-Melody JSON)")->required();
     cmd->add_option("-o,--output", opts->output, "Write the result here instead of stdout");
+    cmd->add_option("--mocap-format", opts->mocap_format, "Input format (default: by extension, then content)")
+        ->check(CLI::IsMember({"auto", "bvh", "dwm-json"}));
+    cmd->add_option("--fps", opts->fps, "Frame rate to use instead of the file's")->check(CLI::PositiveNumber);
+    cmd->add_option("--joint", opts->joints, "Name a body role's joint: ROLE=JOINT (e.g. left_elbow=LeftForeArm)");
+    cmd->add_option("--profile", opts->profile,
+                    "JSON body profile {\"left_elbow\": \"NAME\", ...}, or the built-in dance-with-melody-23");
     cmd->callback([opts, &selected] {
         selected = [opts] {
             require_readable_file(opts->mocap);
-            return not_built_yet("inspect", 4);
+            write_output(opts->output, inspect(*opts).dump(2) + "\n");
+            return kExitOk;
         };
     });
 }
