@@ -295,6 +295,8 @@ TimeList parse_json(std::string_view text, const std::string& name, const TimeLi
         if (const auto col = what.find("column"); col != std::string::npos)
             if (const auto colon = what.find(": ", col); colon != std::string::npos)
                 what = what.substr(colon + 2);
+        // "; last read: '...'" quotes raw input, possibly control characters or a huge token.
+        if (const auto last = what.find("; last read"); last != std::string::npos) what.resize(last);
         const std::size_t byte = e.byte == 0 ? 0 : e.byte - 1;
         throw TimeListError(located(name, line_of_byte(text, byte), "invalid JSON: " + what));
     }

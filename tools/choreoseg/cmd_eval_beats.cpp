@@ -53,10 +53,10 @@ json precision_recall_json(const fu::PrecisionRecall& pr, std::size_t ref_n, std
 
 std::string text_report(const json& r) {
     std::ostringstream out;
-    out << std::fixed << std::setprecision(4);
     const json& b = r["beats"];
     out << "truth  " << r["truth"].get<std::string>() << " (" << b["reference_count"].get<std::size_t>()
-        << " beats from " << r["trim_s"].get<double>() << " s)\n";
+        << " beats from " << r["trim_s"].get<double>() << " s on)\n";
+    out << std::fixed << std::setprecision(4);
     out << "pred   " << r["pred"].get<std::string>() << " (" << b["estimated_count"].get<std::size_t>()
         << " beats)\n";
     const auto row = [&](const char* label, double v) { out << std::left << std::setw(22) << label << v << "\n"; };
