@@ -5,3 +5,6 @@ target_include_directories(choreoseg_audio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(choreoseg_audio PUBLIC PkgConfig::AUBIO PkgConfig::SNDFILE PkgConfig::FFTW3 PkgConfig::SAMPLERATE)
 choreoseg_target_defaults(choreoseg_audio)
+# The onset analysis runs its FFTs in single precision (fftw3f): float input, twice the speed.
+pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
+target_link_libraries(choreoseg_audio PUBLIC PkgConfig::FFTW3F)

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Hearing the beat grid of a song: decode, onset novelty, tempo, beats, bars, 8-counts.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "choreoseg/audio/beat_grid.h"
+
+namespace choreoseg::audio {
+
+struct AudioInfo {
+    std::string path;
+    int sample_rate = 0;  // of the file, before resampling
+    int channels = 0;
+    double duration_s = 0;
+};
+
+enum class Tracker { Choreoseg, Aubio };
+
+struct AnalysisOptions {
+    double min_bpm = 60, max_bpm = 200;
+    std::optional<double> bpm;  // hold the tempo near this value (the paper's setting)
+    std::optional<int> meter;   // beats per bar; decided from the music when absent
+    std::optional<double> first_downbeat_s;
+    Tracker tracker = Tracker::Choreoseg;
+};
+
+struct AudioAnalysis {
+    AudioInfo info;
+    BeatGrid grid;
+    std::vector<std::string> warnings;  // e.g. "no beat found"; the CLI prints them on stderr
+    // Onset novelty at frame_rate_hz (frame k is centred at k / frame_rate_hz seconds), for
+    // reports that want to draw it. Empty for the aubio tracker.
+    std::vector<float> novelty;
+    double frame_rate_hz = 0;
+};
+
+// A file that cannot be decoded. what(): "PATH: problem", one line.
+class DecodeError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Throws DecodeError (unreadable, corrupt, empty, NaN/Inf samples) and std::invalid_argument
+// (inconsistent options).
+AudioAnalysis analyze_file(const std::string& path, const AnalysisOptions& opts = {});
+
+// The same analysis on mono samples already in memory (tests, generators). `name` is used in
+// messages and AudioInfo::path.
+AudioAnalysis analyze_samples(const float* samples, std::size_t n, int sample_rate,
+                              const AnalysisOptions& opts = {}, const std::string& name = "<memory>");
+
+}  // namespace choreoseg::audio

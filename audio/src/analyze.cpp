@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The pipeline: decode -> onset features -> novelty -> tempo -> beats -> bars.
+#include "choreoseg/audio/analyze.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "aubio_tracker.h"
+#include "bar_analyzer.h"
+#include "beat_tracker.h"
+#include "decoder.h"
+#include "novelty.h"
+#include "onset_features.h"
+#include "tempo.h"
+
+namespace choreoseg::audio {
+
+namespace {
+struct PipelineParams {
+    // Mean-square frame energy below this everywhere is digital silence or dither (-70 dBFS).
+    double silence_energy = 1e-7;
+    // --bpm holds the tempo within this percentage of the given value.
+    double hold_bpm_pct = 4.0;
+    // Novelty peaks trail the acoustic onset (window centred, flux compared 20 ms back);
+    // measured on the dev set, see docs/beat-accuracy.md.
+    double beat_offset_s = 0.0;
+};
+
+void check_options(const AnalysisOptions& o) {
+    if (!(o.min_bpm > 0) || !(o.max_bpm > o.min_bpm) || !std::isfinite(o.max_bpm))
+        throw std::invalid_argument("--min-bpm/--max-bpm: need 0 < min < max");
+    if (o.bpm && (!(*o.bpm > 0) || !std::isfinite(*o.bpm))) throw std::invalid_argument("--bpm must be positive");
+    if (o.meter && (*o.meter < 1 || *o.meter > 16)) throw std::invalid_argument("--meter must be 1..16");
+    if (o.first_downbeat_s && (!std::isfinite(*o.first_downbeat_s) || *o.first_downbeat_s < 0))
+        throw std::invalid_argument("--first-downbeat must be a time >= 0");
+}
+
+void grid_from_beats(AudioAnalysis& a, const std::vector<double>& beat_frames, double fps,
+                     const OnsetFeatures& f, const std::vector<float>& novelty, const AnalysisOptions& opts,
+                     const TempoEstimate& est, double offset_s) {
+    BeatGrid& g = a.grid;
+    g.beats.clear();
+    for (double b : beat_frames) {
+        const double t = std::max(0.0, b / fps + offset_s);
+        if (g.beats.empty() || t > g.beats.back()) g.beats.push_back(t);
+    }
+    if (g.beats.size() < 2) {
+        g.beats.clear();
+        a.warnings.push_back(a.info.path + ": no beat found (too few regular onsets)");
+        return;
+    }
+    // The global estimate is finer than beat intervals quantised to 10 ms frames.
+    g.tempo = Tempo{est.bpm, est.confidence};
+    std::optional<std::size_t> fd;
+    if (opts.first_downbeat_s) fd = *g.nearest_beat(*opts.first_downbeat_s);
+    std::vector<double> frames;
+    for (double t : g.beats) frames.push_back((t - offset_s) * fps);
+    const auto bars = analyse_bars(frames, f, novelty, opts.meter, fd);
+    g.meter = bars.meter;
+    assign_downbeats(g, bars.first_downbeat);
+    assign_eight_counts(g, bars.eight_count_phase);
+    g.validate();
+}
+
+AudioAnalysis analyse_features(AudioAnalysis a, OnsetFeatures f, const AnalysisOptions& opts) {
+    const PipelineParams pp;
+    const double fps = f.frame_rate_hz;
+    a.frame_rate_hz = fps;
+    const double loudest = f.frame_energy.empty() ? 0.0 : *std::max_element(f.frame_energy.begin(), f.frame_energy.end());
+    if (loudest < pp.silence_energy) {
+        a.warnings.push_back(a.info.path + ": no beat found (silence)");
+        return a;
+    }
+    a.novelty = combine_novelty(f);
+    const TempoEstimator tempo(fps, opts.min_bpm, opts.max_bpm);
+    const auto est = tempo.global(a.novelty, opts.bpm, pp.hold_bpm_pct);
+    if (!est) {
+        a.warnings.push_back(a.info.path +
+                             ": no beat found (no periodic onsets: noise, a held sound, or too short)");
+        return a;
+    }
+    std::optional<double> hold;
+    if (opts.bpm) hold = pp.hold_bpm_pct;
+    const auto period = tempo.local_period(a.novelty, est->bpm, hold);
+    const auto beats = track_beats(a.novelty, period, f);
+    grid_from_beats(a, beats, fps, f, a.novelty, opts, *est, pp.beat_offset_s);
+    return a;
+}
+
+AudioAnalysis analyse_aubio(AudioAnalysis a, BeatGrid g, const AnalysisOptions& opts) {
+    if (g.beats.size() < 2) {
+        a.warnings.push_back(a.info.path + ": no beat found (aubio)");
+        return a;
+    }
+    if (opts.meter) g.meter = *opts.meter;
+    std::size_t first = 0;
+    if (opts.first_downbeat_s) first = *g.nearest_beat(*opts.first_downbeat_s) % static_cast<std::size_t>(g.meter);
+    assign_downbeats(g, first);
+    assign_eight_counts(g, 0);
+    a.grid = std::move(g);
+    return a;
+}
+}  // namespace
+
+AudioAnalysis analyze_file(const std::string& path, const AnalysisOptions& opts) {
+    check_options(opts);
+    AudioAnalysis a;
+    if (opts.tracker == Tracker::Aubio) {
+        AubioTracker tracker;
+        a.info = decode_file(path, AubioTrackerParams{}.sample_rate_hz,
+                             [&](const float* s, std::size_t n) { tracker.push(s, n); }, a.warnings);
+        return analyse_aubio(std::move(a), tracker.finish(), opts);
+    }
+    OnsetAnalyzer onsets;
+    a.info = decode_file(path, onsets.params().sample_rate_hz,
+                         [&](const float* s, std::size_t n) { onsets.push(s, n); }, a.warnings);
+    return analyse_features(std::move(a), onsets.finish(), opts);
+}
+
+AudioAnalysis analyze_samples(const float* samples, std::size_t n, int sample_rate, const AnalysisOptions& opts,
+                              const std::string& name) {
+    check_options(opts);
+    if (sample_rate < 1) throw std::invalid_argument(name + ": sample rate must be positive");
+    for (std::size_t i = 0; i < n; ++i)
+        if (!std::isfinite(samples[i])) throw DecodeError(name + ": sample " + std::to_string(i) + " is NaN or infinite");
+    AudioAnalysis a;
+    a.info = AudioInfo{name, sample_rate, 1, static_cast<double>(n) / sample_rate};
+    if (n == 0) throw DecodeError(name + ": no audio samples (zero-length audio)");
+    if (opts.tracker == Tracker::Aubio) {
+        AubioTracker tracker;
+        StreamResampler rs(sample_rate, AubioTrackerParams{}.sample_rate_hz);
+        const SampleSink sink = [&](const float* s, std::size_t k) { tracker.push(s, k); };
+        rs.push(samples, n, sink);
+        rs.finish(sink);
+        return analyse_aubio(std::move(a), tracker.finish(), opts);
+    }
+    OnsetAnalyzer onsets;
+    StreamResampler rs(sample_rate, onsets.params().sample_rate_hz);
+    const SampleSink sink = [&](const float* s, std::size_t k) { onsets.push(s, k); };
+    rs.push(samples, n, sink);
+    rs.finish(sink);
+    return analyse_features(std::move(a), onsets.finish(), opts);
+}
+
+}  // namespace choreoseg::audio

@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "bar_analyzer.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "novelty.h"
+
+namespace choreoseg::audio {
+
+namespace {
+using Chroma = std::array<double, 12>;
+
+double window_max(const std::vector<float>& x, double frame, int r) {
+    const long c = std::lround(frame);
+    float m = 0;
+    for (long i = c - r; i <= c + r; ++i)
+        if (i >= 0 && i < static_cast<long>(x.size())) m = std::max(m, x[static_cast<std::size_t>(i)]);
+    return m;
+}
+
+// Mean chroma (log-compressed, unit length) over each beat span [b_i, b_i+1).
+std::vector<Chroma> beat_chroma(const std::vector<double>& beats, const OnsetFeatures& f) {
+    std::vector<Chroma> out(beats.size());
+    const std::size_t n = f.frames();
+    for (std::size_t i = 0; i < beats.size(); ++i) {
+        const auto a = static_cast<std::size_t>(std::max(0.0, beats[i]));
+        const double end = i + 1 < beats.size() ? beats[i + 1] : beats[i] + (i > 0 ? beats[i] - beats[i - 1] : 50);
+        const auto b = std::min(n, static_cast<std::size_t>(std::max(0.0, end)));
+        Chroma c{};
+        for (std::size_t t = a; t < b; ++t)
+            for (std::size_t k = 0; k < 12; ++k) c[k] += f.chroma[t * 12 + k];
+        double norm = 0;
+        for (auto& v : c) v = std::log1p(1e4 * v / std::max<std::size_t>(1, b - a)), norm += v * v;
+        norm = std::sqrt(norm);
+        if (norm > 0)
+            for (auto& v : c) v /= norm;
+        out[i] = c;
+    }
+    return out;
+}
+
+// 1 - cosine between the mean chroma of beats [i, i+span) and [i-span, i).
+std::vector<double> chroma_change(const std::vector<Chroma>& c, std::size_t span) {
+    std::vector<double> out(c.size(), 0.0);
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        Chroma before{}, after{};
+        std::size_t nb = 0, na = 0;
+        for (std::size_t k = 1; k <= span && k <= i; ++k, ++nb)
+            for (std::size_t j = 0; j < 12; ++j) before[j] += c[i - k][j];
+        for (std::size_t k = 0; k < span && i + k < c.size(); ++k, ++na)
+            for (std::size_t j = 0; j < 12; ++j) after[j] += c[i + k][j];
+        if (!nb || !na) continue;
+        double dot = 0, n1 = 0, n2 = 0;
+        for (std::size_t j = 0; j < 12; ++j) dot += before[j] * after[j], n1 += before[j] * before[j], n2 += after[j] * after[j];
+        if (n1 > 0 && n2 > 0) out[i] = 1 - dot / std::sqrt(n1 * n2);
+    }
+    return out;
+}
+
+// Standardised contrast of the cue at positions phase, phase+m, ... against all beats.
+double contrast(const std::vector<double>& x, std::size_t m, std::size_t phase) {
+    if (x.size() < 2 * m) return 0;
+    double mean = 0;
+    for (double v : x) mean += v;
+    mean /= static_cast<double>(x.size());
+    double var = 0;
+    for (double v : x) var += (v - mean) * (v - mean);
+    const double sd = std::sqrt(var / static_cast<double>(x.size()));
+    if (sd <= 1e-12) return 0;
+    double s = 0;
+    std::size_t cnt = 0;
+    for (std::size_t i = phase; i < x.size(); i += m) s += x[i], ++cnt;
+    return cnt ? (s / static_cast<double>(cnt) - mean) / sd : 0;
+}
+
+double energy_between(const OnsetFeatures& f, double a, double b) {
+    const auto n = static_cast<double>(f.frames());
+    a = std::clamp(a, 0.0, n);
+    b = std::clamp(b, 0.0, n);
+    double s = 0;
+    for (auto t = static_cast<std::size_t>(a); t < static_cast<std::size_t>(b); ++t) s += f.frame_energy[t];
+    return b > a ? s / (b - a) : 0;
+}
+}  // namespace
+
+BarResult analyse_bars(const std::vector<double>& beats, const OnsetFeatures& f,
+                       const std::vector<float>& novelty, std::optional<int> meter,
+                       std::optional<std::size_t> first_downbeat_beat, const BarParams& p) {
+    BarResult res;
+    res.meter = meter.value_or(4);
+    if (beats.size() < 2) return res;
+    const auto kick_curve = low_band_onset(f, 3);
+    std::vector<double> kick(beats.size()), accent(beats.size());
+    for (std::size_t i = 0; i < beats.size(); ++i) {
+        kick[i] = window_max(kick_curve, beats[i], p.search_frames);
+        accent[i] = window_max(novelty, beats[i], p.search_frames);
+    }
+    const auto chroma = beat_chroma(beats, f);
+
+    auto bar_score = [&](std::size_t m, std::size_t phase) {
+        const auto harm = chroma_change(chroma, m);
+        return p.kick_weight * contrast(kick, m, phase) + p.harmony_weight * contrast(harm, m, phase) +
+               p.accent_weight * contrast(accent, m, phase);
+    };
+    double best = -1e300;
+    std::vector<int> meters = meter ? std::vector<int>{*meter} : std::vector<int>{4, 3};
+    for (int m : meters) {
+        const auto um = static_cast<std::size_t>(std::max(1, m));
+        for (std::size_t ph = 0; ph < um; ++ph) {
+            if (first_downbeat_beat && ph != *first_downbeat_beat % um) continue;
+            const double s = bar_score(um, ph) - (m == 3 ? p.triple_margin : 0.0);
+            if (s > best) best = s, res.meter = m, res.first_downbeat = ph;
+        }
+    }
+
+    // 8-count phase: sections (and so phrase cues) begin on every other downbeat.
+    const auto um = static_cast<std::size_t>(res.meter);
+    const auto harm2 = chroma_change(chroma, 2 * um);
+    std::array<double, 2> phrase{};
+    std::array<int, 2> counts{};
+    std::size_t k = 0;
+    for (std::size_t i = res.first_downbeat; i < beats.size(); i += um, ++k) {
+        const double bar = um * (i + 1 < beats.size() ? beats[i + 1] - beats[i] : beats[i] - beats[i - 1]);
+        const double before = energy_between(f, beats[i] - bar, beats[i]);
+        const double after = energy_between(f, beats[i], beats[i] + bar);
+        const double step = (before > 0 && after > 0) ? std::log(after / before) : 0.0;
+        phrase[k % 2] += p.phrase_harmony_weight * harm2[i] + p.phrase_energy_weight * step +
+                         p.phrase_accent_weight * accent[i] / 10.0;
+        ++counts[k % 2];
+    }
+    res.eight_count_phase = 0;
+    if (counts[0] && counts[1] && phrase[1] / counts[1] > phrase[0] / counts[0]) res.eight_count_phase = 1;
+    if (first_downbeat_beat) {
+        // The given downbeat starts an 8-count.
+        const std::size_t idx = (*first_downbeat_beat - res.first_downbeat) / um;
+        res.eight_count_phase = idx % 2;
+    }
+    return res;
+}
+
+}  // namespace choreoseg::audio

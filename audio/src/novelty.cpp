@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "novelty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace choreoseg::audio {
+
+namespace {
+void normalise_mean(std::vector<float>& x) {
+    double s = 0;
+    for (float v : x) s += v;
+    const double m = x.empty() ? 0 : s / static_cast<double>(x.size());
+    if (m <= 1e-12) return;
+    for (auto& v : x) v = static_cast<float>(v / m);
+}
+}  // namespace
+
+std::vector<float> detrend_rectify(const std::vector<float>& x, int window) {
+    const std::size_t n = x.size();
+    std::vector<double> cum(n + 1, 0.0);
+    for (std::size_t i = 0; i < n; ++i) cum[i + 1] = cum[i] + x[i];
+    const auto h = static_cast<std::size_t>(std::max(1, window / 2));
+    std::vector<float> out(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t a = i > h ? i - h : 0, b = std::min(n, i + h + 1);
+        const double mean = (cum[b] - cum[a]) / static_cast<double>(b - a);
+        out[i] = static_cast<float>(std::max(0.0, x[i] - mean));
+    }
+    return out;
+}
+
+std::vector<float> low_band_onset(const OnsetFeatures& f, int lag_frames) {
+    const std::size_t n = f.frames();
+    std::vector<float> out(n, 0.0f);
+    const auto lag = static_cast<std::size_t>(std::max(1, lag_frames));
+    for (std::size_t i = lag; i < n; ++i) out[i] = std::max(0.0f, f.low_energy[i] - f.low_energy[i - lag]);
+    normalise_mean(out);
+    return out;
+}
+
+std::vector<float> combine_novelty(const OnsetFeatures& f, const NoveltyParams& p) {
+    const std::size_t n = f.frames();
+    std::vector<float> sum(n, 0.0f);
+    std::vector<float> band(n);
+    for (int b = 0; b < kBands; ++b) {
+        for (std::size_t i = 0; i < n; ++i) band[i] = f.band_flux[i * kBands + static_cast<std::size_t>(b)];
+        normalise_mean(band);
+        for (std::size_t i = 0; i < n; ++i) sum[i] += band[i] / kBands;
+    }
+    const auto low = low_band_onset(f, p.low_onset_lag_frames);
+    for (std::size_t i = 0; i < n; ++i) sum[i] += static_cast<float>(p.low_onset_weight) * low[i];
+    auto out = detrend_rectify(sum, static_cast<int>(std::lround(p.detrend_window_s * f.frame_rate_hz)));
+    normalise_mean(out);
+    return out;
+}
+
+}  // namespace choreoseg::audio

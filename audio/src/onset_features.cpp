@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "onset_features.h"
+
+#include <fftw3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace choreoseg::audio {
+
+OnsetAnalyzer::OnsetAnalyzer(const OnsetParams& params) : params_(params) {
+    const int n = params_.frame_size;
+    const int bins = n / 2 + 1;
+    // Start with half a frame of silence so that frame k is centred on sample k * hop.
+    ring_.assign(static_cast<std::size_t>(n), 0.0f);
+    since_hop_ = static_cast<std::size_t>(params_.hop);  // first frame as soon as half a frame is in
+    pushed_ = 0;
+    window_.resize(static_cast<std::size_t>(n));
+    double wsum = 0;
+    for (int i = 0; i < n; ++i) {
+        window_[static_cast<std::size_t>(i)] =
+            static_cast<float>(0.5 - 0.5 * std::cos(2 * std::numbers::pi * i / n));
+        wsum += window_[static_cast<std::size_t>(i)];
+    }
+    // Scale so a full-scale sine has magnitude ~1 in its bin: log_gain then means dB range.
+    for (auto& w : window_) w = static_cast<float>(w * 2.0 / wsum);
+    fft_in_ = fftwf_alloc_real(static_cast<std::size_t>(n));
+    fft_out_ = fftwf_alloc_complex(static_cast<std::size_t>(bins));
+    plan_ = fftwf_plan_dft_r2c_1d(n, fft_in_, static_cast<fftwf_complex*>(fft_out_), FFTW_ESTIMATE);
+    history_.assign(static_cast<std::size_t>(std::max(1, params_.flux_lag_frames)),
+                    std::vector<float>(static_cast<std::size_t>(bins), 0.0f));
+    logmag_.resize(static_cast<std::size_t>(bins));
+    maxf_.resize(static_cast<std::size_t>(bins));
+    const double bin_hz = static_cast<double>(params_.sample_rate_hz) / n;
+    bin_band_.assign(static_cast<std::size_t>(bins), -1);
+    bin_chroma_.assign(static_cast<std::size_t>(bins), -1);
+    for (int k = 1; k < bins; ++k) {
+        const double f = k * bin_hz;
+        if (f >= params_.low_band_lo_hz) {
+            for (int b = 0; b < kBands; ++b)
+                if (f < kBandEdgesHz[static_cast<std::size_t>(b)]) {
+                    bin_band_[static_cast<std::size_t>(k)] = b;
+                    break;
+                }
+        }
+        if (f >= params_.chroma_lo_hz && f <= params_.chroma_hi_hz) {
+            const long pc = std::lround(12.0 * std::log2(f / 440.0));
+            bin_chroma_[static_cast<std::size_t>(k)] = static_cast<int>(((pc % 12) + 12) % 12);
+        }
+    }
+    low_lo_bin_ = static_cast<int>(std::ceil(params_.low_band_lo_hz / bin_hz));
+    low_hi_bin_ = static_cast<int>(std::floor(params_.low_band_hi_hz / bin_hz));
+    out_.frame_rate_hz = static_cast<double>(params_.sample_rate_hz) / params_.hop;
+    // Fill the first half of the ring with zeros already: the first real sample sits mid-frame.
+    pushed_ = static_cast<std::size_t>(n / 2);
+}
+
+OnsetAnalyzer::~OnsetAnalyzer() {
+    fftwf_destroy_plan(static_cast<fftwf_plan>(plan_));
+    fftwf_free(fft_in_);
+    fftwf_free(fft_out_);
+}
+
+void OnsetAnalyzer::push(const float* samples, std::size_t n) {
+    const auto fs = static_cast<std::size_t>(params_.frame_size);
+    const auto hop = static_cast<std::size_t>(params_.hop);
+    for (std::size_t i = 0; i < n; ++i) {
+        ring_[pushed_ % fs] = samples[i];
+        ++pushed_;
+        // Frame k covers samples [k*hop - fs/2, k*hop + fs/2); it is complete once
+        // pushed_ (counting the fs/2 leading zeros) reaches k*hop + fs.
+        if (pushed_ >= fs && (pushed_ - fs) % hop == 0) process_frame();
+    }
+}
+
+OnsetFeatures OnsetAnalyzer::finish() {
+    // Pad with zeros so the last real samples are centred in some frame.
+    const std::vector<float> pad(static_cast<std::size_t>(params_.frame_size / 2), 0.0f);
+    push(pad.data(), pad.size());
+    return std::move(out_);
+}
+
+void OnsetAnalyzer::process_frame() {
+    const auto fs = static_cast<std::size_t>(params_.frame_size);
+    const std::size_t start = pushed_ % fs;  // oldest sample in the ring
+    for (std::size_t i = 0; i < fs; ++i) fft_in_[i] = ring_[(start + i) % fs] * window_[i];
+    fftwf_execute(static_cast<fftwf_plan>(plan_));
+    const auto* X = static_cast<const fftwf_complex*>(fft_out_);
+    const std::size_t bins = fs / 2 + 1;
+    float energy = 0, low = 0;
+    std::array<float, 12> chroma{};
+    const auto g = static_cast<float>(params_.log_gain);
+    for (std::size_t k = 0; k < bins; ++k) {
+        const float p = X[k][0] * X[k][0] + X[k][1] * X[k][1];
+        energy += p;
+        if (static_cast<int>(k) >= low_lo_bin_ && static_cast<int>(k) <= low_hi_bin_) low += p;
+        if (bin_chroma_[k] >= 0) chroma[static_cast<std::size_t>(bin_chroma_[k])] += p;
+        logmag_[k] = std::log1p(g * std::sqrt(p));
+    }
+    auto& prev = history_[history_pos_];
+    const int r = params_.freq_max_filter_bins / 2;
+    std::array<float, kBands> flux{};
+    for (std::size_t k = 0; k < bins; ++k) {
+        const int b = bin_band_[k];
+        if (b < 0) continue;
+        float m = prev[k];
+        for (int d = -r; d <= r; ++d) {
+            const long j = static_cast<long>(k) + d;
+            if (j >= 0 && j < static_cast<long>(bins)) m = std::max(m, prev[static_cast<std::size_t>(j)]);
+        }
+        const float diff = logmag_[k] - m;
+        if (diff > 0) flux[static_cast<std::size_t>(b)] += diff;
+    }
+    prev.assign(logmag_.begin(), logmag_.end());
+    history_pos_ = (history_pos_ + 1) % history_.size();
+    out_.band_flux.insert(out_.band_flux.end(), flux.begin(), flux.end());
+    out_.low_energy.push_back(low);
+    out_.frame_energy.push_back(energy);
+    out_.chroma.insert(out_.chroma.end(), chroma.begin(), chroma.end());
+}
+
+}  // namespace choreoseg::audio

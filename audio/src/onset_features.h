@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Frame-level features of the analysis-rate signal: multi-band log spectral flux, linear
+// low-band energy (kicks), frame energy and chroma. Computed on the fly from streamed samples.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace choreoseg::audio {
+
+struct OnsetParams {
+    int sample_rate_hz = 16000;      // analysis rate: keeps everything up to 8 kHz (hi-hats), cheap
+    int hop = 160;                   // samples: 100 frames/s, 10 ms beat resolution
+    int frame_size = 1024;           // samples (64 ms): 15.6 Hz bins resolve the 20-120 Hz kick band
+    double log_gain = 1000.0;        // log(1 + gain*|X|) with |X| in full-scale units: ~60 dB range
+    int flux_lag_frames = 2;         // compare with 20 ms earlier: onsets rise over more than one hop
+    int freq_max_filter_bins = 3;    // max over neighbouring bins before the difference: ignores vibrato
+    double low_band_lo_hz = 20.0;    // kick / bass band, where the beat sits (see beat-tracking notes)
+    double low_band_hi_hz = 120.0;
+    double chroma_lo_hz = 110.0;     // below this the 15.6 Hz bins are wider than a semitone
+    double chroma_hi_hz = 2000.0;    // above this harmonics blur the pitch classes
+};
+
+// Upper edges of the flux bands in Hz (the first starts at low_band_lo_hz); the low bands
+// carry kick and bass, the top ones hi-hat and snare noise.
+inline constexpr std::array<double, 7> kBandEdgesHz = {120, 250, 500, 1000, 2000, 4000, 8000};
+inline constexpr int kBands = static_cast<int>(kBandEdgesHz.size());
+
+struct OnsetFeatures {
+    double frame_rate_hz = 100.0;
+    std::vector<float> band_flux;     // frames x kBands, rectified log-magnitude increase per band
+    std::vector<float> low_energy;    // linear energy 20-120 Hz per frame
+    std::vector<float> frame_energy;  // linear energy of the whole frame (mean square)
+    std::vector<float> chroma;        // frames x 12, linear energy per pitch class
+    std::size_t frames() const { return low_energy.size(); }
+};
+
+class OnsetAnalyzer {
+public:
+    explicit OnsetAnalyzer(const OnsetParams& params = {});
+    ~OnsetAnalyzer();
+    OnsetAnalyzer(const OnsetAnalyzer&) = delete;
+    OnsetAnalyzer& operator=(const OnsetAnalyzer&) = delete;
+
+    void push(const float* samples, std::size_t n);
+    // Flushes the tail (zero padding) and hands over the features.
+    OnsetFeatures finish();
+    const OnsetParams& params() const { return params_; }
+
+private:
+    void process_frame();
+
+    OnsetParams params_;
+    std::vector<float> ring_;        // last frame_size samples
+    std::size_t since_hop_ = 0;      // samples pushed since the last frame
+    std::size_t pushed_ = 0;
+    std::vector<float> window_;
+    float* fft_in_ = nullptr;
+    void* fft_out_ = nullptr;        // fftwf_complex*
+    void* plan_ = nullptr;           // fftwf_plan
+    std::vector<std::vector<float>> history_;  // log magnitudes of the last flux_lag_frames frames
+    std::size_t history_pos_ = 0;
+    std::vector<float> logmag_, maxf_;
+    std::vector<int> bin_band_, bin_chroma_;
+    int low_lo_bin_ = 0, low_hi_bin_ = 0;
+    OnsetFeatures out_;
+};
+
+}  // namespace choreoseg::audio

@@ -1,0 +1,212 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "tempo.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+
+namespace choreoseg::audio {
+
+std::vector<double> autocorrelation(const float* x, std::size_t n, std::size_t max_lag) {
+    std::vector<double> acf(max_lag + 1, 0.0);
+    if (n < 2) return acf;
+    double mean = 0;
+    for (std::size_t i = 0; i < n; ++i) mean += x[i];
+    mean /= static_cast<double>(n);
+    std::vector<double> y(n);
+    for (std::size_t i = 0; i < n; ++i) y[i] = x[i] - mean;
+    for (std::size_t l = 0; l <= max_lag && l < n; ++l) {
+        double s = 0;
+        for (std::size_t i = 0; i + l < n; ++i) s += y[i] * y[i + l];
+        acf[l] = s / static_cast<double>(n - l);
+    }
+    const double r0 = acf[0];
+    if (r0 <= 1e-20) return std::vector<double>(max_lag + 1, 0.0);
+    for (auto& v : acf) v /= r0;
+    return acf;
+}
+
+TempoEstimator::TempoEstimator(double frame_rate_hz, double min_bpm, double max_bpm, const TempoParams& p)
+    : fps_(frame_rate_hz), min_bpm_(min_bpm), max_bpm_(max_bpm), p_(p) {}
+
+namespace {
+double acf_at(const std::vector<double>& acf, double lag) {
+    if (lag < 0 || lag > static_cast<double>(acf.size() - 1)) return 0.0;
+    // The better of the two neighbouring lags: beat periods are rarely a whole number of frames.
+    const auto i = static_cast<std::size_t>(lag);
+    return i + 1 < acf.size() ? std::max(acf[i], acf[i + 1]) : acf[i];
+}
+}  // namespace
+
+double TempoEstimator::comb(const std::vector<double>& acf, double lag, int harmonics) const {
+    double s = 0, w = 0;
+    for (int k = 1; k <= harmonics; ++k) {
+        const double l = lag * k;
+        if (l > static_cast<double>(acf.size() - 1)) break;
+        s += acf_at(acf, l);
+        w += 1;
+    }
+    return w > 0 ? s / w : 0.0;
+}
+
+double TempoEstimator::prior(double bpm) const {
+    const double z = std::log2(bpm / p_.prior_center_bpm) / p_.prior_sigma_octaves;
+    return std::exp(-0.5 * z * z);
+}
+
+std::optional<TempoEstimate> TempoEstimator::global(const std::vector<float>& novelty,
+                                                    std::optional<double> hold_bpm, double hold_pct) const {
+    double lo = min_bpm_, hi = max_bpm_;
+    if (hold_bpm) {
+        lo = *hold_bpm / (1 + hold_pct / 100);
+        hi = *hold_bpm * (1 + hold_pct / 100);
+    }
+    const double max_lag_f = 60.0 * fps_ / std::min(lo, min_bpm_) * p_.comb_harmonics + 2;
+    const auto max_lag = static_cast<std::size_t>(max_lag_f);
+    if (novelty.size() < static_cast<std::size_t>(3 * 60.0 * fps_ / hi)) return std::nullopt;
+    const auto acf = autocorrelation(novelty.data(), novelty.size(), std::min(max_lag, novelty.size() - 1));
+
+    const double step = 1 + p_.grid_step_pct / 100;
+    auto lag_of = [&](double bpm) { return 60.0 * fps_ / bpm; };
+    // Strongest comb peak under the prior.
+    double best_bpm = 0, best = -1;
+    for (double bpm = lo; bpm <= hi * 1.0001; bpm *= step) {
+        const double s = comb(acf, lag_of(bpm), p_.comb_harmonics) * (hold_bpm ? 1.0 : prior(bpm));
+        if (s > best) best = s, best_bpm = bpm;
+    }
+    if (best_bpm <= 0) return std::nullopt;
+    // Local refine of a ratio candidate to the best comb value nearby.
+    auto refine = [&](double bpm) {
+        double b = bpm, bs = -1;
+        const double r = 1 + p_.candidate_refine_pct / 100;
+        for (double x = bpm / r; x <= bpm * r; x *= 1.002) {
+            if (x < lo || x > hi) continue;
+            const double s = comb(acf, lag_of(x), p_.comb_harmonics);
+            if (s > bs) bs = s, b = x;
+        }
+        return bs < 0 ? 0.0 : b;
+    };
+    // Odd-ratio candidates, judged by how the beat subdivides: dance beats split in two,
+    // so eighths at T/2 should outweigh triplets at T/3 (3:2 and 4:3 errors fail this).
+    static const double kOddRatios[] = {1.0, 1.5, 2.0 / 3.0, 4.0 / 3.0, 0.75};
+    double chosen = best_bpm, chosen_score = -std::numeric_limits<double>::infinity();
+    for (double r : kOddRatios) {
+        const double c = refine(best_bpm * r);
+        if (c <= 0) continue;
+        const double T = lag_of(c);
+        const double periodic = comb(acf, T, p_.comb_harmonics);
+        if (periodic <= 0) continue;
+        const double sub = acf_at(acf, T / 2) - acf_at(acf, T / 3);
+        const double score = std::log(periodic) + (hold_bpm ? 0.0 : std::log(prior(c))) +
+                             p_.subdivision_weight * sub;
+        if (score > chosen_score) chosen_score = score, chosen = c;
+    }
+    // Octave: comb strength under the dance prior decides between T, T/2 and 2T.
+    if (!hold_bpm) {
+        const double base = chosen;
+        double oct_score = comb(acf, lag_of(base), p_.comb_harmonics) * prior(base);
+        for (double r : {2.0, 0.5}) {
+            const double c = refine(base * r);
+            if (c <= 0) continue;
+            const double s = comb(acf, lag_of(c), p_.comb_harmonics) * prior(c);
+            if (s > oct_score) oct_score = s, chosen = c;
+        }
+    }
+    TempoEstimate est;
+    est.bpm = chosen;
+    est.periodicity = acf_at(acf, lag_of(chosen));
+    // Confidence: how far the chosen period's autocorrelation stands above the typical
+    // value over the tempo range.
+    double mean = 0;
+    int cnt = 0;
+    for (double bpm = lo; bpm <= hi; bpm *= step) mean += acf_at(acf, lag_of(bpm)), ++cnt;
+    mean = cnt ? mean / cnt : 0;
+    est.confidence = std::clamp((est.periodicity - mean) / std::max(1e-9, 1.0 - mean), 0.0, 1.0);
+    if (std::getenv("CHOREOSEG_AUDIO_DEBUG"))
+        std::fprintf(stderr, "tempo: best %.2f chosen %.2f periodicity %.3f confidence %.3f\n", best_bpm, chosen,
+                     est.periodicity, est.confidence);
+    if (est.periodicity < p_.min_periodicity) return std::nullopt;
+    return est;
+}
+
+std::vector<double> TempoEstimator::local_period(const std::vector<float>& novelty, double bpm,
+                                                 std::optional<double> hold_pct) const {
+    const std::size_t n = novelty.size();
+    const double T0 = 60.0 * fps_ / bpm;
+    if (n == 0) return {};
+    double lo = bpm * std::pow(2.0, -p_.local_range_octaves), hi = bpm * std::pow(2.0, p_.local_range_octaves);
+    if (hold_pct) {
+        lo = bpm / (1 + *hold_pct / 100);
+        hi = bpm * (1 + *hold_pct / 100);
+    }
+    lo = std::max(lo, min_bpm_ * 0.98);
+    hi = std::min(hi, max_bpm_ * 1.02);
+    std::vector<double> grid;
+    const double step = 1 + p_.grid_step_pct / 100;
+    for (double b = lo; b <= hi; b *= step) grid.push_back(b);
+    if (grid.empty()) grid.push_back(bpm);
+    const auto win = static_cast<std::size_t>(p_.local_window_s * fps_);
+    const auto hop = static_cast<std::size_t>(p_.local_hop_s * fps_);
+    if (n < win + hop || grid.size() < 2) return std::vector<double>(n, T0);
+
+    const auto max_lag = static_cast<std::size_t>(60.0 * fps_ / lo * 2 + 2);
+    std::vector<std::size_t> centres;
+    std::vector<std::vector<double>> emis;
+    for (std::size_t a = 0; a + win <= n; a += hop) {
+        const auto acf = autocorrelation(novelty.data() + a, win, std::min(max_lag, win - 1));
+        std::vector<double> e(grid.size());
+        double mx = 1e-9;
+        for (std::size_t i = 0; i < grid.size(); ++i) {
+            e[i] = std::max(0.0, comb(acf, 60.0 * fps_ / grid[i], 2));
+            mx = std::max(mx, e[i]);
+        }
+        for (auto& v : e) v = std::log(0.05 + v / mx);  // floor: a weak window cannot veto
+        emis.push_back(std::move(e));
+        centres.push_back(a + win / 2);
+    }
+    // Viterbi over windows: small cost for drift, a fixed cost for a jump, a pull to the
+    // global tempo so that quiet windows keep it.
+    const std::size_t W = emis.size(), G = grid.size();
+    std::vector<double> score(G), next(G);
+    std::vector<std::vector<std::size_t>> back(W, std::vector<std::size_t>(G, 0));
+    for (std::size_t i = 0; i < G; ++i) score[i] = emis[0][i];
+    for (std::size_t w = 1; w < W; ++w) {
+        for (std::size_t i = 0; i < G; ++i) {
+            double best = -1e300;
+            std::size_t arg = i;
+            for (std::size_t j = 0; j < G; ++j) {
+                const double pct = std::abs(std::log(grid[i] / grid[j])) * 100;
+                const double cost = pct <= p_.local_smooth_pct ? p_.local_change_cost_per_pct * pct
+                                                              : p_.local_jump_cost;
+                const double s = score[j] - cost;
+                if (s > best) best = s, arg = j;
+            }
+            next[i] = best + emis[w][i];
+            back[w][i] = arg;
+        }
+        score.swap(next);
+    }
+    std::vector<double> path(W);
+    std::size_t cur = static_cast<std::size_t>(std::max_element(score.begin(), score.end()) - score.begin());
+    for (std::size_t w = W; w-- > 0;) {
+        path[w] = grid[cur];
+        cur = back[w][cur];
+    }
+    std::vector<double> period(n);
+    for (std::size_t t = 0; t < n; ++t) {
+        double b;
+        if (t <= centres.front()) b = path.front();
+        else if (t >= centres.back()) b = path.back();
+        else {
+            const std::size_t w = (t - centres.front()) / hop;
+            const double f = static_cast<double>(t - centres[w]) / static_cast<double>(hop);
+            b = path[w] * (1 - f) + path[std::min(w + 1, W - 1)] * f;
+        }
+        period[t] = 60.0 * fps_ / b;
+    }
+    return period;
+}
+
+}  // namespace choreoseg::audio

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Tempo from the periodicity of the onset novelty: autocorrelation + comb, a dance prior,
+// explicit octave / 3:2 / 4:3 candidate scoring, and a local tempo path over time.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+namespace choreoseg::audio {
+
+struct TempoParams {
+    double prior_center_bpm = 130.0;     // dance material centres nearer 130 than 120 (notes)
+    double prior_sigma_octaves = 0.9;    // broad: the prior breaks ties, it does not pick tempi
+    double grid_step_pct = 0.5;          // candidate tempo spacing, finer than Acc1's 4% tolerance
+    int comb_harmonics = 4;              // beat, half-bar, 3 beats, bar: the comb's teeth
+    double subdivision_weight = 2.0;     // weight of "beat subdivides in two, not three" evidence
+    double candidate_refine_pct = 4.0;   // a candidate ratio may land this far from a comb peak
+    // Below this normalised autocorrelation at the chosen period there is no beat: pink noise
+    // and held tones stay under 0.05, the quietest real clip of the dev set is above 0.15.
+    double min_periodicity = 0.08;
+    double local_window_s = 8.0;         // local tempo window: two bars at 60 BPM
+    double local_hop_s = 1.0;            // local tempo resolution in time
+    double local_range_octaves = 0.5;    // local tempo stays within +-half an octave of global
+    double local_change_cost_per_pct = 0.02;  // Viterbi cost per 1% tempo change between windows
+    double local_jump_cost = 1.5;        // fixed cost of a tempo change larger than smooth drift
+    double local_smooth_pct = 3.0;       // changes up to this are drift, beyond it a jump
+};
+
+struct TempoEstimate {
+    double bpm = 0;
+    double confidence = 0;   // 0..1
+    double periodicity = 0;  // normalised autocorrelation at the beat period
+};
+
+// Normalised autocorrelation (1 at lag 0, unbiased) of the mean-removed signal, lags 0..max_lag.
+std::vector<double> autocorrelation(const float* x, std::size_t n, std::size_t max_lag);
+
+class TempoEstimator {
+public:
+    TempoEstimator(double frame_rate_hz, double min_bpm, double max_bpm, const TempoParams& p = {});
+
+    // Global tempo of the novelty; nullopt when there is no periodicity (noise, tone, silence).
+    // With `hold_bpm` the tempo is searched only within +-hold_pct of it.
+    std::optional<TempoEstimate> global(const std::vector<float>& novelty,
+                                        std::optional<double> hold_bpm = std::nullopt,
+                                        double hold_pct = 6.0) const;
+
+    // Beat period in frames for every frame, following drift and tempo changes around `bpm`.
+    std::vector<double> local_period(const std::vector<float>& novelty, double bpm,
+                                     std::optional<double> hold_pct = std::nullopt) const;
+
+private:
+    double comb(const std::vector<double>& acf, double lag, int harmonics) const;
+    double prior(double bpm) const;
+    double fps_, min_bpm_, max_bpm_;
+    TempoParams p_;
+};
+
+}  // namespace choreoseg::audio

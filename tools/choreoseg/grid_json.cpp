@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "choreoseg/grid_json.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace choreoseg::cli {
+
+namespace {
+double round_time(double t) { return std::round(t * 1e4) / 1e4; }
+
+nlohmann::json times(const std::vector<double>& ts) {
+    auto arr = nlohmann::json::array();
+    for (double t : ts) arr.push_back(round_time(t));
+    return arr;
+}
+
+std::string fmt_time(double t) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4f", t);
+    return buf;
+}
+}  // namespace
+
+nlohmann::json grid_to_json(const audio::AudioAnalysis& a, const char* tracker_name) {
+    nlohmann::json j;
+    j["audio"] = {{"path", a.info.path},
+                  {"sample_rate", a.info.sample_rate},
+                  {"channels", a.info.channels},
+                  {"duration_s", round_time(a.info.duration_s)}};
+    const auto& g = a.grid;
+    if (g.tempo)
+        j["tempo"] = {{"bpm", std::round(g.tempo->bpm * 100) / 100},
+                      {"confidence", std::round(g.tempo->confidence * 1000) / 1000}};
+    else
+        j["tempo"] = nullptr;
+    j["meter"] = g.meter;
+    j["beats"] = times(g.beats);
+    j["downbeats"] = times(g.downbeat_times());
+    j["eight_counts"] = times(g.eight_count_times());
+    j["tracker"] = tracker_name;
+    return j;
+}
+
+nlohmann::json bpm_check_to_json(const audio::BpmCheck& c) {
+    nlohmann::json j;
+    j["manual_bpm"] = c.manual_bpm;
+    if (c.estimated_bpm > 0) {
+        j["estimated_bpm"] = std::round(c.estimated_bpm * 100) / 100;
+        j["ratio"] = std::round(c.ratio * 10000) / 10000;
+    } else {
+        j["estimated_bpm"] = nullptr;
+        j["ratio"] = nullptr;
+    }
+    j["relation"] = audio::to_string(c.relation);
+    j["agrees"] = c.agrees;
+    return j;
+}
+
+std::string grid_to_beats_text(const audio::BeatGrid& g) {
+    std::string out;
+    const auto pos = g.bar_positions();
+    for (std::size_t i = 0; i < g.beats.size(); ++i)
+        out += fmt_time(g.beats[i]) + "\t" + std::to_string(pos[i]) + "\n";
+    return out;
+}
+
+std::string grid_to_labels_text(const audio::BeatGrid& g) {
+    std::string out;
+    const long cycle = 2L * g.meter;
+    // Count from the first 8-count start (or the first downbeat, or the first beat);
+    // earlier beats count back from it.
+    long origin = 0;
+    if (!g.eight_count_indices.empty()) origin = static_cast<long>(g.eight_count_indices.front());
+    else if (!g.downbeat_indices.empty()) origin = static_cast<long>(g.downbeat_indices.front());
+    for (std::size_t i = 0; i < g.beats.size(); ++i) {
+        const long k = ((static_cast<long>(i) - origin) % cycle + cycle) % cycle + 1;
+        const std::string t = fmt_time(g.beats[i]);
+        out += t + "\t" + t + "\t" + std::to_string(k) + "\n";
+    }
+    return out;
+}
+
+}  // namespace choreoseg::cli
