@@ -21,9 +21,9 @@ struct PipelineParams {
     double silence_energy = 1e-7;
     // --bpm holds the tempo within this percentage of the given value.
     double hold_bpm_pct = 4.0;
-    // Novelty peaks trail the acoustic onset (window centred, flux compared 20 ms back);
-    // measured on the dev set, see docs/beat-accuracy.md.
-    double beat_offset_s = 0.0;
+    // Log flux rises as soon as an onset enters the 64 ms window, so novelty peaks lead the
+    // onset; measured on the synthetic corpus (exact truth): -7 ms. See docs/beat-accuracy.md.
+    double beat_offset_s = 0.007;
 };
 
 void check_options(const AnalysisOptions& o) {

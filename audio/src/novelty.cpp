@@ -51,6 +51,8 @@ std::vector<float> combine_novelty(const OnsetFeatures& f, const NoveltyParams& 
     }
     const auto low = low_band_onset(f, p.low_onset_lag_frames);
     for (std::size_t i = 0; i < n; ++i) sum[i] += static_cast<float>(p.low_onset_weight) * low[i];
+    // The first frames compare music with the zero padding before the file: not an onset.
+    for (std::size_t i = 0; i < std::min<std::size_t>(n, static_cast<std::size_t>(p.edge_frames)); ++i) sum[i] = 0;
     auto out = detrend_rectify(sum, static_cast<int>(std::lround(p.detrend_window_s * f.frame_rate_hz)));
     normalise_mean(out);
     return out;

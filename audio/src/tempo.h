@@ -16,8 +16,8 @@ struct TempoParams {
     double subdivision_weight = 2.0;     // weight of "beat subdivides in two, not three" evidence
     double candidate_refine_pct = 4.0;   // a candidate ratio may land this far from a comb peak
     // Below this normalised autocorrelation at the chosen period there is no beat: pink noise
-    // and held tones stay under 0.05, the quietest real clip of the dev set is above 0.15.
-    double min_periodicity = 0.08;
+    // stays near 0, a synthetic held chord reaches 0.08, the weakest GTZAN clip 0.16.
+    double min_periodicity = 0.12;
     double local_window_s = 8.0;         // local tempo window: two bars at 60 BPM
     double local_hop_s = 1.0;            // local tempo resolution in time
     double local_range_octaves = 0.5;    // local tempo stays within +-half an octave of global

@@ -84,18 +84,28 @@ def corpus_dance(data):
 
 
 def corpus_synthetic(root):
-    """Pieces written by `choreoseg-gen music-corpus`: NAME.wav beside NAME.beats (time pos),
-    optionally NAME.bpm and NAME.eight_counts (times of 8-count starts)."""
+    """Pieces written by `choreoseg-gen music-corpus`: NAME.wav beside NAME.json (truth)."""
     out = []
-    for wav in sorted(glob.glob(os.path.join(root, '**/*.wav'), recursive=True)):
-        base = wav[:-4]
-        if not os.path.exists(base + '.beats'):
+    for js in sorted(glob.glob(os.path.join(root, '*.json'))):
+        if os.path.basename(js) == 'index.json':
             continue
-        beats, downs = read_beats(base + '.beats')
-        bpm = read_first_number(base + '.bpm') if os.path.exists(base + '.bpm') else None
-        ec = read_beats(base + '.eight_counts')[0] if os.path.exists(base + '.eight_counts') else None
-        out.append(dict(name=os.path.relpath(base, root), audio=wav, beats=beats, downbeats=downs, bpm=bpm,
-                        eight_counts=ec))
+        with open(js) as f:
+            t = json.load(f)
+        wav = js[:-5] + '.wav'
+        if not os.path.exists(wav):
+            continue
+        item = dict(name=os.path.basename(js[:-5]), audio=wav, bpm=t['tempo']['bpm'] if t.get('tempo') else None)
+        if t.get('has_beats', True):
+            item.update(beats=np.array(t['beats']), downbeats=np.array(t['downbeats']))
+            if t.get('phrase_accent'):
+                item['eight_counts'] = np.array(t['eight_counts'])
+            # A tempo curve that changes has no single tempo to score.
+            curve = t.get('tempo_curve') or {}
+            if curve.get('kind', 'constant') != 'constant':
+                item['bpm'] = None
+        else:
+            item.update(beats=None, downbeats=None, beatless=True)
+        out.append(item)
     return out
 
 
@@ -111,8 +121,10 @@ def run_tracker(binary, audio, tracker):
 
 
 def tempo_acc(est, ref):
-    if est is None or ref is None:
-        return (0.0, 0.0) if ref is not None else (None, None)
+    if ref is None:
+        return None, None
+    if est is None:
+        return 0.0, 0.0
     ok = lambda r: abs(est - r * ref) <= 0.04 * r * ref
     return float(ok(1)), float(any(ok(r) for r in (1, 2, 0.5, 3, 1 / 3)))
 
@@ -134,6 +146,8 @@ def score(item, pred):
         # 8-count phase right: most predicted 8-count starts fall on true ones (+-70 ms).
         res['8ph'] = float(mir_eval.beat.f_measure(t(item['eight_counts']), t(np.array(pred['eight_counts']))) >= 0.5)
     est_bpm = pred['tempo']['bpm'] if pred and pred.get('tempo') else None
+    if item.get('beatless'):
+        res['none'] = float(bool(pred) and not pred['beats'] and est_bpm is None)
     a1, a2 = tempo_acc(est_bpm, item['bpm'])
     if a1 is not None:
         res['Acc1'], res['Acc2'] = a1, a2
@@ -141,7 +155,7 @@ def score(item, pred):
     return res
 
 
-COLS = ['F', 'CMLt', 'AMLt', 'DbF', '8ph', 'Acc1', 'Acc2']
+COLS = ['F', 'CMLt', 'AMLt', 'DbF', '8ph', 'Acc1', 'Acc2', 'none']
 
 
 def table(title, items, trackers, binary, per_file):
