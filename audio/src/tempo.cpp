@@ -117,6 +117,8 @@ std::optional<TempoEstimate> TempoEstimator::global(const std::vector<float>& no
     TempoEstimate est;
     est.bpm = chosen;
     est.periodicity = acf_at(acf, lag_of(chosen));
+    // A held tempo may be a double-time count of the music: its pulse is then at 2T.
+    if (hold_bpm) est.periodicity = std::max(est.periodicity, acf_at(acf, 2 * lag_of(chosen)));
     // Confidence: how far the chosen period's autocorrelation stands above the typical
     // value over the tempo range.
     double mean = 0;
