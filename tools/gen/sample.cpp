@@ -134,7 +134,7 @@ Sample make_sample(const SampleOptions& o) {
     m.first_beat_s = o.first_beat_s;
     m.duration_s = o.first_beat_s + beats * 60.0 / o.bpm + kSongTailS;
     m.tail_s = kSongTailS - 0.3;  // the dance's closing beat is in the grid, the one after is not
-    m.pattern = DrumPattern::rock;
+    m.pattern = DrumPattern::four_on_floor;  // a kick on every beat, as dance music has
     m.chord_pad = true;
     m.seed = o.seed;
     s.song = render_music(m);
