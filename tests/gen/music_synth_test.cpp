@@ -298,3 +298,19 @@ TEST(MusicCorpus, WrittenPieceReadsBackAsTheTruthSays) {
     EXPECT_NEAR(static_cast<double>(info.frames) / info.samplerate, j["audio"]["duration_s"].get<double>(), 1e-6);
     EXPECT_EQ(choreoseg::test::read_file(dir / "p.beats"), beats_file_text(grid_for(s)));
 }
+
+TEST(MusicCorpus, DeterministicForASeed) {
+    const auto a = music_corpus_entries({7, 44100});
+    const auto b = music_corpus_entries({7, 44100});
+    const auto c = music_corpus_entries({8, 44100});
+    ASSERT_EQ(a.size(), b.size());
+    bool any_differs = false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i].name, b[i].name);
+        EXPECT_EQ(a[i].spec.duration_s, b[i].spec.duration_s);
+        EXPECT_EQ(a[i].spec.tempo.bpm, b[i].spec.tempo.bpm);
+        EXPECT_EQ(a[i].spec.seed, b[i].spec.seed);
+        any_differs |= a[i].spec.duration_s != c[i].spec.duration_s || a[i].spec.tempo.bpm != c[i].spec.tempo.bpm;
+    }
+    EXPECT_TRUE(any_differs);
+}

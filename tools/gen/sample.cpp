@@ -120,6 +120,7 @@ std::string sample_command(const SampleOptions& o) {
 
 Sample make_sample(const SampleOptions& o) {
     if (o.bpm < kMinBpm || o.bpm > kMaxBpm) throw std::invalid_argument("bpm must be within 60..180");
+    if (o.fps < 30.0 || o.fps > 120.0) throw std::invalid_argument("fps must be within 30..120");
     if (o.offset_s < 0.0 || o.offset_s > o.first_beat_s)
         throw std::invalid_argument("offset must be >= 0 and not after the first beat");
     Sample s;
