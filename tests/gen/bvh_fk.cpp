@@ -35,7 +35,10 @@ FkTake parse_bvh(const std::string& text) {
         } else if (tok == "{") {
             if (!in_end_site) stack.push_back(static_cast<int>(t.joints.size()) - 1);
         } else if (tok == "}") {
-            if (in_end_site) in_end_site = false; else stack.pop_back();
+            if (in_end_site)
+                in_end_site = false;
+            else
+                stack.pop_back();
         } else if (tok == "OFFSET") {
             Eigen::Vector3d o;
             in >> o.x() >> o.y() >> o.z();
@@ -43,7 +46,10 @@ FkTake parse_bvh(const std::string& text) {
         } else if (tok == "CHANNELS") {
             int n;
             in >> n;
-            for (int i = 0; i < n; ++i) { in >> tok; t.joints.back().channels.push_back(tok); }
+            for (int i = 0; i < n; ++i) {
+                in >> tok;
+                t.joints.back().channels.push_back(tok);
+            }
         } else if (tok == "MOTION") {
             break;
         }
@@ -53,7 +59,8 @@ FkTake parse_bvh(const std::string& text) {
     std::string frames_word, time_word1, time_word2;
     std::size_t n;
     in >> frames_word >> n >> time_word1 >> time_word2 >> t.frame_time_s;
-    if (frames_word != "Frames:" || time_word2 != "Time:") throw std::runtime_error("bad MOTION header");
+    if (frames_word != "Frames:" || time_word2 != "Time:")
+        throw std::runtime_error("bad MOTION header");
     t.frames.assign(n, std::vector<double>(width));
     for (auto& f : t.frames)
         for (double& v : f)
@@ -72,13 +79,19 @@ std::vector<Eigen::Vector3d> FkTake::positions(std::size_t frame) const {
         for (const std::string& ch : j.channels) {
             const double v = frames[frame][c++];
             const double rad = v * std::numbers::pi / 180.0;
-            if (ch == "Xposition") local.x() += v;
-            else if (ch == "Yposition") local.y() += v;
-            else if (ch == "Zposition") local.z() += v;
+            if (ch == "Xposition")
+                local.x() += v;
+            else if (ch == "Yposition")
+                local.y() += v;
+            else if (ch == "Zposition")
+                local.z() += v;
             // Rotations compose in file order: the first listed is outermost.
-            else if (ch == "Xrotation") r = r * Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitX()).toRotationMatrix();
-            else if (ch == "Yrotation") r = r * Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
-            else if (ch == "Zrotation") r = r * Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+            else if (ch == "Xrotation")
+                r = r * Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitX()).toRotationMatrix();
+            else if (ch == "Yrotation")
+                r = r * Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
+            else if (ch == "Zrotation")
+                r = r * Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
         }
         if (j.parent < 0) {
             pos[i] = local;

@@ -4,6 +4,7 @@
 #include <sndfile.h>
 
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "bvh_fk.h"
@@ -51,7 +52,8 @@ TEST(CommittedSample, MatchesWhatTheGeneratorMakesNow) {
         ASSERT_EQ(a.substr(0, a.find("MOTION")), b.substr(0, b.find("MOTION")));
         for (std::size_t f = 0; f < ta.frames.size(); ++f)
             for (std::size_t c = 0; c < ta.frames[f].size(); ++c)
-                ASSERT_NEAR(ta.frames[f][c], tb.frames[f][c], 2e-4) << "frame " << f << " channel " << c;
+                ASSERT_NEAR(ta.frames[f][c], tb.frames[f][c], 2e-4)
+                    << "frame " << f << " channel " << c;
     }
 
     SF_INFO ia, ib;
@@ -60,7 +62,8 @@ TEST(CommittedSample, MatchesWhatTheGeneratorMakesNow) {
     ASSERT_EQ(wa.size(), wb.size());
     EXPECT_EQ(ia.samplerate, ib.samplerate);
     EXPECT_EQ(ia.channels, ib.channels);
-    for (std::size_t i = 0; i < wa.size(); ++i) ASSERT_LE(std::abs(wa[i] - wb[i]), 1) << "sample " << i;
+    for (std::size_t i = 0; i < wa.size(); ++i)
+        ASSERT_LE(std::abs(wa[i] - wb[i]), 1) << "sample " << i;
 }
 
 TEST(CommittedSample, IsSmallAndSaysHowItWasMade) {
@@ -68,7 +71,8 @@ TEST(CommittedSample, IsSmallAndSaysHowItWasMade) {
     EXPECT_LT(fs::file_size(kCommitted / "song.wav"), 2u << 20);
     const auto truth = nlohmann::json::parse(read_file(kCommitted / "truth.json"));
     const std::string cmd = truth["generator"]["command"];
-    EXPECT_NE(read_file(kCommitted / "README.md").find("choreoseg-gen sample --out data/sample"), std::string::npos);
+    EXPECT_NE(read_file(kCommitted / "README.md").find("choreoseg-gen sample --out data/sample"),
+              std::string::npos);
     EXPECT_NE(cmd.find("--bpm 120 --fps 60 --seed 1"), std::string::npos) << cmd;
     const double dur = truth["audio"]["duration_s"];
     EXPECT_GE(dur, 30.0);
@@ -79,7 +83,8 @@ TEST(GenCli, UsageErrorsExitTwoAndWriteNothing) {
     choreoseg::test::TempDir dir;
     EXPECT_EQ(run({"sample", "--out", (dir / "s").string(), "--bogus"}), 2);
     EXPECT_EQ(run({"sample", "--out", (dir / "s").string(), "--fps", "10"}), 2);
-    EXPECT_EQ(run({"sample", "--out", (dir / "s").string(), "--offset", "5"}), 2);  // after the first beat
+    EXPECT_EQ(run({"sample", "--out", (dir / "s").string(), "--offset", "5"}),
+              2);  // after the first beat
     EXPECT_EQ(run({}), 2);
     EXPECT_FALSE(fs::exists(dir / "s" / "truth.json"));
 }
@@ -90,9 +95,10 @@ TEST(GenCli, UnwritableOutputExitsOne) {
 
 TEST(GenCli, MusicWritesOnePieceWithATempoStep) {
     choreoseg::test::TempDir dir;
-    ASSERT_EQ(run({"music", "--out", dir.path().string(), "--name", "step", "--bpm", "120", "--step-to", "90",
-                   "--step-at", "5", "--duration", "10", "--sample-rate", "16000"}),
-              0);
+    ASSERT_EQ(
+        run({"music", "--out", dir.path().string(), "--name", "step", "--bpm", "120", "--step-to",
+             "90", "--step-at", "5", "--duration", "10", "--sample-rate", "16000"}),
+        0);
     const auto j = nlohmann::json::parse(read_file(dir / "step.json"));
     EXPECT_EQ(j["tempo_curve"]["kind"], "step");
     const auto beats = j["beats"].get<std::vector<double>>();
@@ -101,4 +107,29 @@ TEST(GenCli, MusicWritesOnePieceWithATempoStep) {
     EXPECT_EQ(j["audio"]["sample_rate"], 16000);
     EXPECT_TRUE(fs::exists(dir / "step.wav"));
     EXPECT_TRUE(fs::exists(dir / "step.beats"));
+}
+
+TEST(GenCli, SampleSetVariesAndEachSampleCanBeRemadeFromItsCommand) {
+    choreoseg::test::TempDir dir;
+    ASSERT_EQ(run({"sample-set", "--out", dir.path().string(), "--count", "3", "--eight-counts",
+                   "2", "--seed", "5"}),
+              0);
+    const auto index = nlohmann::json::parse(read_file(dir / "index.json"));
+    ASSERT_EQ(index["samples"].size(), 3u);
+    std::set<double> bpms;
+    for (const auto& s : index["samples"]) bpms.insert(s["bpm"].get<double>());
+    EXPECT_EQ(bpms.size(), 3u);
+    // The recorded command (minus the program name) remakes the first sample exactly.
+    std::istringstream words(index["samples"][0]["command"].get<std::string>());
+    std::vector<std::string> args;
+    std::string w;
+    words >> w;  // choreoseg-gen
+    while (words >> w) args.push_back(w);
+    args.push_back("--out");
+    args.push_back((dir / "again").string());
+    ASSERT_EQ(run(args), 0);
+    const std::string first = index["samples"][0]["dir"];
+    EXPECT_EQ(nlohmann::json::parse(read_file(dir / first / "truth.json")),
+              nlohmann::json::parse(read_file(dir / "again" / "truth.json")));
+    EXPECT_EQ(read_file(dir / first / "dance.bvh"), read_file(dir / "again" / "dance.bvh"));
 }

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The synthetic music's truth is what the audio really contains.
+#include "gen/music_synth.h"
+
 #include <gtest/gtest.h>
 #include <sndfile.h>
 
@@ -10,7 +12,6 @@
 
 #include "gen/drum_patterns.h"
 #include "gen/music_corpus.h"
-#include "gen/music_synth.h"
 #include "gen/music_truth.h"
 #include "support/test_support.h"
 
@@ -65,8 +66,9 @@ TEST(TempoCurve, RampBeatsAreOneBeatOfTheCurveApart) {
     const TempoCurve c = TempoCurve::ramp(100.0, 130.0, 4.0, 16.0);
     const auto b = beat_times(c, 0.5, 20.0);
     ASSERT_GT(b.size(), 30u);
-    for (std::size_t i = 1; i < b.size(); ++i) EXPECT_NEAR(beats_between(c, b[i - 1], b[i]), 1.0, 1e-5) << i;
-    EXPECT_NEAR(b[1] - b[0], 0.6, 1e-9);                 // 100 bpm before the ramp
+    for (std::size_t i = 1; i < b.size(); ++i)
+        EXPECT_NEAR(beats_between(c, b[i - 1], b[i]), 1.0, 1e-5) << i;
+    EXPECT_NEAR(b[1] - b[0], 0.6, 1e-9);                          // 100 bpm before the ramp
     EXPECT_NEAR(b.back() - b[b.size() - 2], 60.0 / 130.0, 1e-6);  // 130 bpm after it
 }
 
@@ -75,8 +77,14 @@ TEST(TempoCurve, StepChangesTheIntervalAtTheStep) {
     const auto b = beat_times(c, 0.4, 20.0);
     int before = 0, after = 0;
     for (std::size_t i = 1; i < b.size(); ++i) {
-        if (b[i] < 10.0) { EXPECT_NEAR(b[i] - b[i - 1], 60.0 / 124.0, 1e-6); ++before; }
-        if (b[i - 1] > 10.0) { EXPECT_NEAR(b[i] - b[i - 1], 60.0 / 96.0, 1e-6); ++after; }
+        if (b[i] < 10.0) {
+            EXPECT_NEAR(b[i] - b[i - 1], 60.0 / 124.0, 1e-6);
+            ++before;
+        }
+        if (b[i - 1] > 10.0) {
+            EXPECT_NEAR(b[i] - b[i - 1], 60.0 / 96.0, 1e-6);
+            ++after;
+        }
         EXPECT_NEAR(beats_between(c, b[i - 1], b[i]), 1.0, 2e-4);
     }
     EXPECT_GT(before, 10);
@@ -94,10 +102,13 @@ TEST(MusicTruth, DownbeatsEveryMeterBeatsAndEightCountsEveryTwoBars) {
             ASSERT_FALSE(g.downbeat_indices.empty());
             EXPECT_EQ(g.downbeat_indices.front(), static_cast<std::size_t>(pickup));
             for (std::size_t i = 1; i < g.downbeat_indices.size(); ++i)
-                EXPECT_EQ(g.downbeat_indices[i] - g.downbeat_indices[i - 1], static_cast<std::size_t>(meter));
-            EXPECT_EQ(g.eight_count_indices.front(), g.downbeat_indices[static_cast<std::size_t>(pickup % 2)]);
+                EXPECT_EQ(g.downbeat_indices[i] - g.downbeat_indices[i - 1],
+                          static_cast<std::size_t>(meter));
+            EXPECT_EQ(g.eight_count_indices.front(),
+                      g.downbeat_indices[static_cast<std::size_t>(pickup % 2)]);
             for (std::size_t i = 1; i < g.eight_count_indices.size(); ++i)
-                EXPECT_EQ(g.eight_count_indices[i] - g.eight_count_indices[i - 1], static_cast<std::size_t>(2 * meter));
+                EXPECT_EQ(g.eight_count_indices[i] - g.eight_count_indices[i - 1],
+                          static_cast<std::size_t>(2 * meter));
         }
     }
 }
@@ -147,7 +158,10 @@ TEST(MusicSynth, LowBandEnergyRisesAtEveryBeat) {
             double peak = 0;
             long peak_at = b;
             for (long i = b - 3 * ms; i < b + 60 * ms; ++i)
-                if (env[static_cast<std::size_t>(i)] > peak) { peak = env[static_cast<std::size_t>(i)]; peak_at = i; }
+                if (env[static_cast<std::size_t>(i)] > peak) {
+                    peak = env[static_cast<std::size_t>(i)];
+                    peak_at = i;
+                }
             EXPECT_GT(peak, 4.0 * before) << drum_pattern_name(p) << " beat " << k;
             // Half the peak is reached within a few ms of the beat, never before it.
             long half_at = b - 3 * ms;
@@ -163,7 +177,8 @@ TEST(MusicSynth, NothingSoundsBeforeTheFirstBeat) {
     MusicSpec s = short_spec();
     s.first_beat_s = 2.0;
     const RenderedMusic m = render_music(s);
-    for (long i = 0; i < static_cast<long>(2.0 * s.sample_rate) - 1; ++i) ASSERT_EQ(m.samples[static_cast<std::size_t>(i)], 0.0f) << i;
+    for (long i = 0; i < static_cast<long>(2.0 * s.sample_rate) - 1; ++i)
+        ASSERT_EQ(m.samples[static_cast<std::size_t>(i)], 0.0f) << i;
     float peak = 0;
     for (float v : m.samples) peak = std::max(peak, std::abs(v));
     EXPECT_NEAR(peak, 0.89f, 1e-4);
@@ -182,7 +197,8 @@ TEST(MusicSynth, DownbeatKicksAreLouderWhenAccented) {
     for (std::size_t k = 0; k + 1 < pos.size(); ++k) {
         const long b = std::lround(m.truth.grid.beats[k] * s.sample_rate);
         double peak = 0;
-        for (long i = b; i < b + s.sample_rate / 20; ++i) peak = std::max(peak, env[static_cast<std::size_t>(i)]);
+        for (long i = b; i < b + s.sample_rate / 20; ++i)
+            peak = std::max(peak, env[static_cast<std::size_t>(i)]);
         // Beat 3 carries a kick and nothing else low, as beat 1 does: compare those.
         if (pos[k] == 2 || pos[k] == 4) continue;
         (pos[k] == 1 ? down : other) += peak;
@@ -200,7 +216,10 @@ TEST(MusicSynth, NoiseIsAddedAtTheRequestedSnr) {
     ASSERT_EQ(c.size(), n.size());
     // Least-squares gain between the two normalised renders; what is left is the noise.
     double cc = 0, cn = 0;
-    for (std::size_t i = 0; i < c.size(); ++i) { cc += double(c[i]) * c[i]; cn += double(c[i]) * n[i]; }
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        cc += double(c[i]) * c[i];
+        cn += double(c[i]) * n[i];
+    }
     const double a = cn / cc;
     double sig = 0, res = 0;
     for (std::size_t i = 0; i < c.size(); ++i) {
@@ -229,7 +248,8 @@ TEST(MusicSynth, DeterministicForASeedAndDifferentAcrossSeeds) {
 }
 
 TEST(MusicSynth, BeatlessAudioHasNoBeatsInItsTruth) {
-    for (BeatlessKind k : {BeatlessKind::silence, BeatlessKind::pink_noise, BeatlessKind::sustained_chord}) {
+    for (BeatlessKind k :
+         {BeatlessKind::silence, BeatlessKind::pink_noise, BeatlessKind::sustained_chord}) {
         const RenderedMusic m = render_beatless(k, "x", 3.0, 22050, 1, 5);
         EXPECT_EQ(m.samples.size(), 3u * 22050u);
         const nlohmann::json j = truth_json(m.truth, "x.wav");
@@ -239,7 +259,10 @@ TEST(MusicSynth, BeatlessAudioHasNoBeatsInItsTruth) {
         EXPECT_EQ(beats_file_text(m.truth.grid), "");
         float peak = 0;
         for (float v : m.samples) peak = std::max(peak, std::abs(v));
-        if (k == BeatlessKind::silence) EXPECT_EQ(peak, 0.0f); else EXPECT_GT(peak, 0.1f);
+        if (k == BeatlessKind::silence)
+            EXPECT_EQ(peak, 0.0f);
+        else
+            EXPECT_GT(peak, 0.1f);
     }
 }
 
@@ -258,11 +281,14 @@ TEST(MusicSynth, RejectsImpossibleSpecs) {
 TEST(MusicCorpus, CoversTheCasesATrackerMustSurvive) {
     const auto e = music_corpus_entries({});
     std::set<std::string> names;
-    int with_beats = 0, beatless = 0, waltz = 0, ramp = 0, step = 0, swing = 0, noisy = 0, stereo = 0,
-        trap = 0, late = 0;
+    int with_beats = 0, beatless = 0, waltz = 0, ramp = 0, step = 0, swing = 0, noisy = 0,
+        stereo = 0, trap = 0, late = 0;
     for (const auto& x : e) {
         names.insert(x.name);
-        if (x.beatless) { ++beatless; continue; }
+        if (x.beatless) {
+            ++beatless;
+            continue;
+        }
         ++with_beats;
         EXPECT_GE(x.spec.duration_s, 20.0);
         EXPECT_LE(x.spec.duration_s, 30.0);
@@ -295,7 +321,8 @@ TEST(MusicCorpus, WrittenPieceReadsBackAsTheTruthSays) {
     EXPECT_EQ(info.samplerate, 22050);
     EXPECT_EQ(info.channels, 2);
     EXPECT_EQ(info.format, SF_FORMAT_WAV | SF_FORMAT_PCM_16);
-    EXPECT_NEAR(static_cast<double>(info.frames) / info.samplerate, j["audio"]["duration_s"].get<double>(), 1e-6);
+    EXPECT_NEAR(static_cast<double>(info.frames) / info.samplerate,
+                j["audio"]["duration_s"].get<double>(), 1e-6);
     EXPECT_EQ(choreoseg::test::read_file(dir / "p.beats"), beats_file_text(grid_for(s)));
 }
 
@@ -310,7 +337,8 @@ TEST(MusicCorpus, DeterministicForASeed) {
         EXPECT_EQ(a[i].spec.duration_s, b[i].spec.duration_s);
         EXPECT_EQ(a[i].spec.tempo.bpm, b[i].spec.tempo.bpm);
         EXPECT_EQ(a[i].spec.seed, b[i].spec.seed);
-        any_differs |= a[i].spec.duration_s != c[i].spec.duration_s || a[i].spec.tempo.bpm != c[i].spec.tempo.bpm;
+        any_differs |= a[i].spec.duration_s != c[i].spec.duration_s ||
+                       a[i].spec.tempo.bpm != c[i].spec.tempo.bpm;
     }
     EXPECT_TRUE(any_differs);
 }

@@ -23,13 +23,20 @@ ArmsPose arms_pose(ArmPhrase phrase, double b) {
     const double s4 = bump(b / 4.0);
     const double s2 = bump(b / 2.0);
     switch (phrase) {
-        case ArmPhrase::rest: return {rest(), rest()};
-        case ArmPhrase::sym_raise: return {raise(s4), raise(s4)};
-        case ArmPhrase::sym_pump: return {pump(s2), pump(s2)};
-        case ArmPhrase::sym_reach: return {reach(s4), reach(s4)};
-        case ArmPhrase::left_raise: return {raise(s4), rest()};
-        case ArmPhrase::right_pump: return {rest(), pump(s2)};
-        case ArmPhrase::contrast: return {raise(s4), pump(s2)};
+        case ArmPhrase::rest:
+            return {rest(), rest()};
+        case ArmPhrase::sym_raise:
+            return {raise(s4), raise(s4)};
+        case ArmPhrase::sym_pump:
+            return {pump(s2), pump(s2)};
+        case ArmPhrase::sym_reach:
+            return {reach(s4), reach(s4)};
+        case ArmPhrase::left_raise:
+            return {raise(s4), rest()};
+        case ArmPhrase::right_pump:
+            return {rest(), pump(s2)};
+        case ArmPhrase::contrast:
+            return {raise(s4), pump(s2)};
         case ArmPhrase::alternate_pump: {
             const double in_cycle = std::fmod(b, 4.0);
             if (in_cycle < 2.0) return {pump(bump(in_cycle / 2.0)), rest()};

@@ -9,9 +9,9 @@ namespace choreoseg::gen {
 
 // One arm, described for the left side (the right side is its mirror image).
 struct ArmAngles {
-    double abduct_deg = 10.0;   // 0 = hanging down, 90 = out sideways, 180 = straight up
-    double forward_deg = 5.0;   // swing forward (+Z) in the sagittal plane
-    double elbow_deg = 15.0;    // flexion: 0 = straight arm
+    double abduct_deg = 10.0;  // 0 = hanging down, 90 = out sideways, 180 = straight up
+    double forward_deg = 5.0;  // swing forward (+Z) in the sagittal plane
+    double elbow_deg = 15.0;   // flexion: 0 = straight arm
 };
 
 struct ArmsPose {

@@ -11,14 +11,15 @@
 namespace choreoseg::gen {
 
 enum class ArmPhrase {
-    rest,              // arms hang, still
-    sym_raise,         // both arms rise sideways and fall (4-beat cycle)
-    sym_pump,          // both elbows pump forward-up (2-beat cycle)
-    sym_reach,         // both arms reach forward (4-beat cycle)
-    left_raise,        // left arm only; right rests
-    right_pump,        // right arm only; left rests
-    contrast,          // left raises while right pumps: opposing actions
-    alternate_pump,    // one arm at a time: left in the first half of each 4-beat cycle, right in the second
+    rest,            // arms hang, still
+    sym_raise,       // both arms rise sideways and fall (4-beat cycle)
+    sym_pump,        // both elbows pump forward-up (2-beat cycle)
+    sym_reach,       // both arms reach forward (4-beat cycle)
+    left_raise,      // left arm only; right rests
+    right_pump,      // right arm only; left rests
+    contrast,        // left raises while right pumps: opposing actions
+    alternate_pump,  // one arm at a time: left in the first half of each 4-beat cycle, right in the
+                     // second
 };
 const char* arm_phrase_name(ArmPhrase a);
 bool is_symmetric(ArmPhrase a);
@@ -36,8 +37,8 @@ struct Primitive {
 struct Boundary {
     int beat = 0;
     bool eight_count = false;
-    bool symmetry = false;   // arm symmetry state switches here
-    bool footstep = false;   // the footstep interval changes here
+    bool symmetry = false;  // arm symmetry state switches here
+    bool footstep = false;  // the footstep interval changes here
     std::vector<std::string> sources() const;
 };
 

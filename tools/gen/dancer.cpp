@@ -28,7 +28,7 @@ std::optional<double> beat_position(const std::vector<double>& beat_s, double t)
 }
 
 class FrameWriter {
-public:
+  public:
     FrameWriter(motion::BvhDocument& doc, Eigen::Index row, double quantum)
         : doc_(doc), row_(row), offsets_(doc.channel_offsets()), quantum_(quantum) {}
     void rotation(int joint, const EulerZxyDeg& e) {
@@ -42,7 +42,7 @@ public:
         for (int i = 0; i < 3; ++i) set(offsets_[0] + static_cast<std::size_t>(i), p[i]);
     }
 
-private:
+  private:
     void set(std::size_t col, double v) {
         double q = std::round(v / quantum_) * quantum_;
         if (q == 0.0) q = 0.0;  // no "-0" in the file
@@ -57,7 +57,8 @@ private:
 
 DanceTake render_dance(const Choreography& c, const std::vector<double>& beat_s, double duration_s,
                        const DanceOptions& opt) {
-    if (opt.fps < kMinFps || opt.fps > kMaxFps) throw std::invalid_argument("fps must be within 30..120");
+    if (opt.fps < kMinFps || opt.fps > kMaxFps)
+        throw std::invalid_argument("fps must be within 30..120");
     if (beat_s.size() != static_cast<std::size_t>(c.total_beats) + 1)
         throw std::invalid_argument("need one beat time per dance beat, end included");
     if (beat_s.front() < 0.0 || beat_s.back() > duration_s)
@@ -68,7 +69,8 @@ DanceTake render_dance(const Choreography& c, const std::vector<double>& beat_s,
     take.bvh = make_skeleton();
     take.bvh.frame_time_s = 1.0 / opt.fps;
     const auto frames = static_cast<Eigen::Index>(std::floor(duration_s * opt.fps + 1e-9)) + 1;
-    take.bvh.frames = Eigen::MatrixXd::Zero(frames, static_cast<Eigen::Index>(take.bvh.channel_count()));
+    take.bvh.frames =
+        Eigen::MatrixXd::Zero(frames, static_cast<Eigen::Index>(take.bvh.channel_count()));
     take.steps = plan_steps(c, beat_s, opt.feet);
     take.symmetric.assign(static_cast<std::size_t>(frames), true);
     take.primitive.assign(static_cast<std::size_t>(frames), -1);
@@ -82,16 +84,19 @@ DanceTake render_dance(const Choreography& c, const std::vector<double>& beat_s,
         double groove = 0.0;  // 0 on each beat, 1 between beats
         if (b) {
             groove = bump(*b - std::floor(*b));
-            const auto it = std::find_if(c.primitives.begin(), c.primitives.end(), [&](const Primitive& p) {
-                return *b >= p.start_beat && *b < p.start_beat + p.beats;
-            });
+            const auto it =
+                std::find_if(c.primitives.begin(), c.primitives.end(), [&](const Primitive& p) {
+                    return *b >= p.start_beat && *b < p.start_beat + p.beats;
+                });
             const Primitive& p = *it;
             arms = arms_pose(p.arms, *b - p.start_beat);
             take.symmetric[static_cast<std::size_t>(f)] = is_symmetric(p.arms);
-            take.primitive[static_cast<std::size_t>(f)] = static_cast<int>(it - c.primitives.begin());
+            take.primitive[static_cast<std::size_t>(f)] =
+                static_cast<int>(it - c.primitives.begin());
         }
 
-        const Eigen::Vector3d root(hip_sway(take.steps, t, opt.feet), opt.hips_height_cm + opt.bounce_cm * groove, 0.0);
+        const Eigen::Vector3d root(hip_sway(take.steps, t, opt.feet),
+                                   opt.hips_height_cm + opt.bounce_cm * groove, 0.0);
         w.root_position(root);
         w.rotation(kHips, {});
         w.rotation(kSpine, {0.0, opt.spine_bounce_deg * groove, 0.0});
@@ -114,8 +119,10 @@ DanceTake render_dance(const Choreography& c, const std::vector<double>& beat_s,
 
         for (Foot foot : {Foot::left, Foot::right}) {
             const double side = foot == Foot::left ? 1.0 : -1.0;
-            const Eigen::Vector3d hip = root + Eigen::Vector3d(side * dims.hip_half_width_cm, -dims.hip_drop_cm, 0.0);
-            const Eigen::Vector3d ankle = ankle_position(take.steps, foot, t, opt.feet, dims.ankle_height_cm);
+            const Eigen::Vector3d hip =
+                root + Eigen::Vector3d(side * dims.hip_half_width_cm, -dims.hip_drop_cm, 0.0);
+            const Eigen::Vector3d ankle =
+                ankle_position(take.steps, foot, t, opt.feet, dims.ankle_height_cm);
             const LegRotations leg = solve_leg(ankle - hip, dims.thigh_cm, dims.shin_cm);
             const int base = foot == Foot::left ? kLeftUpLeg : kRightUpLeg;
             w.rotation(base, leg.up_leg);

@@ -13,9 +13,9 @@ namespace choreoseg::gen {
 
 struct DanceOptions {
     double fps = 60.0;
-    double hips_height_cm = 91.0;     // a little below straight-legged (95): soft knees
-    double bounce_cm = 1.5;           // the pelvis rises between beats and sinks onto each one
-    double spine_bounce_deg = 3.0;    // a small forward lean with the same groove
+    double hips_height_cm = 91.0;   // a little below straight-legged (95): soft knees
+    double bounce_cm = 1.5;         // the pelvis rises between beats and sinks onto each one
+    double spine_bounce_deg = 3.0;  // a small forward lean with the same groove
     // Channel values are rounded to this many units (deg or cm): keeps the BVH small while
     // a planted foot still moves far less than a millimetre per second.
     double channel_quantum = 1e-4;

@@ -5,11 +5,16 @@ namespace choreoseg::gen {
 
 const char* drum_pattern_name(DrumPattern p) {
     switch (p) {
-        case DrumPattern::rock: return "rock";
-        case DrumPattern::four_on_floor: return "four_on_floor";
-        case DrumPattern::syncopated: return "syncopated";
-        case DrumPattern::backbeat_heavy: return "backbeat_heavy";
-        case DrumPattern::waltz: return "waltz";
+        case DrumPattern::rock:
+            return "rock";
+        case DrumPattern::four_on_floor:
+            return "four_on_floor";
+        case DrumPattern::syncopated:
+            return "syncopated";
+        case DrumPattern::backbeat_heavy:
+            return "backbeat_heavy";
+        case DrumPattern::waltz:
+            return "waltz";
     }
     return "?";
 }
@@ -24,7 +29,9 @@ std::vector<DrumHit> four_beat_bar(DrumPattern pattern) {
     std::vector<DrumHit> h;
     switch (pattern) {
         case DrumPattern::rock:
-            h = {{0, 0, Drum::kick, 1.0}, {2, 0, Drum::kick, 0.85}, {1, 0, Drum::snare, 0.8},
+            h = {{0, 0, Drum::kick, 1.0},
+                 {2, 0, Drum::kick, 0.85},
+                 {1, 0, Drum::snare, 0.8},
                  {3, 0, Drum::snare, 0.8}};
             for (int b = 0; b < 4; ++b) {
                 h.push_back({b, 0.0, Drum::hat_closed, 0.35});
@@ -40,11 +47,13 @@ std::vector<DrumHit> four_beat_bar(DrumPattern pattern) {
             h.push_back({3, 0, Drum::snare, 0.6});
             break;
         case DrumPattern::syncopated:
-            h = {{0, 0, Drum::kick, 1.0},   {1, 0.5, Drum::kick, 0.7},  {2, 0.75, Drum::kick, 0.6},
-                 {1, 0, Drum::snare, 0.8},  {3, 0, Drum::snare, 0.8},   {3, 0.75, Drum::snare, 0.2},
+            h = {{0, 0, Drum::kick, 1.0},     {1, 0.5, Drum::kick, 0.7},
+                 {2, 0.75, Drum::kick, 0.6},  {1, 0, Drum::snare, 0.8},
+                 {3, 0, Drum::snare, 0.8},    {3, 0.75, Drum::snare, 0.2},
                  {2, 0.25, Drum::snare, 0.15}};
             for (int b = 0; b < 4; ++b)
-                for (int q = 0; q < 4; ++q) h.push_back({b, q * 0.25, Drum::hat_closed, q == 0 ? 0.3 : 0.18});
+                for (int q = 0; q < 4; ++q)
+                    h.push_back({b, q * 0.25, Drum::hat_closed, q == 0 ? 0.3 : 0.18});
             break;
         case DrumPattern::backbeat_heavy:
             // Everything loud sits between the downbeats: a tracker that follows energy
@@ -53,7 +62,9 @@ std::vector<DrumHit> four_beat_bar(DrumPattern pattern) {
             for (int b = 0; b < 4; ++b) h.push_back({b, 0.5, Drum::hat_open, 0.6});
             break;
         case DrumPattern::waltz:
-            h = {{0, 0, Drum::kick, 1.0}, {1, 0, Drum::snare, 0.45}, {2, 0, Drum::snare, 0.45},
+            h = {{0, 0, Drum::kick, 1.0},
+                 {1, 0, Drum::snare, 0.45},
+                 {2, 0, Drum::snare, 0.45},
                  {3, 0, Drum::snare, 0.45}};
             for (int b = 0; b < 4; ++b) h.push_back({b, 0.0, Drum::hat_closed, 0.25});
             break;

@@ -18,12 +18,14 @@ double swing_shape(double u) {
 
 const char* foot_joint_name(Foot f) { return f == Foot::left ? "LeftFoot" : "RightFoot"; }
 
-std::vector<Step> plan_steps(const Choreography& c, const std::vector<double>& beat_s, const FootworkParams& p) {
+std::vector<Step> plan_steps(const Choreography& c, const std::vector<double>& beat_s,
+                             const FootworkParams& p) {
     std::vector<Step> steps;
     Foot next = Foot::left;
     for (const Primitive& prim : c.primitives) {
         if (prim.step_interval <= 0) continue;
-        for (int b = prim.start_beat + prim.step_interval; b <= prim.start_beat + prim.beats; b += prim.step_interval) {
+        for (int b = prim.start_beat + prim.step_interval; b <= prim.start_beat + prim.beats;
+             b += prim.step_interval) {
             const double land = beat_s[static_cast<std::size_t>(b)];
             const double gap = land - beat_s[static_cast<std::size_t>(b - prim.step_interval)];
             const double swing = std::min(p.max_swing_s, p.swing_fraction * gap);
@@ -34,8 +36,8 @@ std::vector<Step> plan_steps(const Choreography& c, const std::vector<double>& b
     return steps;
 }
 
-Eigen::Vector3d ankle_position(const std::vector<Step>& steps, Foot foot, double t, const FootworkParams& p,
-                               double ankle_height_cm) {
+Eigen::Vector3d ankle_position(const std::vector<Step>& steps, Foot foot, double t,
+                               const FootworkParams& p, double ankle_height_cm) {
     const double side = foot == Foot::left ? 1.0 : -1.0;
     Eigen::Vector3d pos(side * p.stance_half_width_cm, ankle_height_cm, 0.0);
     for (const Step& s : steps) {

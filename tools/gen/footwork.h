@@ -22,19 +22,21 @@ struct Step {
 
 struct FootworkParams {
     double lift_height_cm = 12.0;
-    double lift_forward_cm = 4.0;   // the knee brings the foot a little forward mid-swing
-    double max_swing_s = 0.4;       // a real step's swing lasts a few tenths of a second
-    double swing_fraction = 0.6;    // of the time between footfalls, so both feet share the floor a while
+    double lift_forward_cm = 4.0;  // the knee brings the foot a little forward mid-swing
+    double max_swing_s = 0.4;      // a real step's swing lasts a few tenths of a second
+    double swing_fraction =
+        0.6;  // of the time between footfalls, so both feet share the floor a while
     double stance_half_width_cm = 10.0;
-    double hip_sway_cm = 2.5;       // pelvis shifts over the supporting foot during a swing
+    double hip_sway_cm = 2.5;  // pelvis shifts over the supporting foot during a swing
 };
 
 // Steps of a choreography; `beat_s` are the mocap times of the dance beats (0..total_beats).
-std::vector<Step> plan_steps(const Choreography& c, const std::vector<double>& beat_s, const FootworkParams& p);
+std::vector<Step> plan_steps(const Choreography& c, const std::vector<double>& beat_s,
+                             const FootworkParams& p);
 
 // Ankle position (world, cm) of `foot` at mocap time t, and the pelvis sideways sway (cm).
-Eigen::Vector3d ankle_position(const std::vector<Step>& steps, Foot foot, double t, const FootworkParams& p,
-                               double ankle_height_cm);
+Eigen::Vector3d ankle_position(const std::vector<Step>& steps, Foot foot, double t,
+                               const FootworkParams& p, double ankle_height_cm);
 double hip_sway(const std::vector<Step>& steps, double t, const FootworkParams& p);
 
 }  // namespace choreoseg::gen

@@ -21,9 +21,13 @@ LegRotations solve_leg(const Eigen::Vector3d& d, double l1, double l2) {
     const double down = -p.y();
     const double reach = std::min(std::hypot(forward, down), kMaxReachFraction * (l1 + l2));
     // Law of cosines: knee flexion, and the thigh's lead over the hip-ankle line.
-    const double knee = std::numbers::pi - std::acos(std::clamp((l1 * l1 + l2 * l2 - reach * reach) / (2 * l1 * l2), -1.0, 1.0));
-    const double lead = std::acos(std::clamp((l1 * l1 + reach * reach - l2 * l2) / (2 * l1 * reach), -1.0, 1.0));
-    const double line = std::atan2(forward, down);  // angle of the target from straight down, forward positive
+    const double knee =
+        std::numbers::pi -
+        std::acos(std::clamp((l1 * l1 + l2 * l2 - reach * reach) / (2 * l1 * l2), -1.0, 1.0));
+    const double lead =
+        std::acos(std::clamp((l1 * l1 + reach * reach - l2 * l2) / (2 * l1 * reach), -1.0, 1.0));
+    const double line =
+        std::atan2(forward, down);  // angle of the target from straight down, forward positive
     const double thigh_fwd = line + lead;
     // Rx(a) turns "down" towards -Z for a > 0, so a forward swing is a negative X rotation;
     // the knee folds the shin back, a positive X rotation.

@@ -17,7 +17,8 @@ constexpr double kMinDurationS = 20.0;
 constexpr double kMaxDurationS = 30.0;
 constexpr double kBeatlessDurationS = 20.0;
 
-MusicSpec base(const std::string& name, double bpm, DrumPattern p, Rng& rng, const CorpusOptions& opt) {
+MusicSpec base(const std::string& name, double bpm, DrumPattern p, Rng& rng,
+               const CorpusOptions& opt) {
     MusicSpec s;
     s.name = name;
     s.sample_rate = opt.sample_rate;
@@ -38,16 +39,55 @@ std::vector<CorpusEntry> music_corpus_entries(const CorpusOptions& opt) {
     auto add = [&](MusicSpec s) { e.push_back({s.name, false, s, BeatlessKind::silence}); };
 
     add(base("rock_120", 120, DrumPattern::rock, rng, opt));
-    { auto s = base("house_128", 128, DrumPattern::four_on_floor, rng, opt); s.chord_pad = true; add(s); }
-    { auto s = base("hiphop_swing_88", 88, DrumPattern::rock, rng, opt); s.swing = 0.62; add(s); }
-    { auto s = base("jazz_swing_104", 104, DrumPattern::syncopated, rng, opt); s.swing = 2.0 / 3.0; add(s); }
-    { auto s = base("fast_168", 168, DrumPattern::rock, rng, opt); add(s); }
-    { auto s = base("slow_72", 72, DrumPattern::four_on_floor, rng, opt); s.chord_pad = true; add(s); }
-    { auto s = base("syncopated_110", 110, DrumPattern::syncopated, rng, opt); s.chord_pad = true; add(s); }
-    { auto s = base("backbeat_trap_96", 96, DrumPattern::backbeat_heavy, rng, opt); add(s); }
-    { auto s = base("backbeat_trap_140", 140, DrumPattern::backbeat_heavy, rng, opt); s.chord_pad = true; add(s); }
-    { auto s = base("waltz_3_4_90", 90, DrumPattern::waltz, rng, opt); s.meter = 3; add(s); }
-    { auto s = base("waltz_3_4_150", 150, DrumPattern::waltz, rng, opt); s.meter = 3; s.chord_pad = true; add(s); }
+    {
+        auto s = base("house_128", 128, DrumPattern::four_on_floor, rng, opt);
+        s.chord_pad = true;
+        add(s);
+    }
+    {
+        auto s = base("hiphop_swing_88", 88, DrumPattern::rock, rng, opt);
+        s.swing = 0.62;
+        add(s);
+    }
+    {
+        auto s = base("jazz_swing_104", 104, DrumPattern::syncopated, rng, opt);
+        s.swing = 2.0 / 3.0;
+        add(s);
+    }
+    {
+        auto s = base("fast_168", 168, DrumPattern::rock, rng, opt);
+        add(s);
+    }
+    {
+        auto s = base("slow_72", 72, DrumPattern::four_on_floor, rng, opt);
+        s.chord_pad = true;
+        add(s);
+    }
+    {
+        auto s = base("syncopated_110", 110, DrumPattern::syncopated, rng, opt);
+        s.chord_pad = true;
+        add(s);
+    }
+    {
+        auto s = base("backbeat_trap_96", 96, DrumPattern::backbeat_heavy, rng, opt);
+        add(s);
+    }
+    {
+        auto s = base("backbeat_trap_140", 140, DrumPattern::backbeat_heavy, rng, opt);
+        s.chord_pad = true;
+        add(s);
+    }
+    {
+        auto s = base("waltz_3_4_90", 90, DrumPattern::waltz, rng, opt);
+        s.meter = 3;
+        add(s);
+    }
+    {
+        auto s = base("waltz_3_4_150", 150, DrumPattern::waltz, rng, opt);
+        s.meter = 3;
+        s.chord_pad = true;
+        add(s);
+    }
     {
         auto s = base("ramp_100_to_130", 100, DrumPattern::rock, rng, opt);
         s.tempo = TempoCurve::ramp(100.0, 130.0, 4.0, s.duration_s - 4.0);
@@ -58,8 +98,16 @@ std::vector<CorpusEntry> music_corpus_entries(const CorpusOptions& opt) {
         s.tempo = TempoCurve::step(124.0, 96.0, std::round(s.duration_s * 0.5 * 10.0) / 10.0);
         add(s);
     }
-    { auto s = base("leading_silence_115", 115, DrumPattern::rock, rng, opt); s.first_beat_s = 4.0 + rng.uniform(0, 1); add(s); }
-    { auto s = base("noisy_snr6_125", 125, DrumPattern::four_on_floor, rng, opt); s.snr_db = 6.0; add(s); }
+    {
+        auto s = base("leading_silence_115", 115, DrumPattern::rock, rng, opt);
+        s.first_beat_s = 4.0 + rng.uniform(0, 1);
+        add(s);
+    }
+    {
+        auto s = base("noisy_snr6_125", 125, DrumPattern::four_on_floor, rng, opt);
+        s.snr_db = 6.0;
+        add(s);
+    }
     {
         auto s = base("pickup_stereo_105", 105, DrumPattern::syncopated, rng, opt);
         s.pickup_beats = 1 + rng.integer(0, 2);
@@ -67,9 +115,15 @@ std::vector<CorpusEntry> music_corpus_entries(const CorpusOptions& opt) {
         s.chord_pad = true;
         add(s);
     }
-    { auto s = base("no_accents_132", 132, DrumPattern::rock, rng, opt); s.downbeat_accent = false; s.phrase_accent = false; add(s); }
+    {
+        auto s = base("no_accents_132", 132, DrumPattern::rock, rng, opt);
+        s.downbeat_accent = false;
+        s.phrase_accent = false;
+        add(s);
+    }
 
-    for (BeatlessKind k : {BeatlessKind::silence, BeatlessKind::pink_noise, BeatlessKind::sustained_chord}) {
+    for (BeatlessKind k :
+         {BeatlessKind::silence, BeatlessKind::pink_noise, BeatlessKind::sustained_chord}) {
         CorpusEntry b;
         b.name = std::string("beatless_") + beatless_kind_name(k);
         b.beatless = true;
@@ -81,9 +135,11 @@ std::vector<CorpusEntry> music_corpus_entries(const CorpusOptions& opt) {
 
 void write_piece(const std::string& dir, const std::string& name, const RenderedMusic& music) {
     const std::filesystem::path d(dir);
-    write_wav_pcm16((d / (name + ".wav")).string(), music.samples, music.truth.sample_rate, music.truth.channels);
+    write_wav_pcm16((d / (name + ".wav")).string(), music.samples, music.truth.sample_rate,
+                    music.truth.channels);
     write_text_file((d / (name + ".beats")).string(), beats_file_text(music.truth.grid));
-    write_text_file((d / (name + ".json")).string(), truth_json(music.truth, name + ".wav").dump(2) + "\n");
+    write_text_file((d / (name + ".json")).string(),
+                    truth_json(music.truth, name + ".wav").dump(2) + "\n");
 }
 
 std::size_t write_music_corpus(const std::string& dir, const CorpusOptions& opt) {
@@ -92,9 +148,10 @@ std::size_t write_music_corpus(const std::string& dir, const CorpusOptions& opt)
     const auto entries = music_corpus_entries(opt);
     for (std::size_t i = 0; i < entries.size(); ++i) {
         const CorpusEntry& e = entries[i];
-        const RenderedMusic m = e.beatless ? render_beatless(e.kind, e.name, kBeatlessDurationS, opt.sample_rate, 1,
-                                                             opt.seed * 7919ULL + i)
-                                           : render_music(e.spec);
+        const RenderedMusic m = e.beatless
+                                    ? render_beatless(e.kind, e.name, kBeatlessDurationS,
+                                                      opt.sample_rate, 1, opt.seed * 7919ULL + i)
+                                    : render_music(e.spec);
         write_piece(dir, e.name, m);
         index["pieces"].push_back({{"name", e.name},
                                    {"wav", e.name + ".wav"},

@@ -15,8 +15,8 @@ namespace choreoseg::gen {
 struct CorpusEntry {
     std::string name;
     bool beatless = false;
-    MusicSpec spec;                               // when !beatless
-    BeatlessKind kind = BeatlessKind::silence;    // when beatless
+    MusicSpec spec;                             // when !beatless
+    BeatlessKind kind = BeatlessKind::silence;  // when beatless
 };
 
 struct CorpusOptions {

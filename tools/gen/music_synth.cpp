@@ -122,8 +122,12 @@ RenderedMusic render_music(const MusicSpec& spec) {
     for (std::size_t i : grid.downbeat_indices) is_downbeat[i] = true;
     for (std::size_t i : grid.eight_count_indices) is_eight[i] = true;
 
-    auto period_at = [&](std::size_t k) { return k + 1 < n ? beats[k + 1] - beats[k] : beats[k] - beats[k - 1]; };
-    auto time_at = [&](std::size_t k, double frac) { return beats[k] + swung(frac, spec.swing) * period_at(k); };
+    auto period_at = [&](std::size_t k) {
+        return k + 1 < n ? beats[k + 1] - beats[k] : beats[k] - beats[k - 1];
+    };
+    auto time_at = [&](std::size_t k, double frac) {
+        return beats[k] + swung(frac, spec.swing) * period_at(k);
+    };
 
     for (std::size_t k = 0; k < n; ++k) {
         const long rel = static_cast<long>(k) - spec.pickup_beats;
@@ -143,9 +147,15 @@ RenderedMusic render_music(const MusicSpec& spec) {
                     add_kick(centre, t, g);
                     break;
                 }
-                case Drum::snare: add_snare(centre, t, h.gain, rng); break;
-                case Drum::hat_closed: add_hihat(side, t, h.gain, false, rng); break;
-                case Drum::hat_open: add_hihat(side, t, h.gain, true, rng); break;
+                case Drum::snare:
+                    add_snare(centre, t, h.gain, rng);
+                    break;
+                case Drum::hat_closed:
+                    add_hihat(side, t, h.gain, false, rng);
+                    break;
+                case Drum::hat_open:
+                    add_hihat(side, t, h.gain, true, rng);
+                    break;
             }
         }
         if (spec.downbeat_accent && is_downbeat[k] && spec.pattern == DrumPattern::backbeat_heavy) {
@@ -157,17 +167,20 @@ RenderedMusic render_music(const MusicSpec& spec) {
             if (is_eight[k]) add_crash(side, beats[k], kCrashGain, rng);
             // A snare fill in the beat before each 8-count start leads the ear into it.
             if (k + 1 < n && is_eight[k + 1]) {
-                for (int q = 0; q < 4; ++q) add_snare(centre, time_at(k, 0.25 * q), 0.35 + 0.15 * q, rng);
+                for (int q = 0; q < 4; ++q)
+                    add_snare(centre, time_at(k, 0.25 * q), 0.35 + 0.15 * q, rng);
             }
         }
 
         const Chord chord = progression[static_cast<std::size_t>(((bar % 4) + 4) % 4)];
         const double root_hz = midi_to_hz(key_root_midi + chord.offset);
         if (spec.bass) {
-            const bool sparse = spec.pattern == DrumPattern::backbeat_heavy || spec.pattern == DrumPattern::waltz;
+            const bool sparse =
+                spec.pattern == DrumPattern::backbeat_heavy || spec.pattern == DrumPattern::waltz;
             if (pos == 0) {
                 const double g = spec.downbeat_accent ? 1.0 : 0.75;
-                add_bass_note(centre, beats[k], (sparse ? 1.9 : kBassNoteBeats) * period, root_hz, kBassGain * g);
+                add_bass_note(centre, beats[k], (sparse ? 1.9 : kBassNoteBeats) * period, root_hz,
+                              kBassGain * g);
             } else if (!sparse) {
                 const double f = pos % 2 == 1 ? root_hz * 1.5 : root_hz * 2.0;  // fifth, octave
                 add_bass_note(centre, beats[k], kBassNoteBeats * period, f, 0.75 * kBassGain);
@@ -179,7 +192,8 @@ RenderedMusic render_music(const MusicSpec& spec) {
             const double len = end_k > k ? beats[end_k] - beats[k] : spec.meter * period;
             const int third = chord.minor ? 3 : 4;
             for (int iv : {0, third, 7})
-                add_pad_note(centre, beats[k], len, midi_to_hz(key_root_midi + 24 + chord.offset + iv), kPadGain,
+                add_pad_note(centre, beats[k], len,
+                             midi_to_hz(key_root_midi + 24 + chord.offset + iv), kPadGain,
                              kPadAttackS);
         }
     }
@@ -196,29 +210,34 @@ RenderedMusic render_music(const MusicSpec& spec) {
     t.grid = grid;
     t.first_beat_s = grid.beats.front();
     t.spec = spec;
-    t.description = std::string(drum_pattern_name(spec.pattern)) + ", " + std::to_string(spec.meter) + "/4, " +
-                    tempo_kind_name(spec.tempo.kind) + " tempo";
+    t.description = std::string(drum_pattern_name(spec.pattern)) + ", " +
+                    std::to_string(spec.meter) + "/4, " + tempo_kind_name(spec.tempo.kind) +
+                    " tempo";
     return out;
 }
 
 const char* beatless_kind_name(BeatlessKind k) {
     switch (k) {
-        case BeatlessKind::silence: return "silence";
-        case BeatlessKind::pink_noise: return "pink_noise";
-        case BeatlessKind::sustained_chord: return "sustained_chord";
+        case BeatlessKind::silence:
+            return "silence";
+        case BeatlessKind::pink_noise:
+            return "pink_noise";
+        case BeatlessKind::sustained_chord:
+            return "sustained_chord";
     }
     return "?";
 }
 
-RenderedMusic render_beatless(BeatlessKind kind, const std::string& name, double duration_s, int sample_rate,
-                              int channels, std::uint64_t seed) {
+RenderedMusic render_beatless(BeatlessKind kind, const std::string& name, double duration_s,
+                              int sample_rate, int channels, std::uint64_t seed) {
     if (duration_s <= 0.0 || sample_rate < 8000 || channels < 1 || channels > 8)
         throw std::invalid_argument("bad beatless audio parameters");
     Rng rng(seed);
     MonoBuffer centre(sample_rate, duration_s);
     MonoBuffer side(sample_rate, duration_s);
     switch (kind) {
-        case BeatlessKind::silence: break;
+        case BeatlessKind::silence:
+            break;
         case BeatlessKind::pink_noise: {
             // Paul Kellet's economy pink filter (three poles): -3 dB/octave over the audio band.
             double b0 = 0, b1 = 0, b2 = 0;
@@ -234,7 +253,8 @@ RenderedMusic render_beatless(BeatlessKind kind, const std::string& name, double
         case BeatlessKind::sustained_chord: {
             const int root = 48 + rng.integer(0, 11);
             // A slow two-second swell: no onset anywhere.
-            for (int iv : {0, 4, 7, 12}) add_pad_note(centre, 0.0, duration_s, midi_to_hz(root + iv), 0.3, 2.0);
+            for (int iv : {0, 4, 7, 12})
+                add_pad_note(centre, 0.0, duration_s, midi_to_hz(root + iv), 0.3, 2.0);
             break;
         }
     }

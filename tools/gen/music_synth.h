@@ -38,11 +38,12 @@ struct MusicSpec {
     int pickup_beats = 0;       // beats before the first downbeat (0 .. meter-1)
     int eight_count_phase = 0;  // 0: the first downbeat starts an 8-count; 1: the second does
     DrumPattern pattern = DrumPattern::rock;
-    double swing = 0.5;  // where the off-beat eighth sits within the beat (0.5 straight, 2/3 triplet)
+    double swing =
+        0.5;  // where the off-beat eighth sits within the beat (0.5 straight, 2/3 triplet)
     bool downbeat_accent = true;  // louder kick and a bass root on every downbeat
     bool phrase_accent = true;    // crash + snare fill into every 8-count start
     bool bass = true;
-    bool chord_pad = false;  // harmony that changes on bar lines
+    bool chord_pad = false;        // harmony that changes on bar lines
     std::optional<double> snr_db;  // white noise added at this signal-to-noise ratio
     std::uint64_t seed = 1;
 };
@@ -57,8 +58,8 @@ struct MusicTruth {
     std::optional<TempoCurve> tempo;
     audio::BeatGrid grid;  // tempo.bpm in the grid is the median beat rate
     std::optional<double> first_beat_s;
-    std::string description;           // what kind of piece, for humans and corpus indices
-    std::optional<MusicSpec> spec;     // the options it was made with (none for beatless)
+    std::string description;        // what kind of piece, for humans and corpus indices
+    std::optional<MusicSpec> spec;  // the options it was made with (none for beatless)
 };
 
 struct RenderedMusic {

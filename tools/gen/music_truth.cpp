@@ -58,7 +58,8 @@ nlohmann::json truth_json(const MusicTruth& t, const std::string& audio_path) {
     j["beats"] = rounded(t.grid.beats);
     j["downbeats"] = rounded(t.grid.downbeat_times());
     j["eight_counts"] = rounded(t.grid.eight_count_times());
-    j["first_beat_s"] = t.first_beat_s ? nlohmann::json(round_us(*t.first_beat_s)) : nlohmann::json(nullptr);
+    j["first_beat_s"] =
+        t.first_beat_s ? nlohmann::json(round_us(*t.first_beat_s)) : nlohmann::json(nullptr);
     if (t.tempo) {
         j["tempo_curve"] = {{"kind", tempo_kind_name(t.tempo->kind)},
                             {"bpm", t.tempo->bpm},

@@ -12,7 +12,7 @@
 namespace choreoseg::gen {
 
 class Rng {
-public:
+  public:
     explicit Rng(std::uint64_t seed) : engine_(seed) {}
 
     // Uniform in [0, 1), 53 bits.
@@ -30,7 +30,7 @@ public:
     }
     bool chance(double p) { return uniform() < p; }
 
-private:
+  private:
     std::mt19937_64 engine_;
 };
 

@@ -12,11 +12,19 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 }
 
-Eigen::Matrix3d rot_x_deg(double deg) { return Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
-Eigen::Matrix3d rot_y_deg(double deg) { return Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
-Eigen::Matrix3d rot_z_deg(double deg) { return Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+Eigen::Matrix3d rot_x_deg(double deg) {
+    return Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix();
+}
+Eigen::Matrix3d rot_y_deg(double deg) {
+    return Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix();
+}
+Eigen::Matrix3d rot_z_deg(double deg) {
+    return Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
 
-Eigen::Matrix3d rotation_zxy(const EulerZxyDeg& e) { return rot_z_deg(e.z) * rot_x_deg(e.x) * rot_y_deg(e.y); }
+Eigen::Matrix3d rotation_zxy(const EulerZxyDeg& e) {
+    return rot_z_deg(e.z) * rot_x_deg(e.x) * rot_y_deg(e.y);
+}
 
 EulerZxyDeg euler_zxy(const Eigen::Matrix3d& r) {
     // From R = Rz Rx Ry: R(2,1) = sin x, R(0,1) = -sin z cos x, R(1,1) = cos z cos x,

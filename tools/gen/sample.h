@@ -20,8 +20,8 @@ struct SampleOptions {
     double offset_s = 0.25;     // audio time of mocap frame 0
     double first_beat_s = 1.0;  // audio time of the first beat (the dance starts on it)
     int eight_counts = 8;
-    int sample_rate = 22050;    // the committed song is small: 22.05 kHz mono 16-bit
-    double end_hold_s = 1.0;    // the dancer stands this long after the final beat
+    int sample_rate = 22050;  // the committed song is small: 22.05 kHz mono 16-bit
+    double end_hold_s = 1.0;  // the dancer stands this long after the final beat
 };
 
 struct Sample {

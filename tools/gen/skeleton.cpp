@@ -37,17 +37,20 @@ motion::BvhDocument make_skeleton() {
     end_site(add("Head", kNeck, {0, 9, 0}), {0, 18, 0});
     for (int side : {+1, -1}) {
         const double s = side;
-        const int shoulder = add(side > 0 ? "LeftShoulder" : "RightShoulder", kChest, {4 * s, 20, 0});
+        const int shoulder =
+            add(side > 0 ? "LeftShoulder" : "RightShoulder", kChest, {4 * s, 20, 0});
         const int arm = add(side > 0 ? "LeftArm" : "RightArm", shoulder, {13 * s, 0, 0});
         const int fore = add(side > 0 ? "LeftForeArm" : "RightForeArm", arm, {28 * s, 0, 0});
         end_site(add(side > 0 ? "LeftHand" : "RightHand", fore, {25 * s, 0, 0}), {17 * s, 0, 0});
     }
     for (int side : {+1, -1}) {
         const double s = side;
-        const int up = add(side > 0 ? "LeftUpLeg" : "RightUpLeg", kHips, {d.hip_half_width_cm * s, -d.hip_drop_cm, 0});
+        const int up = add(side > 0 ? "LeftUpLeg" : "RightUpLeg", kHips,
+                           {d.hip_half_width_cm * s, -d.hip_drop_cm, 0});
         const int leg = add(side > 0 ? "LeftLeg" : "RightLeg", up, {0, -d.thigh_cm, 0});
         const int foot = add(side > 0 ? "LeftFoot" : "RightFoot", leg, {0, -d.shin_cm, 0});
-        end_site(add(side > 0 ? "LeftToeBase" : "RightToeBase", foot, {0, -(d.ankle_height_cm - 2.0), d.toe_forward_cm}),
+        end_site(add(side > 0 ? "LeftToeBase" : "RightToeBase", foot,
+                     {0, -(d.ankle_height_cm - 2.0), d.toe_forward_cm}),
                  {0, 0, 6});
     }
     return doc;

@@ -11,23 +11,39 @@ namespace choreoseg::gen {
 
 // Joint indices, in the depth-first order the BVH lists them.
 enum SkeletonJoint : int {
-    kHips, kSpine, kChest, kNeck, kHead,
-    kLeftShoulder, kLeftArm, kLeftForeArm, kLeftHand,
-    kRightShoulder, kRightArm, kRightForeArm, kRightHand,
-    kLeftUpLeg, kLeftLeg, kLeftFoot, kLeftToeBase,
-    kRightUpLeg, kRightLeg, kRightFoot, kRightToeBase,
+    kHips,
+    kSpine,
+    kChest,
+    kNeck,
+    kHead,
+    kLeftShoulder,
+    kLeftArm,
+    kLeftForeArm,
+    kLeftHand,
+    kRightShoulder,
+    kRightArm,
+    kRightForeArm,
+    kRightHand,
+    kLeftUpLeg,
+    kLeftLeg,
+    kLeftFoot,
+    kLeftToeBase,
+    kRightUpLeg,
+    kRightLeg,
+    kRightFoot,
+    kRightToeBase,
     kJointCount
 };
 
 // Body measurements (cm); the skeleton's offsets are built from them.
 struct BodyDims {
-    double hip_half_width_cm = 9.0;   // hip joint from the pelvis centre, sideways
-    double hip_drop_cm = 5.0;         // hip joint below the Hips root
+    double hip_half_width_cm = 9.0;  // hip joint from the pelvis centre, sideways
+    double hip_drop_cm = 5.0;        // hip joint below the Hips root
     double thigh_cm = 42.0;
     double shin_cm = 40.0;
-    double ankle_height_cm = 8.0;     // ankle above the floor when the foot is flat
+    double ankle_height_cm = 8.0;  // ankle above the floor when the foot is flat
     double toe_forward_cm = 12.0;
-    double standing_hips_cm = 95.0;   // Hips height with straight legs: drop + thigh + shin + ankle
+    double standing_hips_cm = 95.0;  // Hips height with straight legs: drop + thigh + shin + ankle
 };
 
 const BodyDims& body_dims();

@@ -12,9 +12,12 @@ constexpr double kIntegrationStepS = 1e-4;
 
 const char* tempo_kind_name(TempoKind k) {
     switch (k) {
-        case TempoKind::constant: return "constant";
-        case TempoKind::ramp: return "ramp";
-        case TempoKind::step: return "step";
+        case TempoKind::constant:
+            return "constant";
+        case TempoKind::ramp:
+            return "ramp";
+        case TempoKind::step:
+            return "step";
     }
     return "?";
 }
@@ -47,8 +50,10 @@ TempoCurve TempoCurve::step(double bpm_before, double bpm_after, double at_s) {
 
 double TempoCurve::bpm_at(double t_s) const {
     switch (kind) {
-        case TempoKind::constant: return bpm;
-        case TempoKind::step: return t_s < change_start_s ? bpm : bpm_end;
+        case TempoKind::constant:
+            return bpm;
+        case TempoKind::step:
+            return t_s < change_start_s ? bpm : bpm_end;
         case TempoKind::ramp:
             if (t_s <= change_start_s) return bpm;
             if (t_s >= change_end_s) return bpm_end;
@@ -57,8 +62,10 @@ double TempoCurve::bpm_at(double t_s) const {
     return bpm;
 }
 
-std::vector<double> beat_times(const TempoCurve& tempo, double first_beat_s, double last_beat_max_s) {
-    if (tempo.bpm <= 0.0 || tempo.bpm_end <= 0.0) throw std::invalid_argument("tempo must be positive");
+std::vector<double> beat_times(const TempoCurve& tempo, double first_beat_s,
+                               double last_beat_max_s) {
+    if (tempo.bpm <= 0.0 || tempo.bpm_end <= 0.0)
+        throw std::invalid_argument("tempo must be positive");
     std::vector<double> beats;
     if (first_beat_s > last_beat_max_s) return beats;
     beats.push_back(first_beat_s);

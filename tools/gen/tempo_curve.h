@@ -14,8 +14,9 @@ const char* tempo_kind_name(TempoKind k);
 
 struct TempoCurve {
     TempoKind kind = TempoKind::constant;
-    double bpm = 120.0;        // constant tempo, or the tempo before the change
-    double bpm_end = 120.0;    // ramp: tempo reached at change_end_s; step: tempo after change_start_s
+    double bpm = 120.0;  // constant tempo, or the tempo before the change
+    double bpm_end =
+        120.0;  // ramp: tempo reached at change_end_s; step: tempo after change_start_s
     double change_start_s = 0.0;  // ramp start / step time (audio time)
     double change_end_s = 0.0;    // ramp end (ignored for a step)
 
@@ -30,6 +31,7 @@ struct TempoCurve {
 // Beat times from first_beat_s while <= last_beat_max_s: beat k+1 lies where the integral of
 // bpm_at/60 from beat k reaches one. Integrated numerically with a step of integration_step_s
 // and linear interpolation at the crossing, so errors are far below a microsecond.
-std::vector<double> beat_times(const TempoCurve& tempo, double first_beat_s, double last_beat_max_s);
+std::vector<double> beat_times(const TempoCurve& tempo, double first_beat_s,
+                               double last_beat_max_s);
 
 }  // namespace choreoseg::gen

@@ -84,7 +84,8 @@ void add_kick(MonoBuffer& b, double t_s, double gain) {
         // Phase of a frequency falling exponentially from start to end.
         const double span = kKickStartHz - kKickEndHz;
         const double phase =
-            kTwoPi * (kKickEndHz * dt + span * kKickSweepTauS * (1.0 - std::exp(-dt / kKickSweepTauS)));
+            kTwoPi *
+            (kKickEndHz * dt + span * kKickSweepTauS * (1.0 - std::exp(-dt / kKickSweepTauS)));
         const double env = attack_env(dt, kAttackS) * std::exp(-dt / kKickDecayTauS);
         const double tail = std::min(1.0, (kKickLengthS - dt) / kReleaseS);
         return gain * env * tail * std::sin(phase);
@@ -114,7 +115,8 @@ void add_bass_note(MonoBuffer& b, double t_s, double length_s, double freq_hz, d
     add_samples(b, t_s, length_s, [&](double dt) {
         const double env = attack_env(dt, 0.004) * std::exp(-dt / kBassDecayTauS) *
                            std::min(1.0, (length_s - dt) / kReleaseS);
-        return gain * env * (std::sin(kTwoPi * freq_hz * dt) + 0.35 * std::sin(2.0 * kTwoPi * freq_hz * dt));
+        return gain * env *
+               (std::sin(kTwoPi * freq_hz * dt) + 0.35 * std::sin(2.0 * kTwoPi * freq_hz * dt));
     });
 }
 

@@ -11,7 +11,7 @@
 namespace choreoseg::gen {
 
 class MonoBuffer {
-public:
+  public:
     MonoBuffer(int sample_rate, double duration_s);
     int sample_rate() const { return sample_rate_; }
     std::vector<double>& samples() { return samples_; }
@@ -19,7 +19,7 @@ public:
     // First sample at or after t.
     long sample_at(double t_s) const;
 
-private:
+  private:
     int sample_rate_;
     std::vector<double> samples_;
 };

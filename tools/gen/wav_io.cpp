@@ -2,16 +2,18 @@
 #include "gen/wav_io.h"
 
 #include <sndfile.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace choreoseg::gen {
 
 namespace {
-std::string temp_name(const std::string& path) { return path + ".tmp." + std::to_string(::getpid()); }
+std::string temp_name(const std::string& path) {
+    return path + ".tmp." + std::to_string(::getpid());
+}
 
 void commit(const std::string& tmp, const std::string& path) {
     std::error_code ec;
@@ -23,8 +25,8 @@ void commit(const std::string& tmp, const std::string& path) {
 }
 }  // namespace
 
-void write_wav_pcm16(const std::string& path, const std::vector<float>& interleaved, int sample_rate,
-                     int channels) {
+void write_wav_pcm16(const std::string& path, const std::vector<float>& interleaved,
+                     int sample_rate, int channels) {
     SF_INFO info{};
     info.samplerate = sample_rate;
     info.channels = channels;
@@ -34,7 +36,8 @@ void write_wav_pcm16(const std::string& path, const std::vector<float>& interlea
     if (!f) throw std::runtime_error(path + ": cannot write: " + sf_strerror(nullptr));
     // Clip rather than wrap should a sample ever exceed full scale.
     sf_command(f, SFC_SET_CLIPPING, nullptr, SF_TRUE);
-    const sf_count_t frames = static_cast<sf_count_t>(interleaved.size() / static_cast<std::size_t>(channels));
+    const sf_count_t frames =
+        static_cast<sf_count_t>(interleaved.size() / static_cast<std::size_t>(channels));
     const sf_count_t written = sf_writef_float(f, interleaved.data(), frames);
     const int close_err = sf_close(f);
     if (written != frames || close_err != 0) {

@@ -10,8 +10,8 @@ namespace choreoseg::gen {
 
 // 16-bit PCM WAV from interleaved float samples in [-1, 1]. Throws std::runtime_error
 // naming the path when it cannot be written.
-void write_wav_pcm16(const std::string& path, const std::vector<float>& interleaved, int sample_rate,
-                     int channels);
+void write_wav_pcm16(const std::string& path, const std::vector<float>& interleaved,
+                     int sample_rate, int channels);
 
 // Text file, atomically (temp + rename). Throws std::runtime_error naming the path.
 void write_text_file(const std::string& path, const std::string& content);
