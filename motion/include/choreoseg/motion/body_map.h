@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "choreoseg/motion/motion.h"
+#include "choreoseg/motion/parse_error.h"
 
 namespace choreoseg::motion {
 
