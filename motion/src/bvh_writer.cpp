@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace choreoseg::motion {
 
@@ -28,7 +29,8 @@ void check(const BvhDocument& doc) {
     if (!(doc.frame_time_s > 0.0)) throw std::invalid_argument("BVH frame time must be positive");
 }
 
-void write_joint(const BvhDocument& doc, std::size_t i, int depth, std::ostream& out) {
+void write_joint(const BvhDocument& doc, std::size_t i, int depth, std::ostream& out, std::vector<std::size_t>& order) {
+    order.push_back(i);
     const std::string ind(static_cast<std::size_t>(depth) * 2, ' ');
     const BvhJoint& j = doc.joints[i];
     out << ind << (j.parent < 0 ? "ROOT " : "JOINT ") << j.name << "\n" << ind << "{\n";
@@ -37,7 +39,7 @@ void write_joint(const BvhDocument& doc, std::size_t i, int depth, std::ostream&
     for (Channel c : j.channels) out << ' ' << channel_name(c);
     out << "\n";
     for (std::size_t k = i + 1; k < doc.joints.size(); ++k)
-        if (doc.joints[k].parent == static_cast<int>(i)) write_joint(doc, k, depth + 1, out);
+        if (doc.joints[k].parent == static_cast<int>(i)) write_joint(doc, k, depth + 1, out, order);
     if (j.has_end_site) {
         out << ind << "  End Site\n" << ind << "  {\n";
         out << ind << "    OFFSET " << vec(j.end_site) << "\n" << ind << "  }\n";
@@ -50,15 +52,23 @@ void write_joint(const BvhDocument& doc, std::size_t i, int depth, std::ostream&
 void write_bvh(const BvhDocument& doc, std::ostream& out) {
     check(doc);
     out << "HIERARCHY\n";
+    // The file lists joints depth-first; a document may hold them in another parent-first
+    // order, so the frame columns are written in the order the hierarchy was.
+    std::vector<std::size_t> order;
     for (std::size_t i = 0; i < doc.joints.size(); ++i)
-        if (doc.joints[i].parent < 0) write_joint(doc, i, 0, out);
+        if (doc.joints[i].parent < 0) write_joint(doc, i, 0, out, order);
+    const std::vector<std::size_t> first = doc.channel_offsets();
+    std::vector<Eigen::Index> columns;
+    for (std::size_t j : order)
+        for (std::size_t c = 0; c < doc.joints[j].channels.size(); ++c)
+            columns.push_back(static_cast<Eigen::Index>(first[j] + c));
     out << "MOTION\nFrames: " << doc.frames.rows() << "\nFrame Time: " << num(doc.frame_time_s) << "\n";
     std::string line;
     for (Eigen::Index f = 0; f < doc.frames.rows(); ++f) {
         line.clear();
-        for (Eigen::Index c = 0; c < doc.frames.cols(); ++c) {
+        for (std::size_t c = 0; c < columns.size(); ++c) {
             if (c) line += ' ';
-            line += num(doc.frames(f, c));
+            line += num(doc.frames(f, columns[c]));
         }
         line += '\n';
         out << line;

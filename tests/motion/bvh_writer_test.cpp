@@ -61,3 +61,27 @@ TEST(BvhWriter, RefusesInconsistentDocuments) {
     d.frame_time_s = 0.0;
     EXPECT_THROW(write_bvh(d, out), std::invalid_argument);
 }
+
+// A document may list joints parent-first but not depth-first (both legs after both arms);
+// the file must still pair every column with its joint.
+TEST(BvhWriter, WritesColumnsInTheHierarchyOrder) {
+    BvhDocument d;
+    auto add = [&](const char* name, int parent) {
+        BvhJoint j;
+        j.name = name;
+        j.parent = parent;
+        j.channels = {Channel::Xrotation};
+        d.joints.push_back(j);
+    };
+    add("root", -1);
+    add("a", 0);
+    add("b", 0);
+    add("a_child", 1);  // written right after "a", before "b"
+    d.frames.resize(1, 4);
+    d.frames << 0, 1, 2, 3;
+    std::ostringstream out;
+    write_bvh(d, out);
+    const std::string s = out.str();
+    EXPECT_LT(s.find("JOINT a_child"), s.find("JOINT b"));
+    EXPECT_NE(s.find("\n0 1 3 2\n"), std::string::npos) << s;
+}
