@@ -119,6 +119,10 @@ TEST(TimeListReader, JsonErrors) {
     EXPECT_EQ(error_of(R"({"beats": 3})"), "t.txt: beats: expected an array of times");
     EXPECT_EQ(error_of(R"({"beats": [], "tempo": {"bpm": -5}})"), "t.txt: tempo.bpm must be a positive number or null");
     EXPECT_EQ(error_of(R"([{"t": 1}])"), "t.txt: top-level array[0]: object has no \"time_s\"");
+    // Found by fuzzing: nlohmann reports a number beyond double's range as out_of_range, not
+    // as a parse error; it must still be our one-line error naming the file.
+    EXPECT_EQ(error_of("[1e365"), "t.txt: invalid JSON: number overflow parsing '1e365'");
+    EXPECT_EQ(error_of("[1" + std::string(500, '0') + "e999]").size(), std::string("t.txt: invalid JSON: ").size() + 123);
 }
 
 TEST(TimeListReader, ResourceLimitsAreRefusedBeforeTheWork) {
@@ -163,4 +167,29 @@ TEST(TimeListReader, ReadsTheSharedAnnotations) {
     ASSERT_TRUE(l.downbeats.has_value());
     EXPECT_NEAR(static_cast<double>(l.downbeats->size()), 61.0 / 4.0, 1.0);
     EXPECT_NEAR(fu::read_bpm_file((gtzan / "disco.00004.bpm").string()), 120.94, 1e-9);
+}
+
+// Every seed and every input the fuzzer ever crashed on (tests/fuzz/) is either read or
+// refused with a one-line error naming the file; nothing else escapes.
+TEST(TimeListReader, FuzzSeedsAndRegressionsAreReadOrRefusedCleanly) {
+    namespace fs = std::filesystem;
+    std::size_t files = 0;
+    for (const char* dir : {"tests/fuzz/corpus/time_list", "tests/fuzz/regressions/time_list"}) {
+        const fs::path root = choreoseg::test::source_dir() / dir;
+        ASSERT_TRUE(fs::is_directory(root)) << root;
+        for (const auto& entry : fs::directory_iterator(root)) {
+            SCOPED_TRACE(entry.path().string());
+            ++files;
+            const std::string name = entry.path().string();
+            try {
+                const auto l = fu::parse_time_list(choreoseg::test::read_file(entry.path()), name);
+                for (std::size_t i = 1; i < l.times.size(); ++i) EXPECT_GT(l.times[i], l.times[i - 1]);
+            } catch (const fu::TimeListError& e) {
+                const std::string what = e.what();
+                EXPECT_EQ(what.rfind(name, 0), 0u) << what;
+                EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+            }
+        }
+    }
+    EXPECT_GE(files, 10u);
 }

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Builds the fuzz targets (clang, libFuzzer + ASan + UBSan) and runs one for a given time.
+#   tools/fuzz/run.sh TARGET SECONDS [extra libFuzzer flags...]
+#   tools/fuzz/run.sh list                      # the targets there are
+# TARGET is the name after fuzz_ (time_list, beat_metrics, ...). Seeds are read from
+# tests/fuzz/corpus/TARGET/ (never written); inputs libFuzzer finds go to
+# $BUILD_DIR/corpus/TARGET/, crashes to $BUILD_DIR/artifacts/TARGET/. Every crash found
+# becomes a regression input in tests/fuzz/regressions/TARGET/ (see docs/fuzzing.md).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+BUILD_DIR="${CHOREOSEG_FUZZ_BUILD_DIR:-build-fuzz}"
+# One input taking longer than this is a hang; the issue's bound.
+PER_INPUT_TIMEOUT_S=1
+# libFuzzer's own cap on resident memory; a reader must refuse before getting near it.
+RSS_LIMIT_MB=2048
+
+if [[ ! -f "$BUILD_DIR/CMakeCache.txt" ]]; then
+  CC=clang CXX=clang++ cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCHOREOSEG_BUILD_FUZZERS=ON -DCHOREOSEG_BUILD_TESTS=OFF -DCHOREOSEG_WERROR=OFF >/dev/null
+fi
+
+if [[ "${1:-}" == "list" ]]; then
+  ls tools/fuzz/fuzz_*.cpp | sed 's#.*/fuzz_##; s#\.cpp$##'
+  exit 0
+fi
+if (($# < 2)); then
+  echo "usage: $0 TARGET SECONDS [libFuzzer flags...] | $0 list" >&2
+  exit 2
+fi
+target="$1"; seconds="$2"; shift 2
+if [[ ! -f "tools/fuzz/fuzz_${target}.cpp" ]]; then
+  echo "$0: no fuzz target '$target' (tools/fuzz/fuzz_${target}.cpp); try: $0 list" >&2
+  exit 2
+fi
+cmake --build "$BUILD_DIR" -j"${CHOREOSEG_FUZZ_JOBS:-2}" --target "fuzz_${target}" >/dev/null
+
+seeds="tests/fuzz/corpus/${target}"
+work="$BUILD_DIR/corpus/${target}"
+artifacts="$BUILD_DIR/artifacts/${target}"
+mkdir -p "$work" "$artifacts"
+[[ -d "$seeds" ]] || { echo "$0: no seed corpus $seeds" >&2; exit 2; }
+
+exec "$BUILD_DIR/tools/fuzz/fuzz_${target}" \
+  -max_total_time="$seconds" -timeout="$PER_INPUT_TIMEOUT_S" -rss_limit_mb="$RSS_LIMIT_MB" \
+  -print_final_stats=1 -artifact_prefix="$artifacts/" "$@" "$work" "$seeds"
