@@ -4,6 +4,9 @@
 #include <samplerate.h>
 #include <sndfile.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <memory>
 
@@ -14,6 +17,29 @@ namespace {
 // cost well under the 0.15 s budget for a minute of 44.1 kHz audio.
 constexpr int kConverter = SRC_SINC_FASTEST;
 constexpr std::size_t kResampleOutFrames = 16384;
+
+// libsndfile's MP3 decoder (mpg123) prints resync notes straight to stderr; our errors
+// must stay one line, so stderr is muted while libsndfile reads and restored afterwards.
+class StderrMute {
+public:
+    StderrMute() {
+        saved_ = ::dup(STDERR_FILENO);
+        const int null = ::open("/dev/null", O_WRONLY);
+        if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+        if (null >= 0) ::close(null);
+    }
+    ~StderrMute() {
+        if (saved_ >= 0) {
+            ::dup2(saved_, STDERR_FILENO);
+            ::close(saved_);
+        }
+    }
+    StderrMute(const StderrMute&) = delete;
+    StderrMute& operator=(const StderrMute&) = delete;
+
+private:
+    int saved_ = -1;
+};
 
 struct SndfileCloser {
     void operator()(SNDFILE* f) const { sf_close(f); }
@@ -66,9 +92,17 @@ void StreamResampler::finish(const SampleSink& sink) {
 
 AudioInfo decode_file(const std::string& path, int target_rate_hz, const SampleSink& sink,
                       std::vector<std::string>& warnings, const DecodeParams& params) {
+    const StderrMute mute;
     SF_INFO sfinfo{};
     std::unique_ptr<SNDFILE, SndfileCloser> file(sf_open(path.c_str(), SFM_READ, &sfinfo));
-    if (!file) throw DecodeError(path + ": cannot decode: " + sf_strerror(nullptr));
+    if (!file) {
+        const int err = sf_error(nullptr);
+        // libsndfile reports an undecodable MP3 as a "system" error; say what it means.
+        const std::string why = err == SF_ERR_UNRECOGNISED_FORMAT || err == SF_ERR_SYSTEM
+                                    ? "unsupported or corrupt audio format"
+                                    : sf_error_number(err);
+        throw DecodeError(path + ": cannot decode: " + why);
+    }
     AudioInfo info;
     info.path = path;
     info.sample_rate = sfinfo.samplerate;

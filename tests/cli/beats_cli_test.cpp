@@ -1,0 +1,166 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `choreoseg beats` end to end: the JSON contract, the text formats, --check-bpm and exit 3.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "audio/test_signals.h"
+#include "support/test_support.h"
+
+using namespace choreoseg::test;
+
+namespace {
+// A 16 s, 120 BPM kick track at 44.1 kHz stereo, written once per test binary.
+const std::string& song() {
+    static TempDir dir;
+    static const std::string path = [] {
+        DrumSpec s;
+        s.beats = steady_beats(120, 0.5, 15.5);
+        s.duration_s = 16;
+        const auto p = (dir / "song120.wav").string();
+        write_sound(p, render_drums(s), 44100, SF_FORMAT_WAV | SF_FORMAT_PCM_16, 2);
+        return p;
+    }();
+    return path;
+}
+
+bool subset(const nlohmann::json& small, const nlohmann::json& big) {
+    for (const auto& t : small) {
+        bool found = false;
+        for (const auto& u : big) found = found || std::abs(t.get<double>() - u.get<double>()) < 1e-9;
+        if (!found) return false;
+    }
+    return true;
+}
+}  // namespace
+
+TEST(BeatsCli, JsonFollowsTheContract) {
+    const auto r = run_cli({"beats", song()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["audio"]["path"], song());
+    EXPECT_EQ(j["audio"]["sample_rate"], 44100);
+    EXPECT_EQ(j["audio"]["channels"], 2);
+    EXPECT_NEAR(j["audio"]["duration_s"].get<double>(), 16.0, 1e-3);
+    EXPECT_NEAR(j["tempo"]["bpm"].get<double>(), 120.0, 2.4);
+    EXPECT_GE(j["tempo"]["confidence"].get<double>(), 0.0);
+    EXPECT_LE(j["tempo"]["confidence"].get<double>(), 1.0);
+    EXPECT_EQ(j["meter"], 4);
+    EXPECT_EQ(j["tracker"], "choreoseg");
+    EXPECT_GE(j["beats"].size(), 29u);
+    EXPECT_LE(j["beats"].size(), 32u);
+    EXPECT_TRUE(subset(j["downbeats"], j["beats"]));
+    EXPECT_TRUE(subset(j["eight_counts"], j["downbeats"]));
+    EXPECT_FALSE(j.contains("check_bpm"));
+}
+
+TEST(BeatsCli, BeatsAndLabelsFormats) {
+    const auto b = run_cli({"beats", song(), "--format", "beats"});
+    ASSERT_EQ(b.exit_code, 0) << b.err;
+    std::istringstream in(b.out);
+    std::string line;
+    int lines = 0, downbeats = 0;
+    while (std::getline(in, line)) {
+        ++lines;
+        const auto tab = line.find('\t');
+        ASSERT_NE(tab, std::string::npos) << line;
+        const int pos = std::stoi(line.substr(tab + 1));
+        EXPECT_GE(pos, 1);
+        EXPECT_LE(pos, 4);
+        downbeats += pos == 1;
+    }
+    EXPECT_GE(lines, 29);
+    EXPECT_NEAR(downbeats, lines / 4, 1);
+
+    const auto l = run_cli({"beats", song(), "--format", "labels"});
+    ASSERT_EQ(l.exit_code, 0) << l.err;
+    std::istringstream li(l.out);
+    std::vector<int> counts;
+    while (std::getline(li, line)) {
+        std::istringstream f(line);
+        double start = 0, end = 0;
+        int count = 0;
+        f >> start >> end >> count;
+        EXPECT_DOUBLE_EQ(start, end) << "point labels";
+        counts.push_back(count);
+    }
+    ASSERT_GE(counts.size(), 16u);
+    for (std::size_t i = 1; i < counts.size(); ++i) EXPECT_EQ(counts[i], counts[i - 1] % 8 + 1) << i;
+}
+
+TEST(BeatsCli, OutputFileIsWrittenAndStdoutStaysEmpty) {
+    TempDir dir;
+    const auto out = (dir / "grid.json").string();
+    const auto r = run_cli({"beats", song(), "-o", out});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(r.out.empty());
+    const auto j = nlohmann::json::parse(read_file(out));
+    EXPECT_FALSE(j["beats"].empty());
+}
+
+TEST(BeatsCli, CheckBpmAgreesOrExitsThreeWithTheRelation) {
+    struct Case {
+        const char* manual;
+        const char* relation;
+        int exit;
+    };
+    for (const Case c : {Case{"120", "same", 0}, Case{"60", "double", 3}, Case{"240", "half", 3},
+                         Case{"80", "three_halves", 3}, Case{"180", "two_thirds", 3}, Case{"100", "other", 3}}) {
+        const auto r = run_cli({"beats", song(), "--check-bpm", c.manual});
+        ASSERT_EQ(r.exit_code, c.exit) << c.manual << ": " << r.err;
+        const auto j = nlohmann::json::parse(r.out);
+        EXPECT_EQ(j["check_bpm"]["relation"], c.relation) << c.manual;
+        EXPECT_EQ(j["check_bpm"]["agrees"], c.exit == 0);
+        EXPECT_DOUBLE_EQ(j["check_bpm"]["manual_bpm"].get<double>(), std::stod(c.manual));
+        EXPECT_NEAR(j["check_bpm"]["ratio"].get<double>(), j["tempo"]["bpm"].get<double>() / std::stod(c.manual), 1e-3);
+        if (c.exit == 3) {
+            EXPECT_NE(r.err.find(song()), std::string::npos) << r.err;
+        }
+    }
+    // 123 is 2.5% off: disagrees at the default 2%, agrees at 3%.
+    EXPECT_EQ(run_cli({"beats", song(), "--check-bpm", "123"}).exit_code, 3);
+    EXPECT_EQ(run_cli({"beats", song(), "--check-bpm", "123", "--bpm-tolerance", "3"}).exit_code, 0);
+}
+
+TEST(BeatsCli, AubioTrackerUsesTheSameContract) {
+    const auto r = run_cli({"beats", song(), "--tracker", "aubio"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["tracker"], "aubio");
+    EXPECT_GE(j["beats"].size(), 20u);
+    EXPECT_TRUE(subset(j["downbeats"], j["beats"]));
+    EXPECT_TRUE(subset(j["eight_counts"], j["downbeats"]));
+}
+
+TEST(BeatsCli, OverridesAndTheirValidation) {
+    const auto r = run_cli({"beats", song(), "--meter", "3", "--bpm", "120", "--first-downbeat", "1.0"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["meter"], 3);
+    bool has = false;
+    for (const auto& t : j["eight_counts"]) has = has || std::abs(t.get<double>() - 1.0) < 0.03;
+    EXPECT_TRUE(has) << j["eight_counts"];
+    EXPECT_EQ(run_cli({"beats", song(), "--min-bpm", "150", "--max-bpm", "100"}).exit_code, 2);
+    EXPECT_EQ(run_cli({"beats", song(), "--meter", "0"}).exit_code, 2);
+    EXPECT_EQ(run_cli({"beats", song(), "--format", "xml"}).exit_code, 2);
+    EXPECT_EQ(run_cli({"beats", song(), "--tracker", "madmom"}).exit_code, 2);
+}
+
+TEST(BeatsCli, GtzanClipsGetTheirAnnotatedTempo) {
+    CHOREOSEG_REQUIRE_SHARED_DATA(dir, "gtzan_beats/audio16k");
+    int right = 0, total = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+        if (e.path().extension() != ".wav") continue;
+        auto bpm_path = e.path();
+        bpm_path.replace_extension(".bpm");
+        const double truth = std::stod(read_file(bpm_path));
+        const auto r = run_cli({"beats", e.path().string()});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const auto j = nlohmann::json::parse(r.out);
+        ++total;
+        right += !j["tempo"].is_null() && std::abs(j["tempo"]["bpm"].get<double>() / truth - 1) <= 0.04;
+    }
+    ASSERT_EQ(total, 11);
+    EXPECT_GE(right, 10) << "tempo Acc1 on the shared GTZAN clips";
+}
