@@ -8,3 +8,7 @@ choreoseg_target_defaults(choreoseg_audio)
 # The onset analysis runs its FFTs in single precision (fftw3f): float input, twice the speed.
 pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 target_link_libraries(choreoseg_audio PUBLIC PkgConfig::FFTW3F)
+# aubio (with FFmpeg behind it) is dlopen()ed by the reference tracker only; --as-needed
+# keeps it off the programs' load list so every run does not pay ~0.1 s to load it.
+target_link_libraries(choreoseg_audio PUBLIC ${CMAKE_DL_LIBS})
+target_link_options(choreoseg_audio INTERFACE "LINKER:--as-needed")

@@ -13,9 +13,8 @@
 namespace choreoseg::audio {
 
 namespace {
-// SRC_SINC_FASTEST: band-limited (no aliasing of hi-hats into the analysis band) at a
-// cost well under the 0.15 s budget for a minute of 44.1 kHz audio.
-constexpr int kConverter = SRC_SINC_FASTEST;
+// Linear interpolation after our own anti-alias filter: see StreamResampler in decoder.h.
+constexpr int kConverter = SRC_LINEAR;
 constexpr std::size_t kResampleOutFrames = 16384;
 
 // libsndfile's MP3 decoder (mpg123) prints resync notes straight to stderr; our errors
@@ -46,10 +45,45 @@ struct SndfileCloser {
 };
 }  // namespace
 
-StreamResampler::StreamResampler(int from_rate_hz, int to_rate_hz) {
+ButterworthLowpass::ButterworthLowpass(double cutoff_hz, double rate_hz, int order) {
+    const double w0 = 2 * M_PI * cutoff_hz / rate_hz;
+    const double cw = std::cos(w0), sw = std::sin(w0);
+    for (int k = 0; k < order / 2; ++k) {
+        // Butterworth pole pair k as a biquad of quality q.
+        const double q = 1.0 / (2.0 * std::sin((2 * k + 1) * M_PI / (2.0 * order)));
+        const double alpha = sw / (2 * q);
+        const double a0 = 1 + alpha;
+        Biquad b{};
+        b.b0 = (1 - cw) / 2 / a0;
+        b.b1 = (1 - cw) / a0;
+        b.b2 = (1 - cw) / 2 / a0;
+        b.a1 = -2 * cw / a0;
+        b.a2 = (1 - alpha) / a0;
+        stages_.push_back(b);
+    }
+}
+
+void ButterworthLowpass::process(float* x, std::size_t n) {
+    // Sample-outer loop: the stages' recursions are independent chains that the CPU overlaps.
+    // Transposed direct form II in double: stable at cutoffs far below the rate.
+    for (std::size_t i = 0; i < n; ++i) {
+        double v = x[i];
+        for (auto& s : stages_) {
+            const double out = s.b0 * v + s.z1;
+            s.z1 = s.b1 * v - s.a1 * out + s.z2;
+            s.z2 = s.b2 * v - s.a2 * out;
+            v = out;
+        }
+        x[i] = static_cast<float>(v);
+    }
+}
+
+StreamResampler::StreamResampler(int from_rate_hz, int to_rate_hz, const ResampleParams& p) {
     passthrough_ = from_rate_hz == to_rate_hz;
     ratio_ = static_cast<double>(to_rate_hz) / from_rate_hz;
     if (passthrough_) return;
+    if (to_rate_hz < from_rate_hz)
+        lowpass_.emplace_back(p.cutoff_fraction * to_rate_hz, static_cast<double>(from_rate_hz), p.lowpass_order);
     int err = 0;
     state_ = src_new(kConverter, 1, &err);
     if (!state_) throw std::runtime_error(std::string("resampler: ") + src_strerror(err));
@@ -83,7 +117,13 @@ void StreamResampler::push(const float* in, std::size_t n, const SampleSink& sin
         if (n) sink(in, n);
         return;
     }
-    if (n) run(in, n, false, sink);
+    if (!n) return;
+    if (!lowpass_.empty()) {
+        filtered_.assign(in, in + n);
+        lowpass_.front().process(filtered_.data(), n);
+        in = filtered_.data();
+    }
+    run(in, n, false, sink);
 }
 
 void StreamResampler::finish(const SampleSink& sink) {

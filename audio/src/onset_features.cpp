@@ -4,10 +4,23 @@
 #include <fftw3.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 
 namespace choreoseg::audio {
+
+namespace {
+// log(x) for x >= 1 to ~1e-4: the flux only compares log magnitudes, and libm's log1pf
+// was a fifth of the whole run time.
+inline float fast_log(float x) {
+    const auto bits = std::bit_cast<std::uint32_t>(x);
+    const float mant = std::bit_cast<float>((bits & 0x007FFFFFu) | 0x3f000000u);
+    const float y = static_cast<float>(bits) * 1.1920928955078125e-7f;
+    return (y - 124.22551499f - 1.498030302f * mant - 1.72587999f / (0.3520887068f + mant)) * 0.69314718f;
+}
+}  // namespace
 
 OnsetAnalyzer::OnsetAnalyzer(const OnsetParams& params) : params_(params) {
     const int n = params_.frame_size;
@@ -84,7 +97,9 @@ OnsetFeatures OnsetAnalyzer::finish() {
 void OnsetAnalyzer::process_frame() {
     const auto fs = static_cast<std::size_t>(params_.frame_size);
     const std::size_t start = pushed_ % fs;  // oldest sample in the ring
-    for (std::size_t i = 0; i < fs; ++i) fft_in_[i] = ring_[(start + i) % fs] * window_[i];
+    const std::size_t first = fs - start;    // samples from `start` to the ring's end
+    for (std::size_t i = 0; i < first; ++i) fft_in_[i] = ring_[start + i] * window_[i];
+    for (std::size_t i = first; i < fs; ++i) fft_in_[i] = ring_[i - first] * window_[i];
     fftwf_execute(static_cast<fftwf_plan>(plan_));
     const auto* X = static_cast<const fftwf_complex*>(fft_out_);
     const std::size_t bins = fs / 2 + 1;
@@ -96,23 +111,25 @@ void OnsetAnalyzer::process_frame() {
         energy += p;
         if (static_cast<int>(k) >= low_lo_bin_ && static_cast<int>(k) <= low_hi_bin_) low += p;
         if (bin_chroma_[k] >= 0) chroma[static_cast<std::size_t>(bin_chroma_[k])] += p;
-        logmag_[k] = std::log1p(g * std::sqrt(p));
+        logmag_[k] = fast_log(1.0f + g * std::sqrt(p));
     }
     auto& prev = history_[history_pos_];
+    // Max over neighbouring bins of the earlier frame (radius freq_max_filter_bins / 2).
     const int r = params_.freq_max_filter_bins / 2;
+    for (std::size_t k = 0; k < bins; ++k) {
+        const std::size_t a = k >= static_cast<std::size_t>(r) ? k - static_cast<std::size_t>(r) : 0;
+        const std::size_t b = std::min(bins - 1, k + static_cast<std::size_t>(r));
+        float m = prev[a];
+        for (std::size_t j = a + 1; j <= b; ++j) m = std::max(m, prev[j]);
+        maxf_[k] = m;
+    }
     std::array<float, kBands> flux{};
     for (std::size_t k = 0; k < bins; ++k) {
         const int b = bin_band_[k];
-        if (b < 0) continue;
-        float m = prev[k];
-        for (int d = -r; d <= r; ++d) {
-            const long j = static_cast<long>(k) + d;
-            if (j >= 0 && j < static_cast<long>(bins)) m = std::max(m, prev[static_cast<std::size_t>(j)]);
-        }
-        const float diff = logmag_[k] - m;
-        if (diff > 0) flux[static_cast<std::size_t>(b)] += diff;
+        const float diff = logmag_[k] - maxf_[k];
+        if (b >= 0 && diff > 0) flux[static_cast<std::size_t>(b)] += diff;
     }
-    prev.assign(logmag_.begin(), logmag_.end());
+    std::copy(logmag_.begin(), logmag_.end(), prev.begin());
     history_pos_ = (history_pos_ + 1) % history_.size();
     out_.band_flux.insert(out_.band_flux.end(), flux.begin(), flux.end());
     out_.low_energy.push_back(low);
