@@ -60,6 +60,16 @@ std::vector<double> chroma_change(const std::vector<Chroma>& c, std::size_t span
 }
 
 // Standardised contrast of the cue at positions phase, phase+m, ... against all beats.
+// (x[k] - mean) / sd over all of x; 0 when x is flat.
+double standardised(const std::vector<double>& x, std::size_t k) {
+    double mean = 0, var = 0;
+    for (double v : x) mean += v;
+    mean /= static_cast<double>(x.size());
+    for (double v : x) var += (v - mean) * (v - mean);
+    const double sd = std::sqrt(var / static_cast<double>(x.size()));
+    return sd > 1e-12 ? (x[k] - mean) / sd : 0.0;
+}
+
 double contrast(const std::vector<double>& x, std::size_t m, std::size_t phase) {
     if (x.size() < 2 * m) return 0;
     double mean = 0;
@@ -75,7 +85,7 @@ double contrast(const std::vector<double>& x, std::size_t m, std::size_t phase) 
     return cnt ? (s / static_cast<double>(cnt) - mean) / sd : 0;
 }
 
-double energy_between(const OnsetFeatures& f, double a, double b) {
+double energy_between_frames(const OnsetFeatures& f, double a, double b) {
     const auto n = static_cast<double>(f.frames());
     a = std::clamp(a, 0.0, n);
     b = std::clamp(b, 0.0, n);
@@ -98,7 +108,6 @@ BarResult analyse_bars(const std::vector<double>& beats, const OnsetFeatures& f,
         accent[i] = window_max(novelty, beats[i], p.search_frames);
     }
     const auto chroma = beat_chroma(beats, f);
-
     auto bar_score = [&](std::size_t m, std::size_t phase) {
         const auto harm = chroma_change(chroma, m);
         return p.kick_weight * contrast(kick, m, phase) + p.harmony_weight * contrast(harm, m, phase) +
@@ -115,19 +124,36 @@ BarResult analyse_bars(const std::vector<double>& beats, const OnsetFeatures& f,
         }
     }
 
-    // 8-count phase: sections (and so phrase cues) begin on every other downbeat.
+    // 8-count phase: sections (and so phrase cues) begin on every other downbeat. Each cue
+    // is standardised over the downbeats, then the two parities compete.
     const auto um = static_cast<std::size_t>(res.meter);
     const auto harm2 = chroma_change(chroma, 2 * um);
+    std::vector<float> bright_curve(f.frames());
+    for (std::size_t t = 0; t < f.frames(); ++t)
+        bright_curve[t] = f.band_flux[t * kBands + kBands - 2] + f.band_flux[t * kBands + kBands - 1];
+    std::vector<std::size_t> downs;
+    for (std::size_t i = res.first_downbeat; i < beats.size(); i += um) downs.push_back(i);
+    std::vector<double> c_harm, c_step, c_bright, c_fill;
+    for (std::size_t i : downs) {
+        const double beat = i + 1 < beats.size() ? beats[i + 1] - beats[i] : beats[i] - beats[i - 1];
+        const double bar = static_cast<double>(um) * beat;
+        const double before = energy_between_frames(f, beats[i] - bar, beats[i]);
+        const double after = energy_between_frames(f, beats[i], beats[i] + bar);
+        c_harm.push_back(harm2[i]);
+        c_step.push_back((before > 0 && after > 0) ? std::log(after / before) : 0.0);
+        c_bright.push_back(window_max(bright_curve, beats[i], p.search_frames));
+        // A fill leads into the phrase: onset density in the beat before the downbeat.
+        double fill = 0;
+        const auto a0 = static_cast<long>(std::lround(beats[i] - beat + p.search_frames));
+        const auto a1 = static_cast<long>(std::lround(beats[i] - p.search_frames));
+        for (long t = std::max(0L, a0); t < a1 && t < static_cast<long>(novelty.size()); ++t) fill += novelty[static_cast<std::size_t>(t)];
+        c_fill.push_back(fill);
+    }
     std::array<double, 2> phrase{};
     std::array<int, 2> counts{};
-    std::size_t k = 0;
-    for (std::size_t i = res.first_downbeat; i < beats.size(); i += um, ++k) {
-        const double bar = um * (i + 1 < beats.size() ? beats[i + 1] - beats[i] : beats[i] - beats[i - 1]);
-        const double before = energy_between(f, beats[i] - bar, beats[i]);
-        const double after = energy_between(f, beats[i], beats[i] + bar);
-        const double step = (before > 0 && after > 0) ? std::log(after / before) : 0.0;
-        phrase[k % 2] += p.phrase_harmony_weight * harm2[i] + p.phrase_energy_weight * step +
-                         p.phrase_accent_weight * accent[i] / 10.0;
+    for (std::size_t k = 0; k < downs.size(); ++k) {
+        phrase[k % 2] += p.phrase_harmony_weight * standardised(c_harm, k) + p.phrase_energy_weight * standardised(c_step, k) +
+                         p.phrase_accent_weight * standardised(c_bright, k) + p.phrase_fill_weight * standardised(c_fill, k);
         ++counts[k % 2];
     }
     res.eight_count_phase = 0;

@@ -11,13 +11,15 @@
 namespace choreoseg::audio {
 
 struct BarParams {
-    double kick_weight = 1.0;           // low-band onsets mark bar starts in most dance music
-    double harmony_weight = 1.5;        // chords change on the bar line: the strongest single cue
-    double accent_weight = 0.5;         // overall onset strength: weak alone, helps break ties
+    // Weights chosen on the whole dev set (GTZAN + synthetic), see docs/beat-accuracy.md.
+    double kick_weight = 2.0;           // kick onsets mark bar starts: the best single cue on the dev set
+    double harmony_weight = 1.0;        // chords change on the bar line
+    double accent_weight = 0.5;
     double triple_margin = 0.3;         // 3/4 must win by this (z units): 4/4 is far more common
-    double phrase_harmony_weight = 1.0; // two-bar harmonic change at an 8-count start
-    double phrase_energy_weight = 1.0;  // loudness step at an 8-count start (sections begin on 1)
-    double phrase_accent_weight = 1.0;  // crash / accent on the downbeat that starts a phrase
+    double phrase_harmony_weight = 0.5; // two-bar harmonic change at an 8-count start (weak on the dev set)
+    double phrase_energy_weight = 0.5;  // loudness step at an 8-count start (sections begin on 1)
+    double phrase_accent_weight = 1.0;  // crash (bright onset) on the downbeat that starts a phrase
+    double phrase_fill_weight = 1.0;    // drum fill in the beat that leads into a phrase
     int search_frames = 3;              // +-30 ms window around a beat for onset cues
 };
 
