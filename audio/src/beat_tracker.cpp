@@ -91,6 +91,20 @@ std::vector<double> track_beats(const std::vector<float>& novelty, const std::ve
     };
     while (!beats.empty() && !audible(beats.front())) beats.erase(beats.begin());
     while (!beats.empty() && !audible(beats.back())) beats.pop_back();
+
+    // Nor in a decaying tail or a quiet intro: the DP runs on at the tempo for free, so
+    // beats at either end must show an onset of their own.
+    if (beats.size() >= 4) {
+        std::vector<double> strength(beats.size());
+        for (std::size_t i = 0; i < beats.size(); ++i) strength[i] = kick_evidence(novelty, beats[i], p.kick_search_frames);
+        auto sorted = strength;
+        std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+        const double floor_s = p.end_onset_ratio * sorted[sorted.size() / 2];
+        std::size_t a = 0, b = beats.size();
+        while (a < b && strength[a] < floor_s) ++a;
+        while (b > a && strength[b - 1] < floor_s) --b;
+        beats = std::vector<double>(beats.begin() + static_cast<long>(a), beats.begin() + static_cast<long>(b));
+    }
     return beats;
 }
 

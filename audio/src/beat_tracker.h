@@ -17,7 +17,7 @@ struct BeatTrackerParams {
     double antiphase_margin = 1.25;      // off-beat kick evidence must beat on-beat by this to shift
     int kick_search_frames = 3;          // +-30 ms around a beat when reading kick onsets
     double silence_db = -50.0;           // frame energy this far below the loudest second is silence
-    double output_offset_s = 0.0;        // systematic lag of the novelty peak behind the onset
+    double end_onset_ratio = 0.25;       // end beats need an onset >= this x the median beat's
 };
 
 // Beat frames (fractional frames are not used: 10 ms resolution) of the novelty.

@@ -38,6 +38,12 @@ double acf_at(const std::vector<double>& acf, double lag) {
     const auto i = static_cast<std::size_t>(lag);
     return i + 1 < acf.size() ? std::max(acf[i], acf[i + 1]) : acf[i];
 }
+double acf_linear(const std::vector<double>& acf, double lag) {
+    const auto i = static_cast<std::size_t>(lag);
+    if (i + 1 >= acf.size()) return i < acf.size() ? acf[i] : 0.0;
+    const double f = lag - static_cast<double>(i);
+    return (1 - f) * acf[i] + f * acf[i + 1];
+}
 }  // namespace
 
 double TempoEstimator::comb(const std::vector<double>& acf, double lag, int harmonics) const {
@@ -113,6 +119,19 @@ std::optional<TempoEstimate> TempoEstimator::global(const std::vector<float>& no
             const double s = comb(acf, lag_of(c), p_.comb_harmonics) * prior(c);
             if (s > oct_score) oct_score = s, chosen = c;
         }
+    }
+    // Precise tempo: linear interpolation and every harmonic the autocorrelation holds, so
+    // the reported BPM is not stuck on the 10 ms frame grid (the coarse search, which
+    // takes the best neighbouring lag, also leans to the slow side of a peak).
+    {
+        double bs = -1, b = chosen;
+        for (double x = chosen / 1.02; x <= chosen * 1.02; x *= 1.0005) {
+            double sum = 0;
+            int k = 1;
+            for (; k * lag_of(x) < static_cast<double>(acf.size() - 1); ++k) sum += acf_linear(acf, k * lag_of(x));
+            if (k > 1 && sum / (k - 1) > bs) bs = sum / (k - 1), b = x;
+        }
+        chosen = b;
     }
     TempoEstimate est;
     est.bpm = chosen;
