@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Refinement of candidates with the musical beats (paper 4.4): snapping, the footstep-interval
+// rule, and the one-count rule (our addition).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/fusion/boundary.h"
+#include "choreoseg/fusion/timeline.h"
+
+namespace choreoseg::fusion {
+
+// A candidate boundary on the audio timeline, before it becomes a Boundary.
+struct Candidate {
+    double audio_time_s = 0.0;
+    std::optional<std::size_t> beat;  // grid beat it sits on, if any
+    std::vector<BoundarySource> sources;
+};
+
+// The beat within +-window_beats (in local beat periods) of t, nearest first; nullopt if none.
+std::optional<std::size_t> snap_beat(const audio::BeatGrid& grid, double audio_time_s, double window_beats);
+
+enum class Unsnapped { Drop, Keep };
+
+// Snaps each time to its beat; one that finds none is dropped or kept where it is.
+std::vector<Candidate> snap_candidates(const audio::BeatGrid& grid, const std::vector<double>& audio_times_s,
+                                       BoundarySource source, double window_beats, Unsnapped unsnapped);
+
+// A stretch [start_s, end_s] of footsteps whose consecutive intervals are equal: one primitive.
+struct EqualIntervalStretch {
+    double start_s = 0.0;
+    double end_s = 0.0;
+    std::size_t intervals = 0;
+};
+
+// Maximal stretches of at least `min_intervals` consecutive intervals that each differ from the
+// previous by at most tolerance_beats local beat periods (times sorted, audio time).
+std::vector<EqualIntervalStretch> equal_interval_stretches(const audio::BeatGrid& grid,
+                                                           const std::vector<double>& footstep_times_s,
+                                                           double tolerance_beats, int min_intervals);
+
+// Removes every candidate strictly inside a stretch, except 8-count boundaries.
+void remove_inside_stretches(std::vector<Candidate>& candidates, const std::vector<EqualIntervalStretch>& stretches);
+
+// Sorts by time and merges candidates on the same beat (or at the same time), joining sources.
+std::vector<Candidate> merge_candidates(std::vector<Candidate> candidates);
+
+// Merges symmetry/footstep candidates within window_beats of an 8-count start into it.
+void merge_into_eight_counts(std::vector<Candidate>& candidates, const audio::BeatGrid& grid, double window_beats);
+
+// How strongly a candidate is supported: an 8-count start beats everything, then the number
+// of cues that agree, then being on a beat.
+int support(const Candidate& c);
+
+// Of two consecutive candidates closer than min_beats, keeps the better supported one (the
+// earlier on a tie: the paper's false detections were "one count later"). Sorted input.
+void enforce_min_segment(std::vector<Candidate>& candidates, const audio::BeatGrid& grid, double min_beats);
+
+// Candidates (sorted, merged) inside the take become Boundaries.
+std::vector<Boundary> to_boundaries(const std::vector<Candidate>& candidates, const Timeline& timeline);
+
+}  // namespace choreoseg::fusion

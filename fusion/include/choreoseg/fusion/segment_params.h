@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Every tunable of the segmentation methods, each a named default with its unit and reason.
+#pragma once
+
+namespace choreoseg::fusion {
+
+struct SegmentParams {
+    // Half-width of the region around a candidate in which a beat pulls it in. The paper's
+    // "one half of the musical tempo" read as a region half a beat wide: a +-0.5 beat
+    // window would always contain a beat and could never drop a candidate (issue 5).
+    double snap_window_beats = 0.25;
+
+    // Two consecutive footstep intervals count as "the same length" when they differ by at
+    // most this much; a quarter beat tells a step on the beat from one on the off-beat.
+    double footstep_interval_tolerance_beats = 0.25;
+
+    // A stretch of equal footstep intervals must hold at least this many intervals before it
+    // is one primitive ("the interval has the same length as the next interval": two).
+    int footstep_min_equal_intervals = 2;
+
+    // Our addition (paper 5.1 error analysis): segments one count long are almost never
+    // real, so of two boundaries closer than this the better supported one stays. 0 = off.
+    double min_segment_beats = 2.0;
+
+    // Our addition: symmetry and footstep candidates closer than this to an 8-count start
+    // are the 8-count boundary seen by another cue and merge into it. 0 = off.
+    double merge_window_beats = 0.0;
+};
+
+// The paper's rules exactly, without our additions (`--method okada-paper`).
+SegmentParams paper_params(SegmentParams p);
+
+}  // namespace choreoseg::fusion

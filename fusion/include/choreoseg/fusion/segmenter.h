@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The segmentation methods as pure functions of the grid, the motion candidates and the clocks.
+#pragma once
+
+#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/fusion/method.h"
+#include "choreoseg/fusion/segment_params.h"
+#include "choreoseg/fusion/segmentation.h"
+#include "choreoseg/fusion/timeline.h"
+#include "choreoseg/motion/candidates.h"
+
+namespace choreoseg::fusion {
+
+// Grid times are audio time; candidate frames are mocap frames; timeline.offset_s joins them.
+// Throws std::invalid_argument for a grid that fails validate() or a timeline without frames.
+Segmentation segment(const audio::BeatGrid& grid, const motion::MotionCandidates& candidates,
+                     const Timeline& timeline, Method method, const SegmentParams& params = {});
+
+}  // namespace choreoseg::fusion

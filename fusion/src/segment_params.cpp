@@ -1,0 +1,12 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "choreoseg/fusion/segment_params.h"
+
+namespace choreoseg::fusion {
+
+SegmentParams paper_params(SegmentParams p) {
+    p.min_segment_beats = 0.0;
+    p.merge_window_beats = 0.0;
+    return p;
+}
+
+}  // namespace choreoseg::fusion

@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "choreoseg/fusion/segmenter.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "choreoseg/fusion/refiner.h"
+
+namespace choreoseg::fusion {
+
+namespace {
+std::vector<Candidate> eight_counts(const audio::BeatGrid& grid) {
+    std::vector<Candidate> out;
+    for (std::size_t i : grid.eight_count_indices) out.push_back({grid.beats[i], i, {BoundarySource::EightCount}});
+    return out;
+}
+
+// Every fourth beat, in phase with the 8-counts (or the downbeats) so that beats8 is a subset.
+std::vector<Candidate> every_four_beats(const audio::BeatGrid& grid) {
+    std::size_t phase = 0;
+    if (!grid.eight_count_indices.empty()) phase = grid.eight_count_indices.front() % 4;
+    else if (!grid.downbeat_indices.empty()) phase = grid.downbeat_indices.front() % 4;
+    std::vector<Candidate> out;
+    for (std::size_t i = phase; i < grid.beats.size(); i += 4) {
+        Candidate c{grid.beats[i], i, {BoundarySource::FourBeats}};
+        if (std::binary_search(grid.eight_count_indices.begin(), grid.eight_count_indices.end(), i))
+            c.sources.push_back(BoundarySource::EightCount);
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+template <class T>
+std::vector<double> audio_times(const std::vector<T>& items, const Timeline& tl) {
+    std::vector<double> out;
+    out.reserve(items.size());
+    for (const T& x : items) out.push_back(tl.audio_time_s(x.frame));
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+void append(std::vector<Candidate>& into, std::vector<Candidate> more) {
+    into.insert(into.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+}
+
+std::vector<Candidate> refined_footsteps(const audio::BeatGrid& grid, const motion::MotionCandidates& mc,
+                                         const Timeline& tl, const SegmentParams& p) {
+    return merge_candidates(snap_candidates(grid, audio_times(mc.footsteps, tl), BoundarySource::Footstep,
+                                            p.snap_window_beats, Unsnapped::Keep));
+}
+
+// Paper 4.4, last step: inside a stretch of equal footstep intervals nothing but 8-counts cuts.
+void apply_footstep_interval_rule(std::vector<Candidate>& c, const audio::BeatGrid& grid,
+                                  const std::vector<Candidate>& footsteps, const SegmentParams& p) {
+    std::vector<double> times;
+    for (const Candidate& f : footsteps) times.push_back(f.audio_time_s);
+    remove_inside_stretches(c, equal_interval_stretches(grid, times, p.footstep_interval_tolerance_beats,
+                                                        p.footstep_min_equal_intervals));
+}
+
+std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCandidates& mc, const Timeline& tl,
+                             const SegmentParams& p) {
+    std::vector<Candidate> c = eight_counts(grid);
+    append(c, snap_candidates(grid, audio_times(mc.symmetry, tl), BoundarySource::Symmetry, p.snap_window_beats,
+                              Unsnapped::Drop));
+    const auto footsteps = refined_footsteps(grid, mc, tl, p);
+    append(c, footsteps);
+    c = merge_candidates(std::move(c));
+    apply_footstep_interval_rule(c, grid, footsteps, p);
+    merge_into_eight_counts(c, grid, p.merge_window_beats);
+    enforce_min_segment(c, grid, p.min_segment_beats);
+    return c;
+}
+}  // namespace
+
+Segmentation segment(const audio::BeatGrid& grid, const motion::MotionCandidates& mc, const Timeline& tl,
+                     Method method, const SegmentParams& params) {
+    grid.validate();
+    if (tl.frame_count == 0) throw std::invalid_argument("the take has no frames");
+    if (!(tl.fps > 0.0)) throw std::invalid_argument("frame rate must be positive");
+    std::vector<Candidate> c;
+    switch (method) {
+        case Method::Okada: c = okada(grid, mc, tl, params); break;
+        case Method::OkadaPaper: c = okada(grid, mc, tl, paper_params(params)); break;
+        case Method::Beats8: c = eight_counts(grid); break;
+        case Method::Beats4: c = every_four_beats(grid); break;
+        case Method::Symmetry:
+            c = merge_candidates(snap_candidates(grid, audio_times(mc.symmetry, tl), BoundarySource::Symmetry,
+                                                 params.snap_window_beats, Unsnapped::Drop));
+            break;
+        case Method::Footsteps: {
+            c = refined_footsteps(grid, mc, tl, params);
+            const auto footsteps = c;
+            apply_footstep_interval_rule(c, grid, footsteps, params);
+            break;
+        }
+        case Method::Shiratori:
+            c = merge_candidates(snap_candidates(grid, audio_times(mc.motion_beats, tl), BoundarySource::MotionBeat,
+                                                 params.snap_window_beats, Unsnapped::Drop));
+            break;
+    }
+    Segmentation s;
+    s.boundaries = to_boundaries(c, tl);
+    s.segments = make_segments(s.boundaries, tl, grid);
+    return s;
+}
+
+}  // namespace choreoseg::fusion

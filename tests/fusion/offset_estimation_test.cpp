@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "choreoseg/fusion/offset_estimation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace choreoseg;
+
+namespace {
+// A tempo that drifts (an accelerando), so only one offset puts every event on a beat.
+std::vector<double> drifting_beats(std::size_t n) {
+    std::vector<double> b{0.0};
+    for (std::size_t i = 1; i < n; ++i) b.push_back(b.back() + 0.6 - 0.002 * static_cast<double>(i));
+    return b;
+}
+}  // namespace
+
+TEST(OffsetEstimation, RecoversTheOffsetOfEventsOnBeats) {
+    const auto beats = drifting_beats(150);
+    const double true_offset = 7.3;
+    std::vector<double> events;
+    for (std::size_t i = 20; i < 120; i += 2) {  // every other beat, with a frame of jitter
+        const double jitter = (i % 3 == 0 ? 0.01 : -0.01);
+        events.push_back(beats[i] - true_offset + jitter);
+    }
+    fusion::OffsetSearch s;
+    s.range_s = 30.0;
+    const auto e = fusion::estimate_offset(beats, events, s);
+    EXPECT_NEAR(e.offset_s, true_offset, 0.02);
+    EXPECT_GT(e.confidence, 0.8);
+    EXPECT_LT(e.runner_up_score, e.score);
+}
+
+TEST(OffsetEstimation, RandomPhaseGivesLowConfidence) {
+    const auto beats = drifting_beats(150);
+    std::vector<double> events;
+    // An irrational stride: no offset lines these up with the beats.
+    for (int k = 0; k < 100; ++k) events.push_back(5.0 + k * 0.6180339887 * 0.731);
+    const auto e = fusion::estimate_offset(beats, events, {});
+    EXPECT_LT(e.confidence, 0.35);
+}
+
+TEST(OffsetEstimation, ConstantTempoIsAmbiguousByWholeBeatsAndSaysSo) {
+    std::vector<double> beats;
+    for (int i = 0; i < 200; ++i) beats.push_back(0.5 * i);
+    std::vector<double> events;
+    for (int i = 10; i < 100; ++i) events.push_back(0.5 * i - 2.1);  // true offset 2.1 s (+ k beats)
+    fusion::OffsetSearch s;
+    s.center_s = 2.0;
+    s.range_s = 5.0;
+    const auto e = fusion::estimate_offset(beats, events, s);
+    EXPECT_NEAR(e.offset_s, 2.1, 0.01);  // the whole-beat shift nearest the centre
+    EXPECT_NEAR(e.runner_up_score, e.score, 1e-6);
+}
+
+TEST(OffsetEstimation, RejectsUnusableInput) {
+    EXPECT_THROW(fusion::estimate_offset({1.0}, {1.0}), std::invalid_argument);
+    EXPECT_THROW(fusion::estimate_offset({1.0, 2.0}, {}), std::invalid_argument);
+}

@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "choreoseg/fusion/segmenter.h"
+
+#include <gtest/gtest.h>
+
+#include "fusion_fixtures.h"
+
+using namespace choreoseg;
+using fusion::BoundarySource;
+using fusion::Method;
+using test::frame_at_beat;
+
+namespace {
+constexpr std::size_t kNoBeat = static_cast<std::size_t>(-1);
+
+// 32 beats at 120 bpm, mocap at 100 fps covering beats 0..32 (16 s), no offset.
+struct Dance {
+    audio::BeatGrid grid = test::grid_120(40);
+    motion::MotionCandidates mc = test::empty_candidates(1601);
+    fusion::Timeline tl{100.0, 1601, 0.0};
+};
+
+void add_steps(motion::MotionCandidates& mc, double from_beat, double to_beat, double every_beats) {
+    for (double b = from_beat; b <= to_beat + 1e-9; b += every_beats)
+        mc.footsteps.push_back({frame_at_beat(b), mc.footsteps.size() % 2 ? motion::Side::Right : motion::Side::Left});
+}
+}  // namespace
+
+TEST(Segment, Beats8CutsOnEveryEightCountInsideTheTake) {
+    Dance d;
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Beats8);
+    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{0, 8, 16, 24, 32}));
+    for (const auto& b : s.boundaries) EXPECT_TRUE(test::has(b, BoundarySource::EightCount));
+    // Frame 0 starts the first segment; the 8-count on the very last frame starts none.
+    ASSERT_EQ(s.segments.size(), 4u);
+    EXPECT_EQ(s.segments[0].start_frame, 0u);
+    EXPECT_EQ(s.segments[0].end_frame, 399u);
+    EXPECT_DOUBLE_EQ(s.segments[0].beats, 8.0);
+    EXPECT_EQ(s.segments[1].start_frame, 400u);
+    EXPECT_EQ(s.segments[3].start_frame, 1200u);
+    EXPECT_EQ(s.segments[3].end_frame, 1600u);
+    EXPECT_DOUBLE_EQ(s.segments[3].beats, 8.0);
+}
+
+TEST(Segment, Beats4IsInPhaseWithTheEightCounts) {
+    Dance d;
+    d.grid = test::grid_120(40, 0.0);
+    audio::assign_eight_counts(d.grid, 1);  // 8-counts start at beat 4
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Beats4);
+    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{0, 4, 8, 12, 16, 20, 24, 28, 32}));
+    EXPECT_TRUE(test::has(s.boundaries[1], BoundarySource::EightCount));
+    EXPECT_FALSE(test::has(s.boundaries[2], BoundarySource::EightCount));
+}
+
+TEST(Segment, OkadaSnapsSymmetryDropsStraysAndKeepsUnsnappedFootsteps) {
+    Dance d;
+    d.mc.symmetry.push_back({frame_at_beat(4.2), true, 3.0});     // snaps to beat 4
+    d.mc.symmetry.push_back({frame_at_beat(13.5), false, 40.0});  // off-beat: a false detection
+    d.mc.footsteps.push_back({frame_at_beat(20.5), motion::Side::Left});  // off-beat: stays where it is
+    d.mc.footsteps.push_back({frame_at_beat(27.1), motion::Side::Right});  // snaps to 27
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Okada);
+    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{0, 4, 8, 16, kNoBeat, 24, 27, 32}));
+    EXPECT_TRUE(test::has(s.boundaries[1], BoundarySource::Symmetry));
+    EXPECT_NEAR(s.boundaries[4].time_s, 10.25, 1e-9);
+    EXPECT_TRUE(test::has(s.boundaries[4], BoundarySource::Footstep));
+    EXPECT_EQ(s.boundaries[6].frame, frame_at_beat(27.0));
+}
+
+TEST(Segment, FootstepIntervalRuleRemovesCandidatesInsideAnEvenStretch) {
+    Dance d;
+    add_steps(d.mc, 8.0, 20.0, 1.0);   // one step a beat over beats 8..20: one primitive
+    add_steps(d.mc, 22.0, 30.0, 2.0);  // then one every two beats
+    d.mc.symmetry.push_back({frame_at_beat(12.0), true, 2.0});  // inside the first stretch: removed
+    d.mc.symmetry.push_back({frame_at_beat(4.0), true, 2.0});   // outside any stretch: stays
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
+    // 8, 16, 24 are 8-counts (kept); 20 is where the step rhythm changes (the first stretch
+    // ends and the two-beat stretch 20..30 begins, so 22 is inside it); 30 ends the second.
+    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{0, 4, 8, 16, 20, 24, 30, 32}));
+    EXPECT_TRUE(test::has(s.boundaries[2], BoundarySource::Footstep));  // 8: step and 8-count
+    EXPECT_TRUE(test::has(s.boundaries[2], BoundarySource::EightCount));
+}
+
+TEST(Segment, OkadaDropsOneCountSegmentsThatThePaperKeeps) {
+    Dance d;
+    d.mc.symmetry.push_back({frame_at_beat(9.0), true, 2.0});    // one beat after an 8-count
+    d.mc.symmetry.push_back({frame_at_beat(12.0), true, 2.0});   // legit
+    const auto paper = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
+    EXPECT_EQ(test::beat_indices(paper.boundaries), (std::vector<std::size_t>{0, 8, 9, 12, 16, 24, 32}));
+    const auto ours = fusion::segment(d.grid, d.mc, d.tl, Method::Okada);
+    EXPECT_EQ(test::beat_indices(ours.boundaries), (std::vector<std::size_t>{0, 8, 12, 16, 24, 32}));
+    fusion::SegmentParams p;
+    p.min_segment_beats = 0.0;
+    EXPECT_EQ(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, p).boundaries.size(), 7u);
+}
+
+TEST(Segment, SymmetryAndShiratoriBaselinesUseOnlyTheirCue) {
+    Dance d;
+    d.mc.symmetry.push_back({frame_at_beat(5.1), true, 2.0});
+    d.mc.motion_beats.push_back({frame_at_beat(6.9), 0.1});
+    d.mc.motion_beats.push_back({frame_at_beat(9.5), 0.1});  // off-beat: dropped
+    const auto sym = fusion::segment(d.grid, d.mc, d.tl, Method::Symmetry);
+    EXPECT_EQ(test::beat_indices(sym.boundaries), (std::vector<std::size_t>{5}));
+    const auto shi = fusion::segment(d.grid, d.mc, d.tl, Method::Shiratori);
+    EXPECT_EQ(test::beat_indices(shi.boundaries), (std::vector<std::size_t>{7}));
+    EXPECT_TRUE(test::has(shi.boundaries[0], BoundarySource::MotionBeat));
+}
+
+TEST(Segment, FootstepsBaselineAppliesTheIntervalRule) {
+    Dance d;
+    add_steps(d.mc, 2.0, 10.0, 1.0);
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Footsteps);
+    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{2, 10}));
+}
+
+TEST(Segment, OffsetMovesTheGridOverTheTake) {
+    Dance d;
+    d.grid = test::grid_120(60, 0.0);
+    d.tl.offset_s = 1.0;  // mocap frame 0 is audio 1 s = beat 2
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Beats8);
+    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{8, 16, 24, 32}));
+    EXPECT_DOUBLE_EQ(s.boundaries[0].audio_time_s, 4.0);
+    EXPECT_DOUBLE_EQ(s.boundaries[0].time_s, 3.0);
+    EXPECT_EQ(s.boundaries[0].frame, 300u);
+    EXPECT_EQ(s.segments.front().start_frame, 0u);
+    EXPECT_EQ(s.segments.front().end_frame, 299u);
+    EXPECT_DOUBLE_EQ(s.segments.front().beats, 6.0);
+    EXPECT_FALSE(s.segments.front().start_beat);
+}
+
+TEST(Segment, SegmentsTileTheTake) {
+    Dance d;
+    d.mc.footsteps.push_back({frame_at_beat(3.4), motion::Side::Left});
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Okada);
+    ASSERT_FALSE(s.segments.empty());
+    EXPECT_EQ(s.segments.front().start_frame, 0u);
+    EXPECT_EQ(s.segments.back().end_frame, 1600u);
+    for (std::size_t i = 1; i < s.segments.size(); ++i)
+        EXPECT_EQ(s.segments[i].start_frame, s.segments[i - 1].end_frame + 1);
+}
+
+TEST(Segment, RejectsAnInvalidGridOrAnEmptyTake) {
+    Dance d;
+    d.grid.eight_count_indices.push_back(1);  // not a downbeat
+    EXPECT_THROW(fusion::segment(d.grid, d.mc, d.tl, Method::Okada), std::invalid_argument);
+    Dance e;
+    e.tl.frame_count = 0;
+    EXPECT_THROW(fusion::segment(e.grid, e.mc, e.tl, Method::Okada), std::invalid_argument);
+}
+
+TEST(Method, NamesRoundTrip) {
+    for (Method m : fusion::all_methods()) EXPECT_EQ(fusion::parse_method(fusion::method_name(m)), m);
+    EXPECT_FALSE(fusion::parse_method("okada2"));
+    EXPECT_EQ(fusion::all_methods().size(), 7u);
+}
