@@ -124,10 +124,10 @@ Music hear(const SegmentOptions& o, double take_s) {
         if (o.bpm > 0.0) ao.bpm = o.bpm;
         ao.tracker = o.tracker == "aubio" ? audio::Tracker::Aubio : audio::Tracker::Choreoseg;
         auto a = audio::analyze_file(o.audio, ao);
-        for (const auto& w : a.warnings) std::cerr << "choreoseg segment: " << o.audio << ": " << w << "\n";
         if (a.grid.beats.size() < 2)
             throw InputError(o.audio + ": no beats found in the music; give --bpm N --first-beat S to build the "
                                        "grid by hand");
+        for (const auto& w : a.warnings) std::cerr << "choreoseg segment: " << w << "\n";
         m.grid_json = grid_to_json(a, o.tracker.c_str());
         m.audio = m.grid_json.contains("audio") ? m.grid_json["audio"] : nlohmann::json(nullptr);
         m.duration_s = a.info.duration_s;
@@ -297,7 +297,7 @@ void add_segment_command(CLI::App& app, CommandRunner& selected) {
         ->check(CLI::IsMember({"auto", "bvh", "dwm-json"}));
     cmd->add_option("--fps", o->fps, "Override the mocap frame rate")->check(CLI::PositiveNumber);
     cmd->add_option("--joint", o->joints, "Name a body role's joint: ROLE=NAME (e.g. left_elbow=LArm2); repeatable");
-    cmd->add_option("--body-profile", o->body_profile, "Body map profile (JSON file or a built-in name)");
+    cmd->add_option("--profile", o->body_profile, "Body map profile: JSON {\"left_elbow\": \"NAME\", ...} or the built-in dance-with-melody-23");
     auto& p = o->params;
     cmd->add_option("--snap-window-beats", p.snap_window_beats,
                     "A beat within +-this many beats pulls a candidate in (default 0.25)")

@@ -1,0 +1,161 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Segmentation accuracy of every `choreoseg segment --method` on the Dance-with-Melody dances.
+
+Truth: the ChoreoNet choreographic-unit (CAU) boundaries laid on the music timeline
+(../shared/data/dance_with_melody/derived_cau_boundaries/*.cau.csv: every unit start plus the
+last unit's end), restricted to the part of the music the take covers. Clock sync as the data's
+SOURCES.md gives it: mocap frame k <-> audio (start_position + k)/25 s, so offset = start/25.
+
+Two beat grids, reported separately:
+  audio       the grid `choreoseg beats` hears in the dance's mp3 (what a user gets);
+  annotation  the uniform grid the truth itself was laid on (start_pos/25 + k * beat_period,
+              8-counts from the first unit's start): a perfect grid, as the paper had.
+Precision / recall / F1 with one-to-one matching at +-0.5 beat (of the annotation period).
+
+The waltz (W_1) is 3/4 and its skeleton is subsampled (340 frames over 57.6 s of choreography):
+it runs with --fps 25*340/1439 and is reported apart from the 4/4 mean.
+
+Usage: /usr/bin/python3 tools/accuracy/segmentation_table.py [--bin build/choreoseg]
+       [--data /work/shared/data] [--markdown] [--extra "--min-segment-beats 2 ..."]
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+METHODS = ["okada", "okada-paper", "beats8", "beats4", "symmetry", "footsteps", "shiratori"]
+DANCES = [  # name, meter, fps override (None = the file's 25 fps)
+    ("DANCE_C_2", 4, None),
+    ("DANCE_R_2", 4, None),
+    ("DANCE_W_1", 3, 25.0 * 340 / 1439),
+]
+
+
+def read_cau(path):
+    """(start_pos, beat_period_s, truth times) from a derived .cau.csv."""
+    text = open(path).read()
+    start = int(re.search(r"start_pos=(\d+)", text).group(1))
+    period = float(re.search(r"beat_period_s=([0-9.]+)", text).group(1))
+    rows = [l.split(",") for l in text.splitlines() if l and not l.startswith("#")]
+    header, rows = rows[0], rows[1:]
+    s, e = header.index("start_time_s"), header.index("end_time_s")
+    times = [float(r[s]) for r in rows] + [float(rows[-1][e])]
+    return start, period, times
+
+
+def annotation_grid(start_s, period, meter, until_s):
+    n = int((until_s - start_s) / period) + 2
+    beats = [round(start_s + k * period, 6) for k in range(n)]
+    return {"tempo": {"bpm": 60.0 / period, "confidence": 1.0}, "meter": meter, "beats": beats,
+            "downbeats": beats[::meter], "eight_counts": beats[::2 * meter], "tracker": "annotation"}
+
+
+def run(cmd):
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("failed: " + " ".join(cmd) + "\n" + r.stderr)
+    return r
+
+
+def score(truth, pred, tol):
+    """One-to-one matching (maximum, by augmenting paths) -> (P, R, F)."""
+    owner = {}
+
+    def augment(t, seen):
+        for p, x in enumerate(pred):
+            if abs(x - truth[t]) <= tol + 1e-9 and p not in seen:
+                seen.add(p)
+                if p not in owner or augment(owner[p], seen):
+                    owner[p] = t
+                    return True
+        return False
+
+    matched = sum(augment(t, set()) for t in range(len(truth)))
+    p = matched / len(pred) if pred else 0.0
+    r = matched / len(truth) if truth else 0.0
+    return p, r, (2 * p * r / (p + r) if p + r else 0.0)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    here = os.path.dirname(os.path.abspath(__file__))
+    ap.add_argument("--bin", default=os.path.join(here, "..", "..", "build", "choreoseg"))
+    ap.add_argument("--data", default=os.path.join(here, "..", "..", "..", "shared", "data"))
+    ap.add_argument("--markdown", action="store_true")
+    ap.add_argument("--extra", default="", help="extra flags for every segment run")
+    ap.add_argument("--grids", default="annotation,audio")
+    ap.add_argument("--no-auto-offset", action="store_true")
+    args = ap.parse_args()
+    dwm = os.path.join(args.data, "dance_with_melody")
+    if not os.path.isdir(dwm):
+        sys.exit("no Dance-with-Melody data at " + dwm)
+    tmp = tempfile.mkdtemp(prefix="choreoseg-segacc-")
+    results = {}  # (grid, dance, method) -> (P, R, F)
+    offsets = {}
+    for dance, meter, fps in DANCES:
+        start, period, truth_all = read_cau(os.path.join(dwm, "derived_cau_boundaries", dance + ".cau.csv"))
+        offset = start / 25.0
+        skel = os.path.join(dwm, dance, "skeletons.json")
+        mp3 = os.path.join(dwm, dance, "audio.mp3")
+        frames = json.load(open(skel))["length"]
+        take_s = (frames - 1) / (fps or 25.0)
+        lo, hi = offset, offset + take_s
+        truth = [t for t in truth_all if lo - 1e-6 <= t <= hi + 1e-6]
+        grids = {}
+        if "annotation" in args.grids:
+            g = os.path.join(tmp, dance + ".annotation.json")
+            json.dump(annotation_grid(offset, period, meter, hi + 60), open(g, "w"))
+            grids["annotation"] = g
+        if "audio" in args.grids:
+            g = os.path.join(tmp, dance + ".audio.json")
+            run([args.bin, "beats", mp3, "-o", g])
+            grids["audio"] = g
+        base = [args.bin, "segment", skel] + (["--fps", str(fps)] if fps else []) + args.extra.split()
+        for gname, g in grids.items():
+            for m in METHODS:
+                out = os.path.join(tmp, f"{dance}.{gname}.{m}.json")
+                run(base + ["--grid", g, "--offset", str(offset), "--method", m, "-o", out])
+                pred = [b["audio_time_s"] for b in json.load(open(out))["boundaries"]]
+                results[(gname, dance, m)] = score(truth, pred, 0.5 * period)
+            if not args.no_auto_offset:
+                out = os.path.join(tmp, f"{dance}.{gname}.auto.json")
+                run(base + ["--grid", g, "--auto-offset", "-o", out])
+                j = json.load(open(out))
+                offsets[(gname, dance)] = (offset, j["offset_s"], j["offset_estimate"]["confidence"], period)
+        print(f"# {dance}: {len(truth)} truth boundaries in the take (audio {lo:.2f}-{hi:.2f} s), "
+              f"beat {period:.3f} s", file=sys.stderr)
+
+    sep = " | " if args.markdown else "  "
+    for gname in [g for g in ["annotation", "audio"] if g in args.grids]:
+        print(f"\n{'### ' if args.markdown else ''}grid: {gname}\n")
+        cols = ["method"] + [f"{d[0][6:]} P/R/F" for d in DANCES] + ["4/4 mean F"]
+        if args.markdown:
+            print("| " + " | ".join(cols) + " |")
+            print("|" + "---|" * len(cols))
+        else:
+            print(sep.join(f"{c:>18}" for c in cols))
+        for m in METHODS:
+            cells = [m]
+            for d in DANCES:
+                p, r, f = results[(gname, d[0], m)]
+                cells.append(f"{p:.2f}/{r:.2f}/{f:.2f}")
+            four = [results[(gname, d[0], m)][2] for d in DANCES if d[1] == 4]
+            cells.append(f"{sum(four) / len(four):.3f}")
+            print("| " + " | ".join(cells) + " |" if args.markdown else sep.join(f"{c:>18}" for c in cells))
+    if offsets:
+        print(f"\n{'### ' if args.markdown else ''}--auto-offset (search +-30 s around 0)\n")
+        if args.markdown:
+            print("| grid | dance | given offset s | estimated s | error (beats) | confidence |")
+            print("|---|---|---|---|---|---|")
+        for (gname, dance), (given, est, conf, period) in offsets.items():
+            err = (est - given) / period
+            row = [gname, dance, f"{given:.3f}", f"{est:.3f}", f"{err:+.2f}", f"{conf:.2f}"]
+            print("| " + " | ".join(row) + " |" if args.markdown else sep.join(f"{c:>12}" for c in row))
+
+
+if __name__ == "__main__":
+    main()
