@@ -54,7 +54,7 @@ nlohmann::json truth_json(const MusicTruth& t, const std::string& audio_path) {
     } else {
         j["tempo"] = nullptr;
     }
-    j["meter"] = has_beats ? nlohmann::json(t.grid.meter) : nlohmann::json(nullptr);
+    j["meter"] = t.grid.meter;  // an int even without beats, as `choreoseg beats` writes it
     j["beats"] = rounded(t.grid.beats);
     j["downbeats"] = rounded(t.grid.downbeat_times());
     j["eight_counts"] = rounded(t.grid.eight_count_times());

@@ -14,7 +14,7 @@ namespace choreoseg::gen {
 std::string beats_file_text(const audio::BeatGrid& grid);
 
 // {"audio": {"path","sample_rate","channels","duration_s"}, "tempo": {"bpm","confidence"}|null,
-//  "meter", "beats", "downbeats", "eight_counts", "first_beat_s"|null,
+//  "meter" (4 when beatless), "beats", "downbeats", "eight_counts", "first_beat_s"|null,
 //  "tempo_curve": {"kind","bpm","bpm_end","change_start_s","change_end_s"}|null,
 //  "has_beats", "phrase_accent", "description", "spec": {...}|null, "tracker": "truth"}
 nlohmann::json truth_json(const MusicTruth& truth, const std::string& audio_path);
