@@ -109,7 +109,20 @@ def corpus_synthetic(root):
     return out
 
 
+def run_aubiotrack(audio):
+    """aubio's own CLI at the file's native rate: beats only; tempo from the median interval."""
+    r = subprocess.run(['aubiotrack', '-i', audio], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if r.returncode != 0:
+        sys.stderr.write(f'{audio}: aubiotrack exit {r.returncode}: {r.stderr}')
+        return None
+    beats = [float(x) for x in r.stdout.split()]
+    bpm = 60.0 / float(np.median(np.diff(beats))) if len(beats) > 2 else None
+    return dict(beats=beats, downbeats=[], eight_counts=[], tempo=dict(bpm=bpm) if bpm else None)
+
+
 def run_tracker(binary, audio, tracker):
+    if tracker == 'aubiotrack':
+        return run_aubiotrack(audio)
     with tempfile.NamedTemporaryFile(suffix='.json') as tmp:
         r = subprocess.run([binary, 'beats', audio, '--tracker', tracker, '-o', tmp.name],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -140,7 +153,7 @@ def score(item, pred):
         res['F'] = mir_eval.beat.f_measure(ref, e)
         _, cmlt, _, amlt = mir_eval.beat.continuity(ref, e) if len(e) > 1 and len(ref) > 1 else (0, 0, 0, 0)
         res['CMLt'], res['AMLt'] = cmlt, amlt
-    if item.get('downbeats') is not None and len(item['downbeats']):
+    if item.get('downbeats') is not None and len(item['downbeats']) and pred is not None and 'meter' in pred:
         res['DbF'] = mir_eval.beat.f_measure(t(item['downbeats']), t(np.array(pred['downbeats']) if pred else est))
     if item.get('eight_counts') is not None and len(item['eight_counts']) and pred:
         # 8-count phase right: most predicted 8-count starts fall on true ones (+-70 ms).
@@ -178,7 +191,7 @@ def table(title, items, trackers, binary, per_file):
             for tr in trackers:
                 r = rows[tr][k][1]
                 f = lambda c: f'{r[c]:.2f}' if c in r else '–'
-                cells.append(f"{f('F')} / {f('DbF')} / {r['bpm'] if r['bpm'] else 'null'}")
+                cells.append(f"{f('F')} / {f('DbF')} / {format(r['bpm'], '.2f') if r['bpm'] else 'null'}")
             print(f"| {it['name']} | {it['bpm']} | " + ' | '.join(cells) + ' |')
 
 
