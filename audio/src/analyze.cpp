@@ -18,7 +18,7 @@ namespace choreoseg::audio {
 namespace {
 struct PipelineParams {
     // Mean-square frame energy below this everywhere is digital silence or dither (-70 dBFS).
-    double silence_energy = 1e-7;
+    double silence_mean_square = 1e-7;
     // --bpm holds the tempo within this percentage of the given value.
     double hold_bpm_pct = 4.0;
     // Log flux rises as soon as an onset enters the 64 ms window, so novelty peaks lead the
@@ -67,7 +67,7 @@ AudioAnalysis analyse_features(AudioAnalysis a, OnsetFeatures f, const AnalysisO
     const double fps = f.frame_rate_hz;
     a.frame_rate_hz = fps;
     const double loudest = f.frame_energy.empty() ? 0.0 : *std::max_element(f.frame_energy.begin(), f.frame_energy.end());
-    if (loudest < pp.silence_energy) {
+    if (loudest < pp.silence_mean_square) {
         a.warnings.push_back(a.info.path + ": no beat found (silence)");
         return a;
     }

@@ -23,12 +23,10 @@ inline float fast_log(float x) {
 }  // namespace
 
 OnsetAnalyzer::OnsetAnalyzer(const OnsetParams& params) : params_(params) {
-    const int n = params_.frame_size;
+    const int n = params_.frame_samples;
     const int bins = n / 2 + 1;
     // Start with half a frame of silence so that frame k is centred on sample k * hop.
     ring_.assign(static_cast<std::size_t>(n), 0.0f);
-    since_hop_ = static_cast<std::size_t>(params_.hop);  // first frame as soon as half a frame is in
-    pushed_ = 0;
     window_.resize(static_cast<std::size_t>(n));
     double wsum = 0;
     for (int i = 0; i < n; ++i) {
@@ -64,7 +62,7 @@ OnsetAnalyzer::OnsetAnalyzer(const OnsetParams& params) : params_(params) {
     }
     low_lo_bin_ = static_cast<int>(std::ceil(params_.low_band_lo_hz / bin_hz));
     low_hi_bin_ = static_cast<int>(std::floor(params_.low_band_hi_hz / bin_hz));
-    out_.frame_rate_hz = static_cast<double>(params_.sample_rate_hz) / params_.hop;
+    out_.frame_rate_hz = static_cast<double>(params_.sample_rate_hz) / params_.hop_samples;
     // Fill the first half of the ring with zeros already: the first real sample sits mid-frame.
     pushed_ = static_cast<std::size_t>(n / 2);
 }
@@ -76,8 +74,8 @@ OnsetAnalyzer::~OnsetAnalyzer() {
 }
 
 void OnsetAnalyzer::push(const float* samples, std::size_t n) {
-    const auto fs = static_cast<std::size_t>(params_.frame_size);
-    const auto hop = static_cast<std::size_t>(params_.hop);
+    const auto fs = static_cast<std::size_t>(params_.frame_samples);
+    const auto hop = static_cast<std::size_t>(params_.hop_samples);
     for (std::size_t i = 0; i < n; ++i) {
         ring_[pushed_ % fs] = samples[i];
         ++pushed_;
@@ -89,13 +87,13 @@ void OnsetAnalyzer::push(const float* samples, std::size_t n) {
 
 OnsetFeatures OnsetAnalyzer::finish() {
     // Pad with zeros so the last real samples are centred in some frame.
-    const std::vector<float> pad(static_cast<std::size_t>(params_.frame_size / 2), 0.0f);
+    const std::vector<float> pad(static_cast<std::size_t>(params_.frame_samples / 2), 0.0f);
     push(pad.data(), pad.size());
     return std::move(out_);
 }
 
 void OnsetAnalyzer::process_frame() {
-    const auto fs = static_cast<std::size_t>(params_.frame_size);
+    const auto fs = static_cast<std::size_t>(params_.frame_samples);
     const std::size_t start = pushed_ % fs;  // oldest sample in the ring
     const std::size_t first = fs - start;    // samples from `start` to the ring's end
     for (std::size_t i = 0; i < first; ++i) fft_in_[i] = ring_[start + i] * window_[i];

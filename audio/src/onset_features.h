@@ -11,8 +11,8 @@ namespace choreoseg::audio {
 
 struct OnsetParams {
     int sample_rate_hz = 16000;      // analysis rate: keeps everything up to 8 kHz (hi-hats), cheap
-    int hop = 160;                   // samples: 100 frames/s, 10 ms beat resolution
-    int frame_size = 1024;           // samples (64 ms): 15.6 Hz bins resolve the 20-120 Hz kick band
+    int hop_samples = 160;           // 100 frames/s at 16 kHz: 10 ms beat resolution
+    int frame_samples = 1024;        // 64 ms: 15.6 Hz bins resolve the 20-120 Hz kick band
     double log_gain = 1000.0;        // log(1 + gain*|X|) with |X| in full-scale units: ~60 dB range
     int flux_lag_frames = 2;         // compare with 20 ms earlier: onsets rise over more than one hop
     int freq_max_filter_bins = 3;    // max over neighbouring bins before the difference: ignores vibrato
@@ -52,8 +52,7 @@ private:
     void process_frame();
 
     OnsetParams params_;
-    std::vector<float> ring_;        // last frame_size samples
-    std::size_t since_hop_ = 0;      // samples pushed since the last frame
+    std::vector<float> ring_;        // last frame_samples samples
     std::size_t pushed_ = 0;
     std::vector<float> window_;
     float* fft_in_ = nullptr;
