@@ -64,6 +64,7 @@ private:
 
 // Decodes `path`, mixes channels to mono and resamples to `target_rate_hz`, calling `sink`
 // per block. Throws DecodeError naming the path. Non-fatal findings go to `warnings`.
+// While libsndfile reads, the process's stderr is muted (its MP3 decoder prints notes there).
 AudioInfo decode_file(const std::string& path, int target_rate_hz, const SampleSink& sink,
                       std::vector<std::string>& warnings, const DecodeParams& params = {});
 

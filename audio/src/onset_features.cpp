@@ -6,12 +6,19 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <mutex>
 #include <cmath>
 #include <numbers>
 
 namespace choreoseg::audio {
 
 namespace {
+// FFTW's planner is not thread-safe; `batch` may analyse songs on several threads.
+std::mutex& fftw_planner_mutex() {
+    static std::mutex m;
+    return m;
+}
+
 // log(x) for x >= 1 to ~1e-4: the flux only compares log magnitudes, and libm's log1pf
 // was a fifth of the whole run time.
 inline float fast_log(float x) {
@@ -38,6 +45,7 @@ OnsetAnalyzer::OnsetAnalyzer(const OnsetParams& params) : params_(params) {
     for (auto& w : window_) w = static_cast<float>(w * 2.0 / wsum);
     fft_in_ = fftwf_alloc_real(static_cast<std::size_t>(n));
     fft_out_ = fftwf_alloc_complex(static_cast<std::size_t>(bins));
+    const std::lock_guard<std::mutex> lock(fftw_planner_mutex());
     plan_ = fftwf_plan_dft_r2c_1d(n, fft_in_, static_cast<fftwf_complex*>(fft_out_), FFTW_ESTIMATE);
     history_.assign(static_cast<std::size_t>(std::max(1, params_.flux_lag_frames)),
                     std::vector<float>(static_cast<std::size_t>(bins), 0.0f));
@@ -68,6 +76,7 @@ OnsetAnalyzer::OnsetAnalyzer(const OnsetParams& params) : params_(params) {
 }
 
 OnsetAnalyzer::~OnsetAnalyzer() {
+    const std::lock_guard<std::mutex> lock(fftw_planner_mutex());
     fftwf_destroy_plan(static_cast<fftwf_plan>(plan_));
     fftwf_free(fft_in_);
     fftwf_free(fft_out_);

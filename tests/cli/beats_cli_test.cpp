@@ -164,3 +164,37 @@ TEST(BeatsCli, GtzanClipsGetTheirAnnotatedTempo) {
     ASSERT_EQ(total, 11);
     EXPECT_GE(right, 10) << "tempo Acc1 on the shared GTZAN clips";
 }
+
+TEST(BeatsCli, CheckBpmComparesWithTheFreelyHeardTempoEvenWithBpm) {
+    // --bpm 60 holds the tracker at half the music's tempo; the check still hears 120.
+    const auto r = run_cli({"beats", song(), "--bpm", "60", "--check-bpm", "60"});
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["check_bpm"]["relation"], "double");
+    EXPECT_NEAR(j["tempo"]["bpm"].get<double>(), 60, 2.4);
+}
+
+TEST(BeatsCli, GtzanClipsGetTheirAnnotatedBeats) {
+    CHOREOSEG_REQUIRE_SHARED_DATA(dir, "gtzan_beats/audio16k");
+    double sum = 0;
+    int total = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+        if (e.path().extension() != ".beats") continue;
+        std::vector<double> truth;
+        std::istringstream in(read_file(e.path()));
+        std::string line;
+        while (std::getline(in, line))
+            if (!line.empty()) truth.push_back(std::stod(line));
+        auto wav = e.path();
+        wav.replace_extension(".wav");
+        const auto r = run_cli({"beats", wav.string()});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        std::vector<double> est;
+        const auto j = nlohmann::json::parse(r.out);
+        for (const auto& t : j["beats"]) est.push_back(t.get<double>());
+        sum += hit_rate(truth, est, 0.07);
+        ++total;
+    }
+    ASSERT_EQ(total, 11);
+    EXPECT_GE(sum / total, 0.9) << "share of annotated beats found within 70 ms";
+}

@@ -43,8 +43,14 @@ int run_beats(const BeatsOptions& o) {
 
     std::optional<audio::BpmCheck> check;
     if (o.check_bpm) {
-        // The check compares with the tempo heard freely, not one held near the manual value.
-        const double est = a.grid.tempo ? a.grid.tempo->bpm : 0.0;
+        // The check compares with the tempo heard freely, not one held near --bpm.
+        double est = a.grid.tempo ? a.grid.tempo->bpm : 0.0;
+        if (o.bpm) {
+            auto free = ao;
+            free.bpm.reset();
+            const auto heard = audio::analyze_file(o.song, free);
+            est = heard.grid.tempo ? heard.grid.tempo->bpm : 0.0;
+        }
         check = audio::check_bpm(*o.check_bpm, est, o.bpm_tolerance_pct);
     }
     std::string text;
