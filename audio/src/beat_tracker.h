@@ -11,12 +11,12 @@
 namespace choreoseg::audio {
 
 struct BeatTrackerParams {
-    double tightness = 150.0;  // weight on log(interval / period)^2: a 5% deviation costs ~0.4 beats of novelty
+    double tightness = 150.0;            // on log(interval/period)^2: 5% off costs ~0.4 mean onsets
     double min_interval_ratio = 0.5;     // earliest predecessor, in periods
     double max_interval_ratio = 2.0;     // latest predecessor, in periods
     double antiphase_margin = 1.25;      // off-beat kick evidence must beat on-beat by this to shift
     int kick_search_frames = 3;          // +-30 ms around a beat when reading kick onsets
-    double silence_db = -50.0;           // frame energy this far below the loudest second is silence
+    double silence_db = -50.0;           // frame energy this far below the loudest frame is silence
     double end_onset_ratio = 0.25;       // end beats need an onset >= this x the median beat's
 };
 

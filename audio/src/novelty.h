@@ -10,7 +10,9 @@ namespace choreoseg::audio {
 
 struct NoveltyParams {
     // Weight of the linear kick-band onset against the summed log-flux bands (each band
-    // normalised to mean 1): the kick marks the beat, log flux alone locks to off-beat hats.
+    // normalised to mean 1). 0: linear energy is so peaky that half-note kick patterns took
+    // over the autocorrelation (3 GTZAN clips lost their tempo at 2). The kick band decides
+    // beat phase and downbeats instead (beat_tracker, bar_analyzer).
     double low_onset_weight = 0.0;
     double detrend_window_s = 1.0;   // local mean removed over this span: loudness swells are not onsets
     int low_onset_lag_frames = 3;    // kick energy rises over ~30 ms
