@@ -55,6 +55,16 @@ std::vector<double> track_beats(const std::vector<float>& novelty, const std::ve
         beats.push_back(static_cast<double>(t));
     std::reverse(beats.begin(), beats.end());
 
+    // Sub-frame timing: a parabola through the novelty peak at each beat, so beat times do
+    // not flip by a whole 10 ms frame between two encodings of the same song.
+    for (auto& b : beats) {
+        const auto c = static_cast<std::size_t>(b);
+        if (c == 0 || c + 1 >= n) continue;
+        const double y0 = novelty[c - 1], y1 = novelty[c], y2 = novelty[c + 1];
+        const double curv = y0 - 2 * y1 + y2;
+        if (y1 >= y0 && y1 >= y2 && curv < 0) b += std::clamp(0.5 * (y0 - y2) / curv, -0.5, 0.5);
+    }
+
     // Anti-phase check: the kick sits on the beat; hats and snares on the off-beat pull the
     // tracker half a beat late.
     const auto kick = low_band_onset(features, 3);

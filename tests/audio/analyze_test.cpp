@@ -95,7 +95,7 @@ TEST(AnalyzeSamples, SameSignalAtOtherRatesAndChannelsGivesTheSameBeats) {
     EXPECT_NEAR(a44.grid.tempo->bpm, a22.grid.tempo->bpm, 0.5);
     ASSERT_EQ(a44.grid.beats.size(), a22.grid.beats.size());
     for (std::size_t i = 0; i < a44.grid.beats.size(); ++i)
-        EXPECT_NEAR(a44.grid.beats[i], a22.grid.beats[i], 0.011) << i;
+        EXPECT_NEAR(a44.grid.beats[i], a22.grid.beats[i], 0.005) << i;
 
     TempDir dir;
     ASSERT_TRUE(write_sound((dir / "mono.wav").string(), x44, 44100, SF_FORMAT_WAV | SF_FORMAT_PCM_16, 1));
