@@ -102,8 +102,24 @@ AudioAnalysis analyse_aubio(AudioAnalysis a, BeatGrid g, const AnalysisOptions& 
 }
 }  // namespace
 
+namespace {
+AudioAnalysis analyze_file_unchecked(const std::string& path, const AnalysisOptions& opts);
+}  // namespace
+
 AudioAnalysis analyze_file(const std::string& path, const AnalysisOptions& opts) {
     check_options(opts);
+    try {
+        return analyze_file_unchecked(path, opts);
+    } catch (const DecodeError&) {
+        throw;
+    } catch (const std::runtime_error& e) {
+        // Resampler or aubio failures still name the file, as every input error must.
+        throw DecodeError(path + ": " + e.what());
+    }
+}
+
+namespace {
+AudioAnalysis analyze_file_unchecked(const std::string& path, const AnalysisOptions& opts) {
     AudioAnalysis a;
     if (opts.tracker == Tracker::Aubio) {
         AubioTracker tracker;
@@ -116,11 +132,13 @@ AudioAnalysis analyze_file(const std::string& path, const AnalysisOptions& opts)
                          [&](const float* s, std::size_t n) { onsets.push(s, n); }, a.warnings);
     return analyse_features(std::move(a), onsets.finish(), opts);
 }
+}  // namespace
 
 AudioAnalysis analyze_samples(const float* samples, std::size_t n, int sample_rate, const AnalysisOptions& opts,
                               const std::string& name) {
     check_options(opts);
-    if (sample_rate < 1) throw std::invalid_argument(name + ": sample rate must be positive");
+    if (sample_rate < kMinRateHz || sample_rate > kMaxRateHz)
+        throw DecodeError(name + ": unsupported sample rate " + std::to_string(sample_rate) + " Hz");
     for (std::size_t i = 0; i < n; ++i)
         if (!std::isfinite(samples[i])) throw DecodeError(name + ": sample " + std::to_string(i) + " is NaN or infinite");
     AudioAnalysis a;

@@ -16,6 +16,14 @@ namespace {
 // Linear interpolation after our own anti-alias filter: see StreamResampler in decoder.h.
 constexpr int kConverter = SRC_LINEAR;
 constexpr std::size_t kResampleOutFrames = 16384;
+}  // namespace
+
+// Rates a decoder may hand over: below 1 kHz there is no music to hear, and libsamplerate
+// refuses conversion ratios beyond 256 (44.1 kHz / 256 = 172 Hz, 16 kHz * 48 = 768 kHz).
+const int kMinRateHz = 1000;
+const int kMaxRateHz = 768000;
+
+namespace {
 
 // libsndfile's MP3 decoder (mpg123) prints resync notes straight to stderr; our errors
 // must stay one line, so stderr is muted while libsndfile reads and restored afterwards.
@@ -150,6 +158,9 @@ AudioInfo decode_file(const std::string& path, int target_rate_hz, const SampleS
     if (sfinfo.channels < 1 || sfinfo.samplerate < 1)
         throw DecodeError(path + ": invalid header (channels or sample rate is zero)");
     if (sfinfo.frames == 0) throw DecodeError(path + ": no audio samples (zero-length audio)");
+    if (sfinfo.samplerate < kMinRateHz || sfinfo.samplerate > kMaxRateHz)
+        throw DecodeError(path + ": unsupported sample rate " + std::to_string(sfinfo.samplerate) + " Hz (" +
+                          std::to_string(kMinRateHz) + " to " + std::to_string(kMaxRateHz) + " Hz)");
 
     StreamResampler resampler(sfinfo.samplerate, target_rate_hz);
     const auto ch = static_cast<std::size_t>(sfinfo.channels);

@@ -16,6 +16,8 @@ struct DecodeParams {
     std::size_t block_frames = 8192;
 };
 
+extern const int kMinRateHz, kMaxRateHz;  // sample rates accepted from files and callers
+
 // Receives consecutive blocks of mono samples at the target rate.
 using SampleSink = std::function<void(const float* samples, std::size_t n)>;
 

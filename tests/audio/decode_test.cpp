@@ -128,3 +128,17 @@ TEST(Decode, NonFiniteFloatSamplesAreRejected) {
         EXPECT_NE(std::string(e.what()).find("inf.wav: sample 1234"), std::string::npos) << e.what();
     }
 }
+
+TEST(Decode, AbsurdSampleRatesAreRejectedNamingTheFile) {
+    TempDir dir;
+    const std::vector<float> x(4000, 0.1f);
+    const auto p = (dir / "rate100.wav").string();
+    ASSERT_TRUE(write_sound(p, x, 100, SF_FORMAT_WAV | SF_FORMAT_PCM_16));
+    try {
+        audio::analyze_file(p);
+        FAIL() << "no throw";
+    } catch (const audio::DecodeError& e) {
+        EXPECT_NE(std::string(e.what()).find(p + ": unsupported sample rate 100 Hz"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(audio::analyze_samples(x.data(), x.size(), 5, {}, "x"), audio::DecodeError);
+}
