@@ -103,36 +103,43 @@ AudioAnalysis analyse_aubio(AudioAnalysis a, BeatGrid g, const AnalysisOptions& 
 }  // namespace
 
 namespace {
-AudioAnalysis analyze_file_unchecked(const std::string& path, const AnalysisOptions& opts);
-}  // namespace
-
-AudioAnalysis analyze_file(const std::string& path, const AnalysisOptions& opts) {
+// Runs the chosen tracker on whatever `decode(rate, sink, warnings)` delivers.
+template <class Decode>
+AudioAnalysis analyse_decoded(const std::string& name, const AnalysisOptions& opts, Decode decode) {
     check_options(opts);
     try {
-        return analyze_file_unchecked(path, opts);
+        AudioAnalysis a;
+        if (opts.tracker == Tracker::Aubio) {
+            AubioTracker tracker;
+            a.info = decode(AubioTrackerParams{}.sample_rate_hz,
+                            [&](const float* s, std::size_t n) { tracker.push(s, n); }, a.warnings);
+            return analyse_aubio(std::move(a), tracker.finish(), opts);
+        }
+        OnsetAnalyzer onsets;
+        a.info = decode(onsets.params().sample_rate_hz, [&](const float* s, std::size_t n) { onsets.push(s, n); },
+                        a.warnings);
+        return analyse_features(std::move(a), onsets.finish(), opts);
     } catch (const DecodeError&) {
         throw;
     } catch (const std::runtime_error& e) {
         // Resampler or aubio failures still name the file, as every input error must.
-        throw DecodeError(path + ": " + e.what());
+        throw DecodeError(name + ": " + e.what());
     }
-}
-
-namespace {
-AudioAnalysis analyze_file_unchecked(const std::string& path, const AnalysisOptions& opts) {
-    AudioAnalysis a;
-    if (opts.tracker == Tracker::Aubio) {
-        AubioTracker tracker;
-        a.info = decode_file(path, AubioTrackerParams{}.sample_rate_hz,
-                             [&](const float* s, std::size_t n) { tracker.push(s, n); }, a.warnings);
-        return analyse_aubio(std::move(a), tracker.finish(), opts);
-    }
-    OnsetAnalyzer onsets;
-    a.info = decode_file(path, onsets.params().sample_rate_hz,
-                         [&](const float* s, std::size_t n) { onsets.push(s, n); }, a.warnings);
-    return analyse_features(std::move(a), onsets.finish(), opts);
 }
 }  // namespace
+
+AudioAnalysis analyze_file(const std::string& path, const AnalysisOptions& opts) {
+    return analyse_decoded(path, opts, [&](int rate, const SampleSink& sink, std::vector<std::string>& w) {
+        return decode_file(path, rate, sink, w);
+    });
+}
+
+AudioAnalysis analyze_encoded(const void* data, std::size_t size, const std::string& name,
+                              const AnalysisOptions& opts) {
+    return analyse_decoded(name, opts, [&](int rate, const SampleSink& sink, std::vector<std::string>& w) {
+        return decode_memory(data, size, name, rate, sink, w);
+    });
+}
 
 AudioAnalysis analyze_samples(const float* samples, std::size_t n, int sample_rate, const AnalysisOptions& opts,
                               const std::string& name) {

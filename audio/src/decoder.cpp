@@ -7,7 +7,10 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <memory>
 
 namespace choreoseg::audio {
@@ -138,11 +141,38 @@ void StreamResampler::finish(const SampleSink& sink) {
     if (!passthrough_) run(nullptr, 0, true, sink);
 }
 
-AudioInfo decode_file(const std::string& path, int target_rate_hz, const SampleSink& sink,
-                      std::vector<std::string>& warnings, const DecodeParams& params) {
-    const StderrMute mute;
-    SF_INFO sfinfo{};
-    std::unique_ptr<SNDFILE, SndfileCloser> file(sf_open(path.c_str(), SFM_READ, &sfinfo));
+namespace {
+// Bytes in memory as a libsndfile virtual file.
+struct MemoryFile {
+    const unsigned char* data;
+    sf_count_t size;
+    sf_count_t pos = 0;
+};
+
+SF_VIRTUAL_IO memory_io() {
+    SF_VIRTUAL_IO io{};
+    io.get_filelen = [](void* u) { return static_cast<MemoryFile*>(u)->size; };
+    io.seek = [](sf_count_t off, int whence, void* u) {
+        auto* m = static_cast<MemoryFile*>(u);
+        const sf_count_t base = whence == SEEK_SET ? 0 : whence == SEEK_CUR ? m->pos : m->size;
+        m->pos = std::clamp<sf_count_t>(base + off, 0, m->size);
+        return m->pos;
+    };
+    io.read = [](void* dst, sf_count_t n, void* u) {
+        auto* m = static_cast<MemoryFile*>(u);
+        const sf_count_t k = std::max<sf_count_t>(0, std::min(n, m->size - m->pos));
+        if (k > 0) std::memcpy(dst, m->data + m->pos, static_cast<std::size_t>(k));
+        m->pos += k;
+        return k;
+    };
+    io.write = [](const void*, sf_count_t, void*) { return sf_count_t{0}; };
+    io.tell = [](void* u) { return static_cast<MemoryFile*>(u)->pos; };
+    return io;
+}
+
+AudioInfo decode_open(SNDFILE* opened, SF_INFO sfinfo, const std::string& path, int target_rate_hz,
+                      const SampleSink& sink, std::vector<std::string>& warnings, const DecodeParams& params) {
+    std::unique_ptr<SNDFILE, SndfileCloser> file(opened);
     if (!file) {
         const int err = sf_error(nullptr);
         // libsndfile reports an undecodable MP3 as a "system" error; say what it means.
@@ -193,6 +223,26 @@ AudioInfo decode_file(const std::string& path, int target_rate_hz, const SampleS
     resampler.finish(sink);
     info.duration_s = static_cast<double>(total) / sfinfo.samplerate;
     return info;
+}
+}  // namespace
+
+AudioInfo decode_file(const std::string& path, int target_rate_hz, const SampleSink& sink,
+                      std::vector<std::string>& warnings, const DecodeParams& params) {
+    const StderrMute mute;
+    SF_INFO sfinfo{};
+    SNDFILE* f = sf_open(path.c_str(), SFM_READ, &sfinfo);
+    return decode_open(f, sfinfo, path, target_rate_hz, sink, warnings, params);
+}
+
+AudioInfo decode_memory(const void* data, std::size_t size, const std::string& name, int target_rate_hz,
+                        const SampleSink& sink, std::vector<std::string>& warnings, const DecodeParams& params) {
+    const StderrMute mute;
+    MemoryFile mem{static_cast<const unsigned char*>(data), static_cast<sf_count_t>(size)};
+    SF_VIRTUAL_IO io = memory_io();
+    SF_INFO sfinfo{};
+    SNDFILE* f = size ? sf_open_virtual(&io, SFM_READ, &sfinfo, &mem) : nullptr;
+    if (!size) throw DecodeError(name + ": cannot decode: empty input");
+    return decode_open(f, sfinfo, name, target_rate_hz, sink, warnings, params);
 }
 
 }  // namespace choreoseg::audio

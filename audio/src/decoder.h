@@ -70,4 +70,8 @@ private:
 AudioInfo decode_file(const std::string& path, int target_rate_hz, const SampleSink& sink,
                       std::vector<std::string>& warnings, const DecodeParams& params = {});
 
+// The same from an encoded file held in memory (`name` stands in for the path in messages).
+AudioInfo decode_memory(const void* data, std::size_t size, const std::string& name, int target_rate_hz,
+                        const SampleSink& sink, std::vector<std::string>& warnings, const DecodeParams& params = {});
+
 }  // namespace choreoseg::audio

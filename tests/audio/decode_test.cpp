@@ -142,3 +142,24 @@ TEST(Decode, AbsurdSampleRatesAreRejectedNamingTheFile) {
     }
     EXPECT_THROW(audio::analyze_samples(x.data(), x.size(), 5, {}, "x"), audio::DecodeError);
 }
+
+TEST(Decode, EncodedBytesInMemoryGiveTheSameResultAsTheFile) {
+    const auto& s = spec();
+    TempDir dir;
+    const auto p = (dir / "a.flac").string();
+    ASSERT_TRUE(write_sound(p, render_drums(s), s.rate, SF_FORMAT_FLAC | SF_FORMAT_PCM_16, 2));
+    const auto bytes = read_file(p);
+    const auto from_file = audio::analyze_file(p);
+    const auto from_memory = audio::analyze_encoded(bytes.data(), bytes.size(), "mem.flac");
+    EXPECT_EQ(from_memory.info.path, "mem.flac");
+    EXPECT_EQ(from_memory.info.channels, 2);
+    EXPECT_EQ(from_memory.grid.beats, from_file.grid.beats);
+    EXPECT_THROW(audio::analyze_encoded(bytes.data(), 0, "empty"), audio::DecodeError);
+    // A FLAC cut after its header: an error naming it, or a (beatless) result of what is there.
+    try {
+        const auto cut = audio::analyze_encoded(bytes.data(), 100, "cut");
+        EXPECT_TRUE(cut.grid.beats.empty());
+    } catch (const audio::DecodeError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("cut: ", 0), 0u) << e.what();
+    }
+}

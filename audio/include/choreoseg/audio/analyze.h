@@ -48,6 +48,11 @@ public:
 // (inconsistent options).
 AudioAnalysis analyze_file(const std::string& path, const AnalysisOptions& opts = {});
 
+// The same analysis of an encoded file (WAV, FLAC, OGG, MP3 bytes) held in memory, e.g. for
+// fuzzing; `name` stands in for the path in messages and AudioInfo::path.
+AudioAnalysis analyze_encoded(const void* data, std::size_t size, const std::string& name,
+                              const AnalysisOptions& opts = {});
+
 // The same analysis on mono samples already in memory (tests, generators). `name` is used in
 // messages and AudioInfo::path.
 AudioAnalysis analyze_samples(const float* samples, std::size_t n, int sample_rate,
