@@ -29,15 +29,17 @@ struct PipelineParams {
 void check_options(const AnalysisOptions& o) {
     if (!(o.min_bpm > 0) || !(o.max_bpm > o.min_bpm) || !std::isfinite(o.max_bpm))
         throw std::invalid_argument("--min-bpm/--max-bpm: need 0 < min < max");
-    if (o.bpm && (!(*o.bpm > 0) || !std::isfinite(*o.bpm))) throw std::invalid_argument("--bpm must be positive");
-    if (o.meter && (*o.meter < 1 || *o.meter > 16)) throw std::invalid_argument("--meter must be 1..16");
+    if (o.bpm && (!(*o.bpm > 0) || !std::isfinite(*o.bpm)))
+        throw std::invalid_argument("--bpm must be positive");
+    if (o.meter && (*o.meter < 1 || *o.meter > 16))
+        throw std::invalid_argument("--meter must be 1..16");
     if (o.first_downbeat_s && (!std::isfinite(*o.first_downbeat_s) || *o.first_downbeat_s < 0))
         throw std::invalid_argument("--first-downbeat must be a time >= 0");
 }
 
 void grid_from_beats(AudioAnalysis& a, const std::vector<double>& beat_frames, double fps,
-                     const OnsetFeatures& f, const std::vector<float>& novelty, const AnalysisOptions& opts,
-                     const TempoEstimate& est, double offset_s) {
+                     const OnsetFeatures& f, const std::vector<float>& novelty,
+                     const AnalysisOptions& opts, const TempoEstimate& est, double offset_s) {
     BeatGrid& g = a.grid;
     g.beats.clear();
     for (double b : beat_frames) {
@@ -66,7 +68,9 @@ AudioAnalysis analyse_features(AudioAnalysis a, OnsetFeatures f, const AnalysisO
     const PipelineParams pp;
     const double fps = f.frame_rate_hz;
     a.frame_rate_hz = fps;
-    const double loudest = f.frame_energy.empty() ? 0.0 : *std::max_element(f.frame_energy.begin(), f.frame_energy.end());
+    const double loudest = f.frame_energy.empty()
+                               ? 0.0
+                               : *std::max_element(f.frame_energy.begin(), f.frame_energy.end());
     if (loudest < pp.silence_mean_square) {
         a.warnings.push_back(a.info.path + ": no beat found (silence)");
         return a;
@@ -75,8 +79,9 @@ AudioAnalysis analyse_features(AudioAnalysis a, OnsetFeatures f, const AnalysisO
     const TempoEstimator tempo(fps, opts.min_bpm, opts.max_bpm);
     const auto est = tempo.global(a.novelty, opts.bpm, pp.hold_bpm_pct);
     if (!est) {
-        a.warnings.push_back(a.info.path +
-                             ": no beat found (no periodic onsets: noise, a held sound, or too short)");
+        a.warnings.push_back(
+            a.info.path +
+            ": no beat found (no periodic onsets: noise, a held sound, or too short)");
         return a;
     }
     std::optional<double> hold;
@@ -94,7 +99,8 @@ AudioAnalysis analyse_aubio(AudioAnalysis a, BeatGrid g, const AnalysisOptions& 
     }
     if (opts.meter) g.meter = *opts.meter;
     std::size_t first = 0;
-    if (opts.first_downbeat_s) first = *g.nearest_beat(*opts.first_downbeat_s) % static_cast<std::size_t>(g.meter);
+    if (opts.first_downbeat_s)
+        first = *g.nearest_beat(*opts.first_downbeat_s) % static_cast<std::size_t>(g.meter);
     assign_downbeats(g, first);
     assign_eight_counts(g, 0);
     a.grid = std::move(g);
@@ -111,13 +117,15 @@ AudioAnalysis analyse_decoded(const std::string& name, const AnalysisOptions& op
         AudioAnalysis a;
         if (opts.tracker == Tracker::Aubio) {
             AubioTracker tracker;
-            a.info = decode(AubioTrackerParams{}.sample_rate_hz,
-                            [&](const float* s, std::size_t n) { tracker.push(s, n); }, a.warnings);
+            a.info = decode(
+                AubioTrackerParams{}.sample_rate_hz,
+                [&](const float* s, std::size_t n) { tracker.push(s, n); }, a.warnings);
             return analyse_aubio(std::move(a), tracker.finish(), opts);
         }
         OnsetAnalyzer onsets;
-        a.info = decode(onsets.params().sample_rate_hz, [&](const float* s, std::size_t n) { onsets.push(s, n); },
-                        a.warnings);
+        a.info = decode(
+            onsets.params().sample_rate_hz,
+            [&](const float* s, std::size_t n) { onsets.push(s, n); }, a.warnings);
         return analyse_features(std::move(a), onsets.finish(), opts);
     } catch (const DecodeError&) {
         throw;
@@ -129,25 +137,29 @@ AudioAnalysis analyse_decoded(const std::string& name, const AnalysisOptions& op
 }  // namespace
 
 AudioAnalysis analyze_file(const std::string& path, const AnalysisOptions& opts) {
-    return analyse_decoded(path, opts, [&](int rate, const SampleSink& sink, std::vector<std::string>& w) {
-        return decode_file(path, rate, sink, w);
-    });
+    return analyse_decoded(path, opts,
+                           [&](int rate, const SampleSink& sink, std::vector<std::string>& w) {
+                               return decode_file(path, rate, sink, w);
+                           });
 }
 
 AudioAnalysis analyze_encoded(const void* data, std::size_t size, const std::string& name,
                               const AnalysisOptions& opts) {
-    return analyse_decoded(name, opts, [&](int rate, const SampleSink& sink, std::vector<std::string>& w) {
-        return decode_memory(data, size, name, rate, sink, w);
-    });
+    return analyse_decoded(name, opts,
+                           [&](int rate, const SampleSink& sink, std::vector<std::string>& w) {
+                               return decode_memory(data, size, name, rate, sink, w);
+                           });
 }
 
-AudioAnalysis analyze_samples(const float* samples, std::size_t n, int sample_rate, const AnalysisOptions& opts,
-                              const std::string& name) {
+AudioAnalysis analyze_samples(const float* samples, std::size_t n, int sample_rate,
+                              const AnalysisOptions& opts, const std::string& name) {
     check_options(opts);
     if (sample_rate < kMinRateHz || sample_rate > kMaxRateHz)
-        throw DecodeError(name + ": unsupported sample rate " + std::to_string(sample_rate) + " Hz");
+        throw DecodeError(name + ": unsupported sample rate " + std::to_string(sample_rate) +
+                          " Hz");
     for (std::size_t i = 0; i < n; ++i)
-        if (!std::isfinite(samples[i])) throw DecodeError(name + ": sample " + std::to_string(i) + " is NaN or infinite");
+        if (!std::isfinite(samples[i]))
+            throw DecodeError(name + ": sample " + std::to_string(i) + " is NaN or infinite");
     AudioAnalysis a;
     a.info = AudioInfo{name, sample_rate, 1, static_cast<double>(n) / sample_rate};
     if (n == 0) throw DecodeError(name + ": no audio samples (zero-length audio)");

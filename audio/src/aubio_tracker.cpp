@@ -34,7 +34,9 @@ void bind(void* lib, F& f, const char* name) {
 const AubioApi& aubio_api() {
     static const AubioApi api = [] {
         void* lib = dlopen("libaubio.so.5", RTLD_NOW | RTLD_LOCAL);
-        if (!lib) throw std::runtime_error(std::string("aubio tracker: cannot load libaubio.so.5: ") + dlerror());
+        if (!lib)
+            throw std::runtime_error(std::string("aubio tracker: cannot load libaubio.so.5: ") +
+                                     dlerror());
         AubioApi a;
         bind(lib, a.new_tempo, "new_aubio_tempo");
         bind(lib, a.del_tempo, "del_aubio_tempo");
@@ -53,7 +55,7 @@ const AubioApi& aubio_api() {
 AubioTracker::AubioTracker(const AubioTrackerParams& p) : p_(p) {
     const auto& api = aubio_api();
     tempo_ = api.new_tempo("default", static_cast<uint_t>(p_.window), static_cast<uint_t>(p_.hop),
-                             static_cast<uint_t>(p_.sample_rate_hz));
+                           static_cast<uint_t>(p_.sample_rate_hz));
     if (!tempo_) throw std::runtime_error("aubio: cannot create tempo tracker");
     in_ = api.new_vec(static_cast<uint_t>(p_.hop));
     out_ = api.new_vec(1);
@@ -89,7 +91,8 @@ BeatGrid AubioTracker::finish() {
     BeatGrid g;
     g.meter = 4;
     g.beats = beats_;
-    if (!beats_.empty() && last_bpm_ > 0) g.tempo = Tempo{last_bpm_, std::clamp(last_conf_, 0.0, 1.0)};
+    if (!beats_.empty() && last_bpm_ > 0)
+        g.tempo = Tempo{last_bpm_, std::clamp(last_conf_, 0.0, 1.0)};
     assign_downbeats(g, 0);
     assign_eight_counts(g, 0);
     return g;

@@ -17,7 +17,7 @@ struct AubioTrackerParams {
 
 // Feeds mono samples at params.sample_rate_hz; collects aubio's beats and tempo.
 class AubioTracker {
-public:
+  public:
     explicit AubioTracker(const AubioTrackerParams& p = {});
     ~AubioTracker();
     AubioTracker(const AubioTracker&) = delete;
@@ -26,7 +26,7 @@ public:
     // aubio has no downbeats: the grid's bars start at its first beat, every 4 beats.
     BeatGrid finish();
 
-private:
+  private:
     AubioTrackerParams p_;
     void* tempo_ = nullptr;  // aubio_tempo_t*
     void* in_ = nullptr;     // fvec_t*

@@ -16,7 +16,8 @@ double window_max(const std::vector<float>& x, double frame, int r) {
     const long c = std::lround(frame);
     float m = 0;
     for (long i = c - r; i <= c + r; ++i)
-        if (i >= 0 && i < static_cast<long>(x.size())) m = std::max(m, x[static_cast<std::size_t>(i)]);
+        if (i >= 0 && i < static_cast<long>(x.size()))
+            m = std::max(m, x[static_cast<std::size_t>(i)]);
     return m;
 }
 
@@ -26,7 +27,8 @@ std::vector<Chroma> beat_chroma(const std::vector<double>& beats, const OnsetFea
     const std::size_t n = f.frames();
     for (std::size_t i = 0; i < beats.size(); ++i) {
         const auto a = static_cast<std::size_t>(std::max(0.0, beats[i]));
-        const double end = i + 1 < beats.size() ? beats[i + 1] : beats[i] + (i > 0 ? beats[i] - beats[i - 1] : 50);
+        const double end =
+            i + 1 < beats.size() ? beats[i + 1] : beats[i] + (i > 0 ? beats[i] - beats[i - 1] : 50);
         const auto b = std::min(n, static_cast<std::size_t>(std::max(0.0, end)));
         Chroma c{};
         for (std::size_t t = a; t < b; ++t)
@@ -53,7 +55,8 @@ std::vector<double> chroma_change(const std::vector<Chroma>& c, std::size_t span
             for (std::size_t j = 0; j < 12; ++j) after[j] += c[i + k][j];
         if (!nb || !na) continue;
         double dot = 0, n1 = 0, n2 = 0;
-        for (std::size_t j = 0; j < 12; ++j) dot += before[j] * after[j], n1 += before[j] * before[j], n2 += after[j] * after[j];
+        for (std::size_t j = 0; j < 12; ++j)
+            dot += before[j] * after[j], n1 += before[j] * before[j], n2 += after[j] * after[j];
         if (n1 > 0 && n2 > 0) out[i] = 1 - dot / std::sqrt(n1 * n2);
     }
     return out;
@@ -90,7 +93,8 @@ double energy_between_frames(const OnsetFeatures& f, double a, double b) {
     a = std::clamp(a, 0.0, n);
     b = std::clamp(b, 0.0, n);
     double s = 0;
-    for (auto t = static_cast<std::size_t>(a); t < static_cast<std::size_t>(b); ++t) s += f.frame_energy[t];
+    for (auto t = static_cast<std::size_t>(a); t < static_cast<std::size_t>(b); ++t)
+        s += f.frame_energy[t];
     return b > a ? s / (b - a) : 0;
 }
 }  // namespace
@@ -110,7 +114,8 @@ BarResult analyse_bars(const std::vector<double>& beats, const OnsetFeatures& f,
     const auto chroma = beat_chroma(beats, f);
     auto bar_score = [&](std::size_t m, std::size_t phase) {
         const auto harm = chroma_change(chroma, m);
-        return p.kick_weight * contrast(kick, m, phase) + p.harmony_weight * contrast(harm, m, phase) +
+        return p.kick_weight * contrast(kick, m, phase) +
+               p.harmony_weight * contrast(harm, m, phase) +
                p.accent_weight * contrast(accent, m, phase);
     };
     double best = -1e300;
@@ -130,12 +135,14 @@ BarResult analyse_bars(const std::vector<double>& beats, const OnsetFeatures& f,
     const auto harm2 = chroma_change(chroma, 2 * um);
     std::vector<float> bright_curve(f.frames());
     for (std::size_t t = 0; t < f.frames(); ++t)
-        bright_curve[t] = f.band_flux[t * kBands + kBands - 2] + f.band_flux[t * kBands + kBands - 1];
+        bright_curve[t] =
+            f.band_flux[t * kBands + kBands - 2] + f.band_flux[t * kBands + kBands - 1];
     std::vector<std::size_t> downs;
     for (std::size_t i = res.first_downbeat; i < beats.size(); i += um) downs.push_back(i);
     std::vector<double> c_harm, c_step, c_bright, c_fill;
     for (std::size_t i : downs) {
-        const double beat = i + 1 < beats.size() ? beats[i + 1] - beats[i] : beats[i] - beats[i - 1];
+        const double beat =
+            i + 1 < beats.size() ? beats[i + 1] - beats[i] : beats[i] - beats[i - 1];
         const double bar = static_cast<double>(um) * beat;
         const double before = energy_between_frames(f, beats[i] - bar, beats[i]);
         const double after = energy_between_frames(f, beats[i], beats[i] + bar);
@@ -146,18 +153,22 @@ BarResult analyse_bars(const std::vector<double>& beats, const OnsetFeatures& f,
         double fill = 0;
         const auto a0 = static_cast<long>(std::lround(beats[i] - beat + p.search_frames));
         const auto a1 = static_cast<long>(std::lround(beats[i] - p.search_frames));
-        for (long t = std::max(0L, a0); t < a1 && t < static_cast<long>(novelty.size()); ++t) fill += novelty[static_cast<std::size_t>(t)];
+        for (long t = std::max(0L, a0); t < a1 && t < static_cast<long>(novelty.size()); ++t)
+            fill += novelty[static_cast<std::size_t>(t)];
         c_fill.push_back(fill);
     }
     std::array<double, 2> phrase{};
     std::array<int, 2> counts{};
     for (std::size_t k = 0; k < downs.size(); ++k) {
-        phrase[k % 2] += p.phrase_harmony_weight * standardised(c_harm, k) + p.phrase_energy_weight * standardised(c_step, k) +
-                         p.phrase_accent_weight * standardised(c_bright, k) + p.phrase_fill_weight * standardised(c_fill, k);
+        phrase[k % 2] += p.phrase_harmony_weight * standardised(c_harm, k) +
+                         p.phrase_energy_weight * standardised(c_step, k) +
+                         p.phrase_accent_weight * standardised(c_bright, k) +
+                         p.phrase_fill_weight * standardised(c_fill, k);
         ++counts[k % 2];
     }
     res.eight_count_phase = 0;
-    if (counts[0] && counts[1] && phrase[1] / counts[1] > phrase[0] / counts[0]) res.eight_count_phase = 1;
+    if (counts[0] && counts[1] && phrase[1] / counts[1] > phrase[0] / counts[0])
+        res.eight_count_phase = 1;
     if (first_downbeat_beat) {
         // The given downbeat starts an 8-count.
         const std::size_t idx = (*first_downbeat_beat - res.first_downbeat) / um;

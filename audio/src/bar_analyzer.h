@@ -12,11 +12,12 @@ namespace choreoseg::audio {
 
 struct BarParams {
     // Weights chosen on the whole dev set (GTZAN + synthetic), see docs/beat-accuracy.md.
-    double kick_weight = 2.0;           // kick onsets mark bar starts: the best single cue on the dev set
-    double harmony_weight = 1.0;        // chords change on the bar line
+    double kick_weight = 2.0;     // kick onsets mark bar starts: the best single cue on the dev set
+    double harmony_weight = 1.0;  // chords change on the bar line
     double accent_weight = 0.5;
-    double triple_margin = 0.3;         // 3/4 must win by this (z units): 4/4 is far more common
-    double phrase_harmony_weight = 0.5; // two-bar harmonic change at an 8-count start (weak on the dev set)
+    double triple_margin = 0.3;  // 3/4 must win by this (z units): 4/4 is far more common
+    double phrase_harmony_weight =
+        0.5;  // two-bar harmonic change at an 8-count start (weak on the dev set)
     double phrase_energy_weight = 0.5;  // loudness step at an 8-count start (sections begin on 1)
     double phrase_accent_weight = 1.0;  // crash (bright onset) on the downbeat that starts a phrase
     double phrase_fill_weight = 1.0;    // drum fill in the beat that leads into a phrase
@@ -25,7 +26,7 @@ struct BarParams {
 
 struct BarResult {
     int meter = 4;
-    std::size_t first_downbeat = 0;  // beat index
+    std::size_t first_downbeat = 0;     // beat index
     std::size_t eight_count_phase = 0;  // 0 or 1 among the downbeats
 };
 

@@ -107,7 +107,8 @@ BeatGrid make_manual_grid(const ManualGridSpec& spec) {
     grid.meter = spec.meter;
     grid.tempo = Tempo{spec.bpm, 1.0};
     const double period = 60.0 / spec.bpm;
-    // Extend backwards so that a first downbeat given before the first beat still lands on the grid.
+    // Extend backwards so that a first downbeat given before the first beat still lands on the
+    // grid.
     double start = spec.first_beat_s;
     if (spec.first_downbeat_s && *spec.first_downbeat_s < start) {
         start -= std::ceil((start - *spec.first_downbeat_s) / period - 1e-9) * period;

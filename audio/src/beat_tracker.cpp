@@ -13,27 +13,32 @@ double kick_evidence(const std::vector<float>& kick, double frame, int radius) {
     const long c = std::lround(frame);
     float m = 0;
     for (long i = c - radius; i <= c + radius; ++i)
-        if (i >= 0 && i < static_cast<long>(kick.size())) m = std::max(m, kick[static_cast<std::size_t>(i)]);
+        if (i >= 0 && i < static_cast<long>(kick.size()))
+            m = std::max(m, kick[static_cast<std::size_t>(i)]);
     return m;
 }
 }  // namespace
 
 std::vector<double> shift_to_offbeats(const std::vector<double>& beats) {
     std::vector<double> out;
-    for (std::size_t i = 0; i + 1 < beats.size(); ++i) out.push_back(0.5 * (beats[i] + beats[i + 1]));
+    for (std::size_t i = 0; i + 1 < beats.size(); ++i)
+        out.push_back(0.5 * (beats[i] + beats[i + 1]));
     return out;
 }
 
-std::vector<double> track_beats(const std::vector<float>& novelty, const std::vector<double>& period,
-                                const OnsetFeatures& features, const BeatTrackerParams& p) {
+std::vector<double> track_beats(const std::vector<float>& novelty,
+                                const std::vector<double>& period, const OnsetFeatures& features,
+                                const BeatTrackerParams& p) {
     const std::size_t n = novelty.size();
     if (n == 0) return {};
     std::vector<double> score(n, 0.0);
     std::vector<long> back(n, -1);
     for (std::size_t t = 0; t < n; ++t) {
         const double T = period[t];
-        const long a = static_cast<long>(t) - static_cast<long>(std::lround(p.max_interval_ratio * T));
-        const long b = static_cast<long>(t) - static_cast<long>(std::lround(p.min_interval_ratio * T));
+        const long a =
+            static_cast<long>(t) - static_cast<long>(std::lround(p.max_interval_ratio * T));
+        const long b =
+            static_cast<long>(t) - static_cast<long>(std::lround(p.min_interval_ratio * T));
         double best = 0;  // starting a new chain here costs nothing: beats may begin anywhere
         long arg = -1;
         for (long q = std::max(0L, a); q <= b; ++q) {
@@ -80,7 +85,8 @@ std::vector<double> track_beats(const std::vector<float>& novelty, const std::ve
             const double T0 = beats[1] - beats[0];
             if (beats[0] - T0 / 2 >= 0) shifted.insert(shifted.begin(), beats[0] - T0 / 2);
             const double T1 = beats.back() - beats[beats.size() - 2];
-            if (beats.back() + T1 / 2 < static_cast<double>(n)) shifted.push_back(beats.back() + T1 / 2);
+            if (beats.back() + T1 / 2 < static_cast<double>(n))
+                shifted.push_back(beats.back() + T1 / 2);
             beats = shifted;
         }
     }
@@ -92,7 +98,8 @@ std::vector<double> track_beats(const std::vector<float>& novelty, const std::ve
     const double floor_e = loud * std::pow(10.0, p.silence_db / 10.0);
     auto audible = [&](double frame) {
         const long c = std::lround(frame);
-        const long r = std::lround(period[std::min<std::size_t>(static_cast<std::size_t>(std::max(0L, c)), n - 1)] / 2);
+        const long r = std::lround(
+            period[std::min<std::size_t>(static_cast<std::size_t>(std::max(0L, c)), n - 1)] / 2);
         for (long i = c - r; i <= c + r; ++i)
             if (i >= 0 && i < static_cast<long>(features.frame_energy.size()) &&
                 features.frame_energy[static_cast<std::size_t>(i)] > floor_e)
@@ -106,14 +113,17 @@ std::vector<double> track_beats(const std::vector<float>& novelty, const std::ve
     // beats at either end must show an onset of their own.
     if (beats.size() >= 4) {
         std::vector<double> strength(beats.size());
-        for (std::size_t i = 0; i < beats.size(); ++i) strength[i] = kick_evidence(novelty, beats[i], p.kick_search_frames);
+        for (std::size_t i = 0; i < beats.size(); ++i)
+            strength[i] = kick_evidence(novelty, beats[i], p.kick_search_frames);
         auto sorted = strength;
-        std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+        std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
+                         sorted.end());
         const double floor_s = p.end_onset_ratio * sorted[sorted.size() / 2];
         std::size_t a = 0, b = beats.size();
         while (a < b && strength[a] < floor_s) ++a;
         while (b > a && strength[b - 1] < floor_s) --b;
-        beats = std::vector<double>(beats.begin() + static_cast<long>(a), beats.begin() + static_cast<long>(b));
+        beats = std::vector<double>(beats.begin() + static_cast<long>(a),
+                                    beats.begin() + static_cast<long>(b));
     }
     return beats;
 }

@@ -8,12 +8,18 @@ namespace choreoseg::audio {
 
 const char* to_string(BpmRelation r) {
     switch (r) {
-        case BpmRelation::Same: return "same";
-        case BpmRelation::Double: return "double";
-        case BpmRelation::Half: return "half";
-        case BpmRelation::ThreeHalves: return "three_halves";
-        case BpmRelation::TwoThirds: return "two_thirds";
-        case BpmRelation::Other: return "other";
+        case BpmRelation::Same:
+            return "same";
+        case BpmRelation::Double:
+            return "double";
+        case BpmRelation::Half:
+            return "half";
+        case BpmRelation::ThreeHalves:
+            return "three_halves";
+        case BpmRelation::TwoThirds:
+            return "two_thirds";
+        case BpmRelation::Other:
+            return "other";
     }
     return "other";
 }
@@ -26,8 +32,10 @@ BpmCheck check_bpm(double manual_bpm, double estimated_bpm, double tolerance_pct
     c.ratio = estimated_bpm / manual_bpm;
     const double tol = tolerance_pct / 100.0;
     static const std::pair<double, BpmRelation> kRelations[] = {
-        {1.0, BpmRelation::Same},         {2.0, BpmRelation::Double},
-        {0.5, BpmRelation::Half},         {1.5, BpmRelation::ThreeHalves},
+        {1.0, BpmRelation::Same},
+        {2.0, BpmRelation::Double},
+        {0.5, BpmRelation::Half},
+        {1.5, BpmRelation::ThreeHalves},
         {2.0 / 3.0, BpmRelation::TwoThirds}};
     for (const auto& [r, rel] : kRelations) {
         if (std::abs(c.ratio / r - 1.0) <= tol) {

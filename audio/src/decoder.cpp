@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "decoder.h"
 
+#include <fcntl.h>
 #include <samplerate.h>
 #include <sndfile.h>
-
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -31,7 +30,7 @@ namespace {
 // libsndfile's MP3 decoder (mpg123) prints resync notes straight to stderr; our errors
 // must stay one line, so stderr is muted while libsndfile reads and restored afterwards.
 class StderrMute {
-public:
+  public:
     StderrMute() {
         saved_ = ::dup(STDERR_FILENO);
         const int null = ::open("/dev/null", O_WRONLY);
@@ -47,7 +46,7 @@ public:
     StderrMute(const StderrMute&) = delete;
     StderrMute& operator=(const StderrMute&) = delete;
 
-private:
+  private:
     int saved_ = -1;
 };
 
@@ -94,7 +93,8 @@ StreamResampler::StreamResampler(int from_rate_hz, int to_rate_hz, const Resampl
     ratio_ = static_cast<double>(to_rate_hz) / from_rate_hz;
     if (passthrough_) return;
     if (to_rate_hz < from_rate_hz)
-        lowpass_.emplace_back(p.cutoff_fraction * to_rate_hz, static_cast<double>(from_rate_hz), p.lowpass_order);
+        lowpass_.emplace_back(p.cutoff_fraction * to_rate_hz, static_cast<double>(from_rate_hz),
+                              p.lowpass_order);
     int err = 0;
     state_ = src_new(kConverter, 1, &err);
     if (!state_) throw std::runtime_error(std::string("resampler: ") + src_strerror(err));
@@ -118,7 +118,8 @@ void StreamResampler::run(const float* in, std::size_t n, bool last, const Sampl
         const int err = src_process(static_cast<SRC_STATE*>(state_), &d);
         if (err) throw std::runtime_error(std::string("resampler: ") + src_strerror(err));
         used += static_cast<std::size_t>(d.input_frames_used);
-        if (d.output_frames_gen > 0) sink(out_.data(), static_cast<std::size_t>(d.output_frames_gen));
+        if (d.output_frames_gen > 0)
+            sink(out_.data(), static_cast<std::size_t>(d.output_frames_gen));
         if (used >= n && (!last || d.output_frames_gen == 0)) break;
     }
 }
@@ -171,7 +172,8 @@ SF_VIRTUAL_IO memory_io() {
 }
 
 AudioInfo decode_open(SNDFILE* opened, SF_INFO sfinfo, const std::string& path, int target_rate_hz,
-                      const SampleSink& sink, std::vector<std::string>& warnings, const DecodeParams& params) {
+                      const SampleSink& sink, std::vector<std::string>& warnings,
+                      const DecodeParams& params) {
     std::unique_ptr<SNDFILE, SndfileCloser> file(opened);
     if (!file) {
         const int err = sf_error(nullptr);
@@ -189,8 +191,9 @@ AudioInfo decode_open(SNDFILE* opened, SF_INFO sfinfo, const std::string& path, 
         throw DecodeError(path + ": invalid header (channels or sample rate is zero)");
     if (sfinfo.frames == 0) throw DecodeError(path + ": no audio samples (zero-length audio)");
     if (sfinfo.samplerate < kMinRateHz || sfinfo.samplerate > kMaxRateHz)
-        throw DecodeError(path + ": unsupported sample rate " + std::to_string(sfinfo.samplerate) + " Hz (" +
-                          std::to_string(kMinRateHz) + " to " + std::to_string(kMaxRateHz) + " Hz)");
+        throw DecodeError(path + ": unsupported sample rate " + std::to_string(sfinfo.samplerate) +
+                          " Hz (" + std::to_string(kMinRateHz) + " to " +
+                          std::to_string(kMaxRateHz) + " Hz)");
 
     StreamResampler resampler(sfinfo.samplerate, target_rate_hz);
     const auto ch = static_cast<std::size_t>(sfinfo.channels);
@@ -207,7 +210,8 @@ AudioInfo decode_open(SNDFILE* opened, SF_INFO sfinfo, const std::string& path, 
             float s = 0;
             for (std::size_t c = 0; c < ch; ++c) s += interleaved[i * ch + c];
             if (!std::isfinite(s))
-                throw DecodeError(path + ": sample " + std::to_string(total + static_cast<sf_count_t>(i)) +
+                throw DecodeError(path + ": sample " +
+                                  std::to_string(total + static_cast<sf_count_t>(i)) +
                                   " is NaN or infinite");
             mono[i] = s * scale;
         }
@@ -218,8 +222,9 @@ AudioInfo decode_open(SNDFILE* opened, SF_INFO sfinfo, const std::string& path, 
         throw DecodeError(path + ": cannot decode: " + sf_strerror(file.get()));
     if (total == 0) throw DecodeError(path + ": no audio samples could be decoded");
     if (sfinfo.frames > 0 && sfinfo.frames != SF_COUNT_MAX && total < sfinfo.frames)
-        warnings.push_back(path + ": file is truncated: header declares " + std::to_string(sfinfo.frames) +
-                           " frames, decoded " + std::to_string(total));
+        warnings.push_back(path + ": file is truncated: header declares " +
+                           std::to_string(sfinfo.frames) + " frames, decoded " +
+                           std::to_string(total));
     resampler.finish(sink);
     info.duration_s = static_cast<double>(total) / sfinfo.samplerate;
     return info;
@@ -234,8 +239,9 @@ AudioInfo decode_file(const std::string& path, int target_rate_hz, const SampleS
     return decode_open(f, sfinfo, path, target_rate_hz, sink, warnings, params);
 }
 
-AudioInfo decode_memory(const void* data, std::size_t size, const std::string& name, int target_rate_hz,
-                        const SampleSink& sink, std::vector<std::string>& warnings, const DecodeParams& params) {
+AudioInfo decode_memory(const void* data, std::size_t size, const std::string& name,
+                        int target_rate_hz, const SampleSink& sink,
+                        std::vector<std::string>& warnings, const DecodeParams& params) {
     const StderrMute mute;
     MemoryFile mem{static_cast<const unsigned char*>(data), static_cast<sf_count_t>(size)};
     SF_VIRTUAL_IO io = memory_io();

@@ -23,11 +23,11 @@ using SampleSink = std::function<void(const float* samples, std::size_t n)>;
 
 // Anti-alias low-pass for downsampling: a cascade of Butterworth biquads (RBJ form).
 class ButterworthLowpass {
-public:
+  public:
     ButterworthLowpass(double cutoff_hz, double rate_hz, int order);
     void process(float* x, std::size_t n);
 
-private:
+  private:
     struct Biquad {
         double b0, b1, b2, a1, a2, z1 = 0, z2 = 0;
     };
@@ -38,7 +38,8 @@ struct ResampleParams {
     // Downsampling keeps everything below this fraction of the target rate (0.45 x 16 kHz =
     // 7.2 kHz: hi-hat energy stays, aliasing is gone).
     double cutoff_fraction = 0.45;
-    int lowpass_order = 8;  // 48 dB/octave: the fold-over at 8.8 kHz is down ~20 dB, above 12 kHz > 50 dB
+    int lowpass_order =
+        8;  // 48 dB/octave: the fold-over at 8.8 kHz is down ~20 dB, above 12 kHz > 50 dB
 };
 
 // Converts a mono stream from one rate to another, chunk by chunk. libsamplerate's sinc
@@ -47,7 +48,7 @@ struct ResampleParams {
 // above the new Nyquist is gone, linear interpolation of a 6x oversampled signal is exact
 // to well under the analysis' 10 ms frame.
 class StreamResampler {
-public:
+  public:
     StreamResampler(int from_rate_hz, int to_rate_hz, const ResampleParams& p = {});
     ~StreamResampler();
     StreamResampler(const StreamResampler&) = delete;
@@ -55,7 +56,7 @@ public:
     void push(const float* in, std::size_t n, const SampleSink& sink);
     void finish(const SampleSink& sink);
 
-private:
+  private:
     void run(const float* in, std::size_t n, bool last, const SampleSink& sink);
     void* state_ = nullptr;  // SRC_STATE*
     double ratio_ = 1.0;
@@ -71,7 +72,8 @@ AudioInfo decode_file(const std::string& path, int target_rate_hz, const SampleS
                       std::vector<std::string>& warnings, const DecodeParams& params = {});
 
 // The same from an encoded file held in memory (`name` stands in for the path in messages).
-AudioInfo decode_memory(const void* data, std::size_t size, const std::string& name, int target_rate_hz,
-                        const SampleSink& sink, std::vector<std::string>& warnings, const DecodeParams& params = {});
+AudioInfo decode_memory(const void* data, std::size_t size, const std::string& name,
+                        int target_rate_hz, const SampleSink& sink,
+                        std::vector<std::string>& warnings, const DecodeParams& params = {});
 
 }  // namespace choreoseg::audio

@@ -35,7 +35,8 @@ std::vector<float> low_band_onset(const OnsetFeatures& f, int lag_frames) {
     const std::size_t n = f.frames();
     std::vector<float> out(n, 0.0f);
     const auto lag = static_cast<std::size_t>(std::max(1, lag_frames));
-    for (std::size_t i = lag; i < n; ++i) out[i] = std::max(0.0f, f.low_energy[i] - f.low_energy[i - lag]);
+    for (std::size_t i = lag; i < n; ++i)
+        out[i] = std::max(0.0f, f.low_energy[i] - f.low_energy[i - lag]);
     normalise_mean(out);
     return out;
 }
@@ -45,15 +46,19 @@ std::vector<float> combine_novelty(const OnsetFeatures& f, const NoveltyParams& 
     std::vector<float> sum(n, 0.0f);
     std::vector<float> band(n);
     for (int b = 0; b < kBands; ++b) {
-        for (std::size_t i = 0; i < n; ++i) band[i] = f.band_flux[i * kBands + static_cast<std::size_t>(b)];
+        for (std::size_t i = 0; i < n; ++i)
+            band[i] = f.band_flux[i * kBands + static_cast<std::size_t>(b)];
         normalise_mean(band);
         for (std::size_t i = 0; i < n; ++i) sum[i] += band[i] / kBands;
     }
     const auto low = low_band_onset(f, p.low_onset_lag_frames);
     for (std::size_t i = 0; i < n; ++i) sum[i] += static_cast<float>(p.low_onset_weight) * low[i];
     // The first frames compare music with the zero padding before the file: not an onset.
-    for (std::size_t i = 0; i < std::min<std::size_t>(n, static_cast<std::size_t>(p.edge_frames)); ++i) sum[i] = 0;
-    auto out = detrend_rectify(sum, static_cast<int>(std::lround(p.detrend_window_s * f.frame_rate_hz)));
+    for (std::size_t i = 0; i < std::min<std::size_t>(n, static_cast<std::size_t>(p.edge_frames));
+         ++i)
+        sum[i] = 0;
+    auto out =
+        detrend_rectify(sum, static_cast<int>(std::lround(p.detrend_window_s * f.frame_rate_hz)));
     normalise_mean(out);
     return out;
 }

@@ -14,9 +14,10 @@ struct NoveltyParams {
     // over the autocorrelation (3 GTZAN clips lost their tempo at 2). The kick band decides
     // beat phase and downbeats instead (beat_tracker, bar_analyzer).
     double low_onset_weight = 0.0;
-    double detrend_window_s = 1.0;   // local mean removed over this span: loudness swells are not onsets
-    int low_onset_lag_frames = 3;    // kick energy rises over ~30 ms
-    int edge_frames = 4;             // half a 64 ms frame + the flux lag: padding, not music
+    double detrend_window_s =
+        1.0;  // local mean removed over this span: loudness swells are not onsets
+    int low_onset_lag_frames = 3;  // kick energy rises over ~30 ms
+    int edge_frames = 4;           // half a 64 ms frame + the flux lag: padding, not music
 };
 
 // Rectified, detrended onset strength per frame, mean ~1 where there is music.

@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <mutex>
-#include <cmath>
 #include <numbers>
 
 namespace choreoseg::audio {
@@ -25,7 +25,8 @@ inline float fast_log(float x) {
     const auto bits = std::bit_cast<std::uint32_t>(x);
     const float mant = std::bit_cast<float>((bits & 0x007FFFFFu) | 0x3f000000u);
     const float y = static_cast<float>(bits) * 1.1920928955078125e-7f;
-    return (y - 124.22551499f - 1.498030302f * mant - 1.72587999f / (0.3520887068f + mant)) * 0.69314718f;
+    return (y - 124.22551499f - 1.498030302f * mant - 1.72587999f / (0.3520887068f + mant)) *
+           0.69314718f;
 }
 }  // namespace
 
@@ -124,7 +125,8 @@ void OnsetAnalyzer::process_frame() {
     // Max over neighbouring bins of the earlier frame (radius freq_max_filter_bins / 2).
     const int r = params_.freq_max_filter_bins / 2;
     for (std::size_t k = 0; k < bins; ++k) {
-        const std::size_t a = k >= static_cast<std::size_t>(r) ? k - static_cast<std::size_t>(r) : 0;
+        const std::size_t a =
+            k >= static_cast<std::size_t>(r) ? k - static_cast<std::size_t>(r) : 0;
         const std::size_t b = std::min(bins - 1, k + static_cast<std::size_t>(r));
         float m = prev[a];
         for (std::size_t j = a + 1; j <= b; ++j) m = std::max(m, prev[j]);

@@ -10,16 +10,18 @@
 namespace choreoseg::audio {
 
 struct OnsetParams {
-    int sample_rate_hz = 16000;      // analysis rate: keeps everything up to 8 kHz (hi-hats), cheap
-    int hop_samples = 160;           // 100 frames/s at 16 kHz: 10 ms beat resolution
-    int frame_samples = 1024;        // 64 ms: 15.6 Hz bins resolve the 20-120 Hz kick band
-    double log_gain = 1000.0;        // log(1 + gain*|X|) with |X| in full-scale units: ~60 dB range
-    int flux_lag_frames = 2;         // compare with 20 ms earlier: onsets rise over more than one hop
-    int freq_max_filter_bins = 3;    // max over neighbouring bins before the difference: ignores vibrato
-    double low_band_lo_hz = 20.0;    // kick / bass band, where the beat sits (see beat-tracking notes)
+    int sample_rate_hz = 16000;  // analysis rate: keeps everything up to 8 kHz (hi-hats), cheap
+    int hop_samples = 160;       // 100 frames/s at 16 kHz: 10 ms beat resolution
+    int frame_samples = 1024;    // 64 ms: 15.6 Hz bins resolve the 20-120 Hz kick band
+    double log_gain = 1000.0;    // log(1 + gain*|X|) with |X| in full-scale units: ~60 dB range
+    int flux_lag_frames = 2;     // compare with 20 ms earlier: onsets rise over more than one hop
+    int freq_max_filter_bins =
+        3;  // max over neighbouring bins before the difference: ignores vibrato
+    double low_band_lo_hz =
+        20.0;  // kick / bass band, where the beat sits (see beat-tracking notes)
     double low_band_hi_hz = 120.0;
-    double chroma_lo_hz = 110.0;     // below this the 15.6 Hz bins are wider than a semitone
-    double chroma_hi_hz = 2000.0;    // above this harmonics blur the pitch classes
+    double chroma_lo_hz = 110.0;   // below this the 15.6 Hz bins are wider than a semitone
+    double chroma_hi_hz = 2000.0;  // above this harmonics blur the pitch classes
 };
 
 // Upper edges of the flux bands in Hz (the first starts at low_band_lo_hz); the low bands
@@ -37,7 +39,7 @@ struct OnsetFeatures {
 };
 
 class OnsetAnalyzer {
-public:
+  public:
     explicit OnsetAnalyzer(const OnsetParams& params = {});
     ~OnsetAnalyzer();
     OnsetAnalyzer(const OnsetAnalyzer&) = delete;
@@ -48,16 +50,16 @@ public:
     OnsetFeatures finish();
     const OnsetParams& params() const { return params_; }
 
-private:
+  private:
     void process_frame();
 
     OnsetParams params_;
-    std::vector<float> ring_;        // last frame_samples samples
+    std::vector<float> ring_;  // last frame_samples samples
     std::size_t pushed_ = 0;
     std::vector<float> window_;
     float* fft_in_ = nullptr;
-    void* fft_out_ = nullptr;        // fftwf_complex*
-    void* plan_ = nullptr;           // fftwf_plan
+    void* fft_out_ = nullptr;                  // fftwf_complex*
+    void* plan_ = nullptr;                     // fftwf_plan
     std::vector<std::vector<float>> history_;  // log magnitudes of the last flux_lag_frames frames
     std::size_t history_pos_ = 0;
     std::vector<float> logmag_, maxf_;

@@ -28,7 +28,8 @@ std::vector<double> autocorrelation(const float* x, std::size_t n, std::size_t m
     return acf;
 }
 
-TempoEstimator::TempoEstimator(double frame_rate_hz, double min_bpm, double max_bpm, const TempoParams& p)
+TempoEstimator::TempoEstimator(double frame_rate_hz, double min_bpm, double max_bpm,
+                               const TempoParams& p)
     : fps_(frame_rate_hz), min_bpm_(min_bpm), max_bpm_(max_bpm), p_(p) {}
 
 namespace {
@@ -63,7 +64,8 @@ double TempoEstimator::prior(double bpm) const {
 }
 
 std::optional<TempoEstimate> TempoEstimator::global(const std::vector<float>& novelty,
-                                                    std::optional<double> hold_bpm, double hold_pct) const {
+                                                    std::optional<double> hold_bpm,
+                                                    double hold_pct) const {
     double lo = min_bpm_, hi = max_bpm_;
     if (hold_bpm) {
         lo = *hold_bpm / (1 + hold_pct / 100);
@@ -72,7 +74,8 @@ std::optional<TempoEstimate> TempoEstimator::global(const std::vector<float>& no
     const double max_lag_f = 60.0 * fps_ / std::min(lo, min_bpm_) * p_.comb_harmonics + 2;
     const auto max_lag = static_cast<std::size_t>(max_lag_f);
     if (novelty.size() < static_cast<std::size_t>(3 * 60.0 * fps_ / hi)) return std::nullopt;
-    const auto acf = autocorrelation(novelty.data(), novelty.size(), std::min(max_lag, novelty.size() - 1));
+    const auto acf =
+        autocorrelation(novelty.data(), novelty.size(), std::min(max_lag, novelty.size() - 1));
 
     const double step = 1 + p_.grid_step_pct / 100;
     auto lag_of = [&](double bpm) { return 60.0 * fps_ / bpm; };
@@ -128,7 +131,8 @@ std::optional<TempoEstimate> TempoEstimator::global(const std::vector<float>& no
         for (double x = chosen / 1.02; x <= chosen * 1.02; x *= 1.0005) {
             double sum = 0;
             int k = 1;
-            for (; k * lag_of(x) < static_cast<double>(acf.size() - 1); ++k) sum += acf_linear(acf, k * lag_of(x));
+            for (; k * lag_of(x) < static_cast<double>(acf.size() - 1); ++k)
+                sum += acf_linear(acf, k * lag_of(x));
             if (k > 1 && sum / (k - 1) > bs) bs = sum / (k - 1), b = x;
         }
         chosen = b;
@@ -146,8 +150,8 @@ std::optional<TempoEstimate> TempoEstimator::global(const std::vector<float>& no
     mean = cnt ? mean / cnt : 0;
     est.confidence = std::clamp((est.periodicity - mean) / std::max(1e-9, 1.0 - mean), 0.0, 1.0);
     if (std::getenv("CHOREOSEG_AUDIO_DEBUG"))
-        std::fprintf(stderr, "tempo: best %.2f chosen %.2f periodicity %.3f confidence %.3f\n", best_bpm, chosen,
-                     est.periodicity, est.confidence);
+        std::fprintf(stderr, "tempo: best %.2f chosen %.2f periodicity %.3f confidence %.3f\n",
+                     best_bpm, chosen, est.periodicity, est.confidence);
     if (est.periodicity < p_.min_periodicity) return std::nullopt;
     return est;
 }
@@ -157,7 +161,8 @@ std::vector<double> TempoEstimator::local_period(const std::vector<float>& novel
     const std::size_t n = novelty.size();
     const double T0 = 60.0 * fps_ / bpm;
     if (n == 0) return {};
-    double lo = bpm * std::pow(2.0, -p_.local_range_octaves), hi = bpm * std::pow(2.0, p_.local_range_octaves);
+    double lo = bpm * std::pow(2.0, -p_.local_range_octaves),
+           hi = bpm * std::pow(2.0, p_.local_range_octaves);
     if (hold_pct) {
         lo = bpm / (1 + *hold_pct / 100);
         hi = bpm * (1 + *hold_pct / 100);
@@ -200,7 +205,7 @@ std::vector<double> TempoEstimator::local_period(const std::vector<float>& novel
             for (std::size_t j = 0; j < G; ++j) {
                 const double pct = std::abs(std::log(grid[i] / grid[j])) * 100;
                 const double cost = pct <= p_.local_smooth_pct ? p_.local_change_cost_per_pct * pct
-                                                              : p_.local_jump_cost;
+                                                               : p_.local_jump_cost;
                 const double s = score[j] - cost;
                 if (s > best) best = s, arg = j;
             }
@@ -210,7 +215,8 @@ std::vector<double> TempoEstimator::local_period(const std::vector<float>& novel
         score.swap(next);
     }
     std::vector<double> path(W);
-    std::size_t cur = static_cast<std::size_t>(std::max_element(score.begin(), score.end()) - score.begin());
+    std::size_t cur =
+        static_cast<std::size_t>(std::max_element(score.begin(), score.end()) - score.begin());
     for (std::size_t w = W; w-- > 0;) {
         path[w] = grid[cur];
         cur = back[w][cur];
@@ -218,8 +224,10 @@ std::vector<double> TempoEstimator::local_period(const std::vector<float>& novel
     std::vector<double> period(n);
     for (std::size_t t = 0; t < n; ++t) {
         double b;
-        if (t <= centres.front()) b = path.front();
-        else if (t >= centres.back()) b = path.back();
+        if (t <= centres.front())
+            b = path.front();
+        else if (t >= centres.back())
+            b = path.back();
         else {
             const std::size_t w = (t - centres.front()) / hop;
             const double f = static_cast<double>(t - centres[w]) / static_cast<double>(hop);

@@ -9,21 +9,21 @@
 namespace choreoseg::audio {
 
 struct TempoParams {
-    double prior_center_bpm = 130.0;     // dance material centres nearer 130 than 120 (notes)
-    double prior_sigma_octaves = 0.9;    // broad: the prior breaks ties, it does not pick tempi
-    double grid_step_pct = 0.5;          // candidate tempo spacing, finer than Acc1's 4% tolerance
-    int comb_harmonics = 4;              // beat, half-bar, 3 beats, bar: the comb's teeth
-    double subdivision_weight = 2.0;     // weight of "beat subdivides in two, not three" evidence
-    double candidate_refine_pct = 4.0;   // a candidate ratio may land this far from a comb peak
+    double prior_center_bpm = 130.0;    // dance material centres nearer 130 than 120 (notes)
+    double prior_sigma_octaves = 0.9;   // broad: the prior breaks ties, it does not pick tempi
+    double grid_step_pct = 0.5;         // candidate tempo spacing, finer than Acc1's 4% tolerance
+    int comb_harmonics = 4;             // beat, half-bar, 3 beats, bar: the comb's teeth
+    double subdivision_weight = 2.0;    // weight of "beat subdivides in two, not three" evidence
+    double candidate_refine_pct = 4.0;  // a candidate ratio may land this far from a comb peak
     // Below this normalised autocorrelation at the chosen period there is no beat: pink noise
     // stays near 0, a synthetic held chord reaches 0.08, the weakest GTZAN clip 0.16.
     double min_periodicity = 0.12;
-    double local_window_s = 8.0;         // local tempo window: two bars at 60 BPM
-    double local_hop_s = 1.0;            // local tempo resolution in time
-    double local_range_octaves = 0.5;    // local tempo stays within +-half an octave of global
+    double local_window_s = 8.0;              // local tempo window: two bars at 60 BPM
+    double local_hop_s = 1.0;                 // local tempo resolution in time
+    double local_range_octaves = 0.5;         // local tempo stays within +-half an octave of global
     double local_change_cost_per_pct = 0.02;  // Viterbi cost per 1% tempo change between windows
-    double local_jump_cost = 1.5;        // fixed cost of a tempo change larger than smooth drift
-    double local_smooth_pct = 3.0;       // changes up to this are drift, beyond it a jump
+    double local_jump_cost = 1.5;   // fixed cost of a tempo change larger than smooth drift
+    double local_smooth_pct = 3.0;  // changes up to this are drift, beyond it a jump
 };
 
 struct TempoEstimate {
@@ -36,7 +36,7 @@ struct TempoEstimate {
 std::vector<double> autocorrelation(const float* x, std::size_t n, std::size_t max_lag);
 
 class TempoEstimator {
-public:
+  public:
     TempoEstimator(double frame_rate_hz, double min_bpm, double max_bpm, const TempoParams& p = {});
 
     // Global tempo of the novelty; nullopt when there is no periodicity (noise, tone, silence).
@@ -49,7 +49,7 @@ public:
     std::vector<double> local_period(const std::vector<float>& novelty, double bpm,
                                      std::optional<double> hold_pct = std::nullopt) const;
 
-private:
+  private:
     double comb(const std::vector<double>& acf, double lag, int harmonics) const;
     double prior(double bpm) const;
     double fps_, min_bpm_, max_bpm_;

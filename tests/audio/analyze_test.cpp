@@ -1,20 +1,22 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The beat pipeline on signals with exact truth: tempo, beats, bars, rate independence,
 // tempo changes, silence and beatless input.
+#include "choreoseg/audio/analyze.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 
 #include "audio/test_signals.h"
-#include "choreoseg/audio/analyze.h"
 #include "support/test_support.h"
 
 using namespace choreoseg;
 using namespace choreoseg::test;
 
 namespace {
-audio::AudioAnalysis run(const std::vector<float>& x, int rate, const audio::AnalysisOptions& o = {}) {
+audio::AudioAnalysis run(const std::vector<float>& x, int rate,
+                         const audio::AnalysisOptions& o = {}) {
     return audio::analyze_samples(x.data(), x.size(), rate, o, "test.wav");
 }
 }  // namespace
@@ -46,7 +48,8 @@ TEST(AnalyzeSamples, DownbeatsFollowTheAccentedChordChanges) {
     for (std::size_t i = s.first_downbeat; i < s.beats.size(); i += 4) truth.push_back(s.beats[i]);
     EXPECT_GE(hit_rate(truth, db, 0.05), 0.9);
     for (std::size_t e : a.grid.eight_count_indices)
-        EXPECT_TRUE(std::binary_search(a.grid.downbeat_indices.begin(), a.grid.downbeat_indices.end(), e));
+        EXPECT_TRUE(
+            std::binary_search(a.grid.downbeat_indices.begin(), a.grid.downbeat_indices.end(), e));
 }
 
 TEST(AnalyzeSamples, ThreeFourIsRecognised) {
@@ -69,9 +72,11 @@ TEST(AnalyzeSamples, MeterOverrideAndFirstDownbeatAreObeyed) {
     const auto a = run(render_drums(s), s.rate, o);
     ASSERT_FALSE(a.grid.eight_count_indices.empty());
     const auto db = a.grid.downbeat_times();
-    EXPECT_TRUE(std::any_of(db.begin(), db.end(), [&](double t) { return std::abs(t - s.beats[1]) < 0.03; }));
+    EXPECT_TRUE(std::any_of(db.begin(), db.end(),
+                            [&](double t) { return std::abs(t - s.beats[1]) < 0.03; }));
     const auto ec = a.grid.eight_count_times();
-    EXPECT_TRUE(std::any_of(ec.begin(), ec.end(), [&](double t) { return std::abs(t - s.beats[1]) < 0.03; }));
+    EXPECT_TRUE(std::any_of(ec.begin(), ec.end(),
+                            [&](double t) { return std::abs(t - s.beats[1]) < 0.03; }));
 }
 
 TEST(AnalyzeSamples, OffbeatHatsDoNotPullTheBeatHalfABeatLate) {
@@ -98,13 +103,16 @@ TEST(AnalyzeSamples, SameSignalAtOtherRatesAndChannelsGivesTheSameBeats) {
         EXPECT_NEAR(a44.grid.beats[i], a22.grid.beats[i], 0.005) << i;
 
     TempDir dir;
-    ASSERT_TRUE(write_sound((dir / "mono.wav").string(), x44, 44100, SF_FORMAT_WAV | SF_FORMAT_PCM_16, 1));
-    ASSERT_TRUE(write_sound((dir / "stereo.wav").string(), x44, 44100, SF_FORMAT_WAV | SF_FORMAT_PCM_16, 2));
+    ASSERT_TRUE(
+        write_sound((dir / "mono.wav").string(), x44, 44100, SF_FORMAT_WAV | SF_FORMAT_PCM_16, 1));
+    ASSERT_TRUE(write_sound((dir / "stereo.wav").string(), x44, 44100,
+                            SF_FORMAT_WAV | SF_FORMAT_PCM_16, 2));
     const auto m = audio::analyze_file((dir / "mono.wav").string());
     const auto st = audio::analyze_file((dir / "stereo.wav").string());
     EXPECT_EQ(st.info.channels, 2);
     ASSERT_EQ(m.grid.beats.size(), st.grid.beats.size());
-    for (std::size_t i = 0; i < m.grid.beats.size(); ++i) EXPECT_NEAR(m.grid.beats[i], st.grid.beats[i], 0.002);
+    for (std::size_t i = 0; i < m.grid.beats.size(); ++i)
+        EXPECT_NEAR(m.grid.beats[i], st.grid.beats[i], 0.002);
 }
 
 TEST(AnalyzeSamples, TempoStepIsFollowed) {
@@ -115,7 +123,8 @@ TEST(AnalyzeSamples, TempoStepIsFollowed) {
     const auto a = run(render_drums(s), s.rate);
     std::vector<double> before, after;
     for (double t : s.beats) (t < 10 ? before : after).push_back(t);
-    after.erase(std::remove_if(after.begin(), after.end(), [](double t) { return t < 15; }), after.end());
+    after.erase(std::remove_if(after.begin(), after.end(), [](double t) { return t < 15; }),
+                after.end());
     EXPECT_GE(hit_rate(before, a.grid.beats, 0.04), 0.95);
     EXPECT_GE(hit_rate(after, a.grid.beats, 0.04), 0.95);
 }
@@ -162,11 +171,14 @@ TEST_P(Beatless, GivesNoBeatsNullTempoAndAMessage) {
     } else if (kind == "white_noise") {
         for (auto& v : x) v = n(rng);
     } else if (kind == "tone") {
-        for (std::size_t i = 0; i < x.size(); ++i) x[i] = 0.5f * static_cast<float>(std::sin(2 * std::numbers::pi * 440.0 * static_cast<double>(i) / rate));
+        for (std::size_t i = 0; i < x.size(); ++i)
+            x[i] = 0.5f * static_cast<float>(std::sin(2 * std::numbers::pi * 440.0 *
+                                                      static_cast<double>(i) / rate));
     } else if (kind == "chord") {
         for (std::size_t i = 0; i < x.size(); ++i) {
             const double t = static_cast<double>(i) / rate;
-            x[i] = static_cast<float>(0.2 * (std::sin(2 * std::numbers::pi * 261.63 * t) + std::sin(2 * std::numbers::pi * 329.63 * t) +
+            x[i] = static_cast<float>(0.2 * (std::sin(2 * std::numbers::pi * 261.63 * t) +
+                                             std::sin(2 * std::numbers::pi * 329.63 * t) +
                                              std::sin(2 * std::numbers::pi * 392.0 * t)));
         }
     } else if (kind == "dc") {
@@ -180,7 +192,9 @@ TEST_P(Beatless, GivesNoBeatsNullTempoAndAMessage) {
     EXPECT_NE(a.warnings.front().find("test.wav"), std::string::npos);
 }
 
-INSTANTIATE_TEST_SUITE_P(Kinds, Beatless, ::testing::Values("silence", "pink_noise", "white_noise", "tone", "chord", "dc"));
+INSTANTIATE_TEST_SUITE_P(Kinds, Beatless,
+                         ::testing::Values("silence", "pink_noise", "white_noise", "tone", "chord",
+                                           "dc"));
 
 TEST(AnalyzeSamples, ClippedMusicStillHasItsBeats) {
     DrumSpec s;

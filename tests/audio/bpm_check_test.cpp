@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include <gtest/gtest.h>
-
 #include "choreoseg/audio/bpm_check.h"
+
+#include <gtest/gtest.h>
 
 using namespace choreoseg::audio;
 

@@ -41,7 +41,8 @@ TEST_P(Formats, DecodesAndFindsTheBeats) {
     if (f.rate != s.rate) x = resample_naive(x, s.rate, f.rate);
     TempDir dir;
     const auto path = (dir / f.name).string();
-    if (!write_sound(path, x, f.rate, f.format, f.channels)) GTEST_SKIP() << "libsndfile cannot write " << f.name;
+    if (!write_sound(path, x, f.rate, f.format, f.channels))
+        GTEST_SKIP() << "libsndfile cannot write " << f.name;
     const auto a = audio::analyze_file(path);
     EXPECT_EQ(a.info.sample_rate, f.rate);
     EXPECT_EQ(a.info.channels, f.channels);
@@ -125,7 +126,8 @@ TEST(Decode, NonFiniteFloatSamplesAreRejected) {
         audio::analyze_file(p);
         FAIL() << "no throw";
     } catch (const audio::DecodeError& e) {
-        EXPECT_NE(std::string(e.what()).find("inf.wav: sample 1234"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("inf.wav: sample 1234"), std::string::npos)
+            << e.what();
     }
 }
 
@@ -138,7 +140,9 @@ TEST(Decode, AbsurdSampleRatesAreRejectedNamingTheFile) {
         audio::analyze_file(p);
         FAIL() << "no throw";
     } catch (const audio::DecodeError& e) {
-        EXPECT_NE(std::string(e.what()).find(p + ": unsupported sample rate 100 Hz"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(p + ": unsupported sample rate 100 Hz"),
+                  std::string::npos)
+            << e.what();
     }
     EXPECT_THROW(audio::analyze_samples(x.data(), x.size(), 5, {}, "x"), audio::DecodeError);
 }

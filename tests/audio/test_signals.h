@@ -13,11 +13,11 @@
 namespace choreoseg::test {
 
 struct DrumSpec {
-    std::vector<double> beats;          // truth, seconds
+    std::vector<double> beats;  // truth, seconds
     int meter = 4;
-    std::size_t first_downbeat = 0;     // index into beats
-    bool offbeat_hats = false;          // loud hats half a beat late (the anti-phase trap)
-    bool chord_per_bar = true;          // a bass tone that changes each bar (harmonic cue)
+    std::size_t first_downbeat = 0;  // index into beats
+    bool offbeat_hats = false;       // loud hats half a beat late (the anti-phase trap)
+    bool chord_per_bar = true;       // a bass tone that changes each bar (harmonic cue)
     double duration_s = 20;
     int rate = 44100;
 };
@@ -35,7 +35,8 @@ inline void add_kick(std::vector<float>& x, int rate, double t, float gain) {
         if (k < 0 || k >= static_cast<long>(x.size())) continue;
         const double s = static_cast<double>(i) / rate;
         const double f = 50 + 100 * std::exp(-s * 40);  // swept sine: a kick drum
-        x[static_cast<std::size_t>(k)] += gain * static_cast<float>(std::exp(-s * 25) * std::sin(2 * std::numbers::pi * f * s));
+        x[static_cast<std::size_t>(k)] +=
+            gain * static_cast<float>(std::exp(-s * 25) * std::sin(2 * std::numbers::pi * f * s));
     }
 }
 
@@ -49,7 +50,8 @@ inline void add_hat(std::vector<float>& x, int rate, double t, float gain, std::
         const float w = n(rng);
         const float hp = w - prev;  // crude high-pass: hats are bright
         prev = w;
-        x[static_cast<std::size_t>(k)] += gain * hp * static_cast<float>(std::exp(-static_cast<double>(i) / rate * 80));
+        x[static_cast<std::size_t>(k)] +=
+            gain * hp * static_cast<float>(std::exp(-static_cast<double>(i) / rate * 80));
     }
 }
 
@@ -58,18 +60,25 @@ inline std::vector<float> render_drums(const DrumSpec& s) {
     std::mt19937 rng(7);
     static const double kRootsHz[] = {110.0, 146.83, 130.81, 98.0};
     for (std::size_t i = 0; i < s.beats.size(); ++i) {
-        const bool down = i >= s.first_downbeat && (i - s.first_downbeat) % static_cast<std::size_t>(s.meter) == 0;
+        const bool down = i >= s.first_downbeat &&
+                          (i - s.first_downbeat) % static_cast<std::size_t>(s.meter) == 0;
         add_kick(x, s.rate, s.beats[i], down ? 0.6f : 0.35f);
-        const double next = i + 1 < s.beats.size() ? s.beats[i + 1] : s.beats[i] + (s.beats[i] - s.beats[i - 1]);
-        if (s.offbeat_hats) add_hat(x, s.rate, 0.5 * (s.beats[i] + next), 0.5f, rng);
-        else add_hat(x, s.rate, s.beats[i], 0.1f, rng);
+        const double next =
+            i + 1 < s.beats.size() ? s.beats[i + 1] : s.beats[i] + (s.beats[i] - s.beats[i - 1]);
+        if (s.offbeat_hats)
+            add_hat(x, s.rate, 0.5 * (s.beats[i] + next), 0.5f, rng);
+        else
+            add_hat(x, s.rate, s.beats[i], 0.1f, rng);
         if (s.chord_per_bar) {
             const long bar = (static_cast<long>(i) - static_cast<long>(s.first_downbeat)) / s.meter;
             const double f = kRootsHz[((bar % 4) + 4) % 4];
             for (auto k = static_cast<std::size_t>(s.beats[i] * s.rate);
                  k < static_cast<std::size_t>(next * s.rate) && k < x.size(); ++k)
-                x[k] += 0.08f * static_cast<float>(std::sin(2 * std::numbers::pi * f * static_cast<double>(k) / s.rate) +
-                                                    0.5 * std::sin(2 * std::numbers::pi * 2.5198 * f * static_cast<double>(k) / s.rate));
+                x[k] += 0.08f *
+                        static_cast<float>(
+                            std::sin(2 * std::numbers::pi * f * static_cast<double>(k) / s.rate) +
+                            0.5 * std::sin(2 * std::numbers::pi * 2.5198 * f *
+                                           static_cast<double>(k) / s.rate));
         }
     }
     return x;
@@ -89,7 +98,8 @@ inline std::vector<float> resample_naive(const std::vector<float>& x, int from, 
 
 // Writes mono `x` duplicated on `channels` channels with libsndfile; returns false if the
 // format is not available in this libsndfile.
-inline bool write_sound(const std::string& path, const std::vector<float>& x, int rate, int format, int channels = 1) {
+inline bool write_sound(const std::string& path, const std::vector<float>& x, int rate, int format,
+                        int channels = 1) {
     SF_INFO info{};
     info.samplerate = rate;
     info.channels = channels;
@@ -100,14 +110,16 @@ inline bool write_sound(const std::string& path, const std::vector<float>& x, in
     sf_command(f, SFC_SET_CLIPPING, nullptr, SF_TRUE);  // integer codecs (FLAC) reject overflow
     std::vector<float> inter(x.size() * static_cast<std::size_t>(channels));
     for (std::size_t i = 0; i < x.size(); ++i)
-        for (int c = 0; c < channels; ++c) inter[i * static_cast<std::size_t>(channels) + static_cast<std::size_t>(c)] = x[i];
+        for (int c = 0; c < channels; ++c)
+            inter[i * static_cast<std::size_t>(channels) + static_cast<std::size_t>(c)] = x[i];
     const sf_count_t written = sf_writef_float(f, inter.data(), static_cast<sf_count_t>(x.size()));
     sf_close(f);
     return written == static_cast<sf_count_t>(x.size());
 }
 
 // Fraction of truth beats with an estimate within tol_s.
-inline double hit_rate(const std::vector<double>& truth, const std::vector<double>& est, double tol_s) {
+inline double hit_rate(const std::vector<double>& truth, const std::vector<double>& est,
+                       double tol_s) {
     if (truth.empty()) return 0;
     std::size_t hits = 0;
     for (double t : truth) {

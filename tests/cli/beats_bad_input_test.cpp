@@ -93,7 +93,8 @@ TEST(BeatsBadInput, SingleSampleSilenceDcToneAndNoiseHaveNoBeats) {
     expect_no_beats(one);
     const int rate = 22050;
     std::vector<float> x(static_cast<std::size_t>(10 * rate), 0.0f);
-    ASSERT_TRUE(write_sound((dir / "silence.wav").string(), x, rate, SF_FORMAT_WAV | SF_FORMAT_PCM_16));
+    ASSERT_TRUE(
+        write_sound((dir / "silence.wav").string(), x, rate, SF_FORMAT_WAV | SF_FORMAT_PCM_16));
     expect_no_beats((dir / "silence.wav").string());
     std::fill(x.begin(), x.end(), 0.5f);
     ASSERT_TRUE(write_sound((dir / "dc.wav").string(), x, rate, SF_FORMAT_WAV | SF_FORMAT_PCM_16));
@@ -101,7 +102,8 @@ TEST(BeatsBadInput, SingleSampleSilenceDcToneAndNoiseHaveNoBeats) {
     std::mt19937 rng(11);
     std::normal_distribution<float> n(0, 0.2f);
     for (auto& v : x) v = n(rng);
-    ASSERT_TRUE(write_sound((dir / "noise.wav").string(), x, rate, SF_FORMAT_WAV | SF_FORMAT_PCM_16));
+    ASSERT_TRUE(
+        write_sound((dir / "noise.wav").string(), x, rate, SF_FORMAT_WAV | SF_FORMAT_PCM_16));
     expect_no_beats((dir / "noise.wav").string());
 }
 

@@ -28,7 +28,8 @@ const std::string& song() {
 bool subset(const nlohmann::json& small, const nlohmann::json& big) {
     for (const auto& t : small) {
         bool found = false;
-        for (const auto& u : big) found = found || std::abs(t.get<double>() - u.get<double>()) < 1e-9;
+        for (const auto& u : big)
+            found = found || std::abs(t.get<double>() - u.get<double>()) < 1e-9;
         if (!found) return false;
     }
     return true;
@@ -86,7 +87,8 @@ TEST(BeatsCli, BeatsAndLabelsFormats) {
         counts.push_back(count);
     }
     ASSERT_GE(counts.size(), 16u);
-    for (std::size_t i = 1; i < counts.size(); ++i) EXPECT_EQ(counts[i], counts[i - 1] % 8 + 1) << i;
+    for (std::size_t i = 1; i < counts.size(); ++i)
+        EXPECT_EQ(counts[i], counts[i - 1] % 8 + 1) << i;
 }
 
 TEST(BeatsCli, OutputFileIsWrittenAndStdoutStaysEmpty) {
@@ -105,22 +107,25 @@ TEST(BeatsCli, CheckBpmAgreesOrExitsThreeWithTheRelation) {
         const char* relation;
         int exit;
     };
-    for (const Case c : {Case{"120", "same", 0}, Case{"60", "double", 3}, Case{"240", "half", 3},
-                         Case{"80", "three_halves", 3}, Case{"180", "two_thirds", 3}, Case{"100", "other", 3}}) {
+    for (const Case c :
+         {Case{"120", "same", 0}, Case{"60", "double", 3}, Case{"240", "half", 3},
+          Case{"80", "three_halves", 3}, Case{"180", "two_thirds", 3}, Case{"100", "other", 3}}) {
         const auto r = run_cli({"beats", song(), "--check-bpm", c.manual});
         ASSERT_EQ(r.exit_code, c.exit) << c.manual << ": " << r.err;
         const auto j = nlohmann::json::parse(r.out);
         EXPECT_EQ(j["check_bpm"]["relation"], c.relation) << c.manual;
         EXPECT_EQ(j["check_bpm"]["agrees"], c.exit == 0);
         EXPECT_DOUBLE_EQ(j["check_bpm"]["manual_bpm"].get<double>(), std::stod(c.manual));
-        EXPECT_NEAR(j["check_bpm"]["ratio"].get<double>(), j["tempo"]["bpm"].get<double>() / std::stod(c.manual), 1e-3);
+        EXPECT_NEAR(j["check_bpm"]["ratio"].get<double>(),
+                    j["tempo"]["bpm"].get<double>() / std::stod(c.manual), 1e-3);
         if (c.exit == 3) {
             EXPECT_NE(r.err.find(song()), std::string::npos) << r.err;
         }
     }
     // 123 is 2.5% off: disagrees at the default 2%, agrees at 3%.
     EXPECT_EQ(run_cli({"beats", song(), "--check-bpm", "123"}).exit_code, 3);
-    EXPECT_EQ(run_cli({"beats", song(), "--check-bpm", "123", "--bpm-tolerance", "3"}).exit_code, 0);
+    EXPECT_EQ(run_cli({"beats", song(), "--check-bpm", "123", "--bpm-tolerance", "3"}).exit_code,
+              0);
 }
 
 TEST(BeatsCli, AubioTrackerUsesTheSameContract) {
@@ -134,7 +139,8 @@ TEST(BeatsCli, AubioTrackerUsesTheSameContract) {
 }
 
 TEST(BeatsCli, OverridesAndTheirValidation) {
-    const auto r = run_cli({"beats", song(), "--meter", "3", "--bpm", "120", "--first-downbeat", "1.0"});
+    const auto r =
+        run_cli({"beats", song(), "--meter", "3", "--bpm", "120", "--first-downbeat", "1.0"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["meter"], 3);
@@ -159,7 +165,8 @@ TEST(BeatsCli, GtzanClipsGetTheirAnnotatedTempo) {
         ASSERT_EQ(r.exit_code, 0) << r.err;
         const auto j = nlohmann::json::parse(r.out);
         ++total;
-        right += !j["tempo"].is_null() && std::abs(j["tempo"]["bpm"].get<double>() / truth - 1) <= 0.04;
+        right +=
+            !j["tempo"].is_null() && std::abs(j["tempo"]["bpm"].get<double>() / truth - 1) <= 0.04;
     }
     ASSERT_EQ(total, 11);
     EXPECT_GE(right, 10) << "tempo Acc1 on the shared GTZAN clips";

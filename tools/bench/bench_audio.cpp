@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // In-process cost of the beat pipeline per stage size: decode + analysis of a 60 s stereo
 // 44.1 kHz file, and analysis of in-memory samples at several lengths.
-// Build: cmake -S . -B build -DCHOREOSEG_BUILD_BENCHMARKS=ON && cmake --build build --target choreoseg_bench_audio
+// Build: cmake -S . -B build -DCHOREOSEG_BUILD_BENCHMARKS=ON && cmake --build build --target
+// choreoseg_bench_audio
 #include <benchmark/benchmark.h>
 #include <sndfile.h>
 
@@ -24,9 +25,14 @@ std::vector<float> drums(double seconds, int rate) {
     for (double t = 0.3; t < seconds; t += period / 2) {
         const bool on_beat = std::fmod(t - 0.3 + 1e-9, period) < 1e-6;
         const auto start = static_cast<std::size_t>(t * rate);
-        for (std::size_t i = 0; i < static_cast<std::size_t>(0.12 * rate) && start + i < x.size(); ++i) {
+        for (std::size_t i = 0; i < static_cast<std::size_t>(0.12 * rate) && start + i < x.size();
+             ++i) {
             const double s = static_cast<double>(i) / rate;
-            if (on_beat) x[start + i] += 0.6f * static_cast<float>(std::exp(-s * 25) * std::sin(2 * std::numbers::pi * (50 + 90 * std::exp(-s * 40)) * s));
+            if (on_beat)
+                x[start + i] +=
+                    0.6f * static_cast<float>(
+                               std::exp(-s * 25) *
+                               std::sin(2 * std::numbers::pi * (50 + 90 * std::exp(-s * 40)) * s));
             x[start + i] += noise(rng) * static_cast<float>(std::exp(-s * 90));
         }
     }
@@ -54,7 +60,8 @@ const std::string& wav60() {
 void BM_AnalyzeFile60sStereo44k(benchmark::State& state) {
     const auto& path = wav60();
     for (auto _ : state) benchmark::DoNotOptimize(choreoseg::audio::analyze_file(path));
-    state.counters["x_realtime"] = benchmark::Counter(60.0, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["x_realtime"] =
+        benchmark::Counter(60.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_AnalyzeFile60sStereo44k)->Unit(benchmark::kMillisecond);
 
@@ -68,9 +75,10 @@ BENCHMARK(BM_AnalyzeFile60sAubio)->Unit(benchmark::kMillisecond);
 
 void BM_AnalyzeSamples16k(benchmark::State& state) {
     const auto x = drums(static_cast<double>(state.range(0)), 16000);
-    for (auto _ : state) benchmark::DoNotOptimize(choreoseg::audio::analyze_samples(x.data(), x.size(), 16000));
-    state.counters["x_realtime"] =
-        benchmark::Counter(static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(choreoseg::audio::analyze_samples(x.data(), x.size(), 16000));
+    state.counters["x_realtime"] = benchmark::Counter(
+        static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_AnalyzeSamples16k)->Arg(30)->Arg(120)->Arg(600)->Unit(benchmark::kMillisecond);
 }  // namespace

@@ -65,8 +65,10 @@ int run_beats(const BeatsOptions& o) {
     }
     write_output(o.output, text);
     if (check && !check->agrees) {
-        std::cerr << "choreoseg beats: " << o.song << ": manual BPM " << check->manual_bpm << " does not agree with "
-                  << (check->estimated_bpm > 0 ? std::to_string(check->estimated_bpm) : std::string("no tempo"))
+        std::cerr << "choreoseg beats: " << o.song << ": manual BPM " << check->manual_bpm
+                  << " does not agree with "
+                  << (check->estimated_bpm > 0 ? std::to_string(check->estimated_bpm)
+                                               : std::string("no tempo"))
                   << " heard (" << audio::to_string(check->relation) << ")\n";
         return kExitCheckFailed;
     }
@@ -76,23 +78,34 @@ int run_beats(const BeatsOptions& o) {
 
 void add_beats_command(CLI::App& app, CommandRunner& selected) {
     auto opts = std::make_shared<BeatsOptions>();
-    auto* cmd = app.add_subcommand("beats", "Estimate tempo, beats, downbeats and 8-counts of a song");
+    auto* cmd =
+        app.add_subcommand("beats", "Estimate tempo, beats, downbeats and 8-counts of a song");
     cmd->add_option("song", opts->song, "Audio file (WAV, FLAC, OGG, MP3)")->required();
     cmd->add_option("-o,--output", opts->output, "Write the result here instead of stdout");
-    cmd->add_option("--format", opts->format, "Output format: json (default), beats (time<TAB>bar position), labels (Audacity)")
+    cmd->add_option(
+           "--format", opts->format,
+           "Output format: json (default), beats (time<TAB>bar position), labels (Audacity)")
         ->check(CLI::IsMember({"json", "beats", "labels"}));
-    cmd->add_option("--tracker", opts->tracker, "Beat tracker: choreoseg (default) or aubio (reference)")
+    cmd->add_option("--tracker", opts->tracker,
+                    "Beat tracker: choreoseg (default) or aubio (reference)")
         ->check(CLI::IsMember({"choreoseg", "aubio"}));
-    cmd->add_option("--min-bpm", opts->min_bpm, "Slowest tempo considered (default 60)")->check(CLI::Range(10.0, 1000.0));
-    cmd->add_option("--max-bpm", opts->max_bpm, "Fastest tempo considered (default 200)")->check(CLI::Range(10.0, 1000.0));
-    cmd->add_option("--bpm", opts->bpm, "Track beats with the tempo held near this BPM")->check(CLI::Range(10.0, 1000.0));
-    cmd->add_option("--check-bpm", opts->check_bpm, "Compare this manual BPM with the heard one; exit 3 if they disagree")
+    cmd->add_option("--min-bpm", opts->min_bpm, "Slowest tempo considered (default 60)")
+        ->check(CLI::Range(10.0, 1000.0));
+    cmd->add_option("--max-bpm", opts->max_bpm, "Fastest tempo considered (default 200)")
+        ->check(CLI::Range(10.0, 1000.0));
+    cmd->add_option("--bpm", opts->bpm, "Track beats with the tempo held near this BPM")
+        ->check(CLI::Range(10.0, 1000.0));
+    cmd->add_option("--check-bpm", opts->check_bpm,
+                    "Compare this manual BPM with the heard one; exit 3 if they disagree")
         ->check(CLI::Range(1.0, 10000.0));
-    cmd->add_option("--bpm-tolerance", opts->bpm_tolerance_pct, "Tolerance of --check-bpm in percent (default 2)")
+    cmd->add_option("--bpm-tolerance", opts->bpm_tolerance_pct,
+                    "Tolerance of --check-bpm in percent (default 2)")
         ->check(CLI::Range(0.0, 50.0));
-    cmd->add_option("--meter", opts->meter, "Beats per bar (default: decided from the music, 3 or 4)")
+    cmd->add_option("--meter", opts->meter,
+                    "Beats per bar (default: decided from the music, 3 or 4)")
         ->check(CLI::Range(1, 16));
-    cmd->add_option("--first-downbeat", opts->first_downbeat, "Time (s) of a downbeat that starts an 8-count")
+    cmd->add_option("--first-downbeat", opts->first_downbeat,
+                    "Time (s) of a downbeat that starts an 8-count")
         ->check(CLI::NonNegativeNumber);
     cmd->callback([opts, &selected] { selected = [opts] { return run_beats(*opts); }; });
 }

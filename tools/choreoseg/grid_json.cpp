@@ -71,8 +71,10 @@ std::string grid_to_labels_text(const audio::BeatGrid& g) {
     // Count from the first 8-count start (or the first downbeat, or the first beat);
     // earlier beats count back from it.
     long origin = 0;
-    if (!g.eight_count_indices.empty()) origin = static_cast<long>(g.eight_count_indices.front());
-    else if (!g.downbeat_indices.empty()) origin = static_cast<long>(g.downbeat_indices.front());
+    if (!g.eight_count_indices.empty())
+        origin = static_cast<long>(g.eight_count_indices.front());
+    else if (!g.downbeat_indices.empty())
+        origin = static_cast<long>(g.downbeat_indices.front());
     for (std::size_t i = 0; i < g.beats.size(); ++i) {
         const long k = ((static_cast<long>(i) - origin) % cycle + cycle) % cycle + 1;
         const std::string t = fmt_time(g.beats[i]);

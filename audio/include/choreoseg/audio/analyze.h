@@ -40,7 +40,7 @@ struct AudioAnalysis {
 
 // A file that cannot be decoded. what(): "PATH: problem", one line.
 class DecodeError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -56,6 +56,7 @@ AudioAnalysis analyze_encoded(const void* data, std::size_t size, const std::str
 // The same analysis on mono samples already in memory (tests, generators). `name` is used in
 // messages and AudioInfo::path.
 AudioAnalysis analyze_samples(const float* samples, std::size_t n, int sample_rate,
-                              const AnalysisOptions& opts = {}, const std::string& name = "<memory>");
+                              const AnalysisOptions& opts = {},
+                              const std::string& name = "<memory>");
 
 }  // namespace choreoseg::audio

@@ -16,7 +16,7 @@ struct BpmCheck {
     double estimated_bpm = 0;  // 0 when no tempo was heard
     double ratio = 0;          // estimated / manual
     BpmRelation relation = BpmRelation::Other;
-    bool agrees = false;       // relation == Same
+    bool agrees = false;  // relation == Same
 };
 
 // tolerance_pct applies to every relation: |ratio / r - 1| <= tolerance_pct / 100.
