@@ -5,30 +5,36 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
+#include <mutex>
 #include <numbers>
 
 namespace choreoseg::audio {
 
 namespace {
+// FFTW's planner is not thread-safe; `batch` may analyse songs on several threads.
+std::mutex& fftw_planner_mutex() {
+    static std::mutex m;
+    return m;
+}
+
 // log(x) for x >= 1 to ~1e-4: the flux only compares log magnitudes, and libm's log1pf
 // was a fifth of the whole run time.
 inline float fast_log(float x) {
     const auto bits = std::bit_cast<std::uint32_t>(x);
     const float mant = std::bit_cast<float>((bits & 0x007FFFFFu) | 0x3f000000u);
     const float y = static_cast<float>(bits) * 1.1920928955078125e-7f;
-    return (y - 124.22551499f - 1.498030302f * mant - 1.72587999f / (0.3520887068f + mant)) * 0.69314718f;
+    return (y - 124.22551499f - 1.498030302f * mant - 1.72587999f / (0.3520887068f + mant)) *
+           0.69314718f;
 }
 }  // namespace
 
 OnsetAnalyzer::OnsetAnalyzer(const OnsetParams& params) : params_(params) {
-    const int n = params_.frame_size;
+    const int n = params_.frame_samples;
     const int bins = n / 2 + 1;
     // Start with half a frame of silence so that frame k is centred on sample k * hop.
     ring_.assign(static_cast<std::size_t>(n), 0.0f);
-    since_hop_ = static_cast<std::size_t>(params_.hop);  // first frame as soon as half a frame is in
-    pushed_ = 0;
     window_.resize(static_cast<std::size_t>(n));
     double wsum = 0;
     for (int i = 0; i < n; ++i) {
@@ -40,6 +46,7 @@ OnsetAnalyzer::OnsetAnalyzer(const OnsetParams& params) : params_(params) {
     for (auto& w : window_) w = static_cast<float>(w * 2.0 / wsum);
     fft_in_ = fftwf_alloc_real(static_cast<std::size_t>(n));
     fft_out_ = fftwf_alloc_complex(static_cast<std::size_t>(bins));
+    const std::lock_guard<std::mutex> lock(fftw_planner_mutex());
     plan_ = fftwf_plan_dft_r2c_1d(n, fft_in_, static_cast<fftwf_complex*>(fft_out_), FFTW_ESTIMATE);
     history_.assign(static_cast<std::size_t>(std::max(1, params_.flux_lag_frames)),
                     std::vector<float>(static_cast<std::size_t>(bins), 0.0f));
@@ -64,20 +71,21 @@ OnsetAnalyzer::OnsetAnalyzer(const OnsetParams& params) : params_(params) {
     }
     low_lo_bin_ = static_cast<int>(std::ceil(params_.low_band_lo_hz / bin_hz));
     low_hi_bin_ = static_cast<int>(std::floor(params_.low_band_hi_hz / bin_hz));
-    out_.frame_rate_hz = static_cast<double>(params_.sample_rate_hz) / params_.hop;
+    out_.frame_rate_hz = static_cast<double>(params_.sample_rate_hz) / params_.hop_samples;
     // Fill the first half of the ring with zeros already: the first real sample sits mid-frame.
     pushed_ = static_cast<std::size_t>(n / 2);
 }
 
 OnsetAnalyzer::~OnsetAnalyzer() {
+    const std::lock_guard<std::mutex> lock(fftw_planner_mutex());
     fftwf_destroy_plan(static_cast<fftwf_plan>(plan_));
     fftwf_free(fft_in_);
     fftwf_free(fft_out_);
 }
 
 void OnsetAnalyzer::push(const float* samples, std::size_t n) {
-    const auto fs = static_cast<std::size_t>(params_.frame_size);
-    const auto hop = static_cast<std::size_t>(params_.hop);
+    const auto fs = static_cast<std::size_t>(params_.frame_samples);
+    const auto hop = static_cast<std::size_t>(params_.hop_samples);
     for (std::size_t i = 0; i < n; ++i) {
         ring_[pushed_ % fs] = samples[i];
         ++pushed_;
@@ -89,13 +97,13 @@ void OnsetAnalyzer::push(const float* samples, std::size_t n) {
 
 OnsetFeatures OnsetAnalyzer::finish() {
     // Pad with zeros so the last real samples are centred in some frame.
-    const std::vector<float> pad(static_cast<std::size_t>(params_.frame_size / 2), 0.0f);
+    const std::vector<float> pad(static_cast<std::size_t>(params_.frame_samples / 2), 0.0f);
     push(pad.data(), pad.size());
     return std::move(out_);
 }
 
 void OnsetAnalyzer::process_frame() {
-    const auto fs = static_cast<std::size_t>(params_.frame_size);
+    const auto fs = static_cast<std::size_t>(params_.frame_samples);
     const std::size_t start = pushed_ % fs;  // oldest sample in the ring
     const std::size_t first = fs - start;    // samples from `start` to the ring's end
     for (std::size_t i = 0; i < first; ++i) fft_in_[i] = ring_[start + i] * window_[i];
@@ -117,7 +125,8 @@ void OnsetAnalyzer::process_frame() {
     // Max over neighbouring bins of the earlier frame (radius freq_max_filter_bins / 2).
     const int r = params_.freq_max_filter_bins / 2;
     for (std::size_t k = 0; k < bins; ++k) {
-        const std::size_t a = k >= static_cast<std::size_t>(r) ? k - static_cast<std::size_t>(r) : 0;
+        const std::size_t a =
+            k >= static_cast<std::size_t>(r) ? k - static_cast<std::size_t>(r) : 0;
         const std::size_t b = std::min(bins - 1, k + static_cast<std::size_t>(r));
         float m = prev[a];
         for (std::size_t j = a + 1; j <= b; ++j) m = std::max(m, prev[j]);

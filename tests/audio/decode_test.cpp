@@ -41,7 +41,8 @@ TEST_P(Formats, DecodesAndFindsTheBeats) {
     if (f.rate != s.rate) x = resample_naive(x, s.rate, f.rate);
     TempDir dir;
     const auto path = (dir / f.name).string();
-    if (!write_sound(path, x, f.rate, f.format, f.channels)) GTEST_SKIP() << "libsndfile cannot write " << f.name;
+    if (!write_sound(path, x, f.rate, f.format, f.channels))
+        GTEST_SKIP() << "libsndfile cannot write " << f.name;
     const auto a = audio::analyze_file(path);
     EXPECT_EQ(a.info.sample_rate, f.rate);
     EXPECT_EQ(a.info.channels, f.channels);
@@ -125,6 +126,44 @@ TEST(Decode, NonFiniteFloatSamplesAreRejected) {
         audio::analyze_file(p);
         FAIL() << "no throw";
     } catch (const audio::DecodeError& e) {
-        EXPECT_NE(std::string(e.what()).find("inf.wav: sample 1234"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("inf.wav: sample 1234"), std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(Decode, AbsurdSampleRatesAreRejectedNamingTheFile) {
+    TempDir dir;
+    const std::vector<float> x(4000, 0.1f);
+    const auto p = (dir / "rate100.wav").string();
+    ASSERT_TRUE(write_sound(p, x, 100, SF_FORMAT_WAV | SF_FORMAT_PCM_16));
+    try {
+        audio::analyze_file(p);
+        FAIL() << "no throw";
+    } catch (const audio::DecodeError& e) {
+        EXPECT_NE(std::string(e.what()).find(p + ": unsupported sample rate 100 Hz"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW(audio::analyze_samples(x.data(), x.size(), 5, {}, "x"), audio::DecodeError);
+}
+
+TEST(Decode, EncodedBytesInMemoryGiveTheSameResultAsTheFile) {
+    const auto& s = spec();
+    TempDir dir;
+    const auto p = (dir / "a.flac").string();
+    ASSERT_TRUE(write_sound(p, render_drums(s), s.rate, SF_FORMAT_FLAC | SF_FORMAT_PCM_16, 2));
+    const auto bytes = read_file(p);
+    const auto from_file = audio::analyze_file(p);
+    const auto from_memory = audio::analyze_encoded(bytes.data(), bytes.size(), "mem.flac");
+    EXPECT_EQ(from_memory.info.path, "mem.flac");
+    EXPECT_EQ(from_memory.info.channels, 2);
+    EXPECT_EQ(from_memory.grid.beats, from_file.grid.beats);
+    EXPECT_THROW(audio::analyze_encoded(bytes.data(), 0, "empty"), audio::DecodeError);
+    // A FLAC cut after its header: an error naming it, or a (beatless) result of what is there.
+    try {
+        const auto cut = audio::analyze_encoded(bytes.data(), 100, "cut");
+        EXPECT_TRUE(cut.grid.beats.empty());
+    } catch (const audio::DecodeError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("cut: ", 0), 0u) << e.what();
     }
 }

@@ -28,7 +28,8 @@ const std::string& song() {
 bool subset(const nlohmann::json& small, const nlohmann::json& big) {
     for (const auto& t : small) {
         bool found = false;
-        for (const auto& u : big) found = found || std::abs(t.get<double>() - u.get<double>()) < 1e-9;
+        for (const auto& u : big)
+            found = found || std::abs(t.get<double>() - u.get<double>()) < 1e-9;
         if (!found) return false;
     }
     return true;
@@ -86,7 +87,8 @@ TEST(BeatsCli, BeatsAndLabelsFormats) {
         counts.push_back(count);
     }
     ASSERT_GE(counts.size(), 16u);
-    for (std::size_t i = 1; i < counts.size(); ++i) EXPECT_EQ(counts[i], counts[i - 1] % 8 + 1) << i;
+    for (std::size_t i = 1; i < counts.size(); ++i)
+        EXPECT_EQ(counts[i], counts[i - 1] % 8 + 1) << i;
 }
 
 TEST(BeatsCli, OutputFileIsWrittenAndStdoutStaysEmpty) {
@@ -105,22 +107,25 @@ TEST(BeatsCli, CheckBpmAgreesOrExitsThreeWithTheRelation) {
         const char* relation;
         int exit;
     };
-    for (const Case c : {Case{"120", "same", 0}, Case{"60", "double", 3}, Case{"240", "half", 3},
-                         Case{"80", "three_halves", 3}, Case{"180", "two_thirds", 3}, Case{"100", "other", 3}}) {
+    for (const Case c :
+         {Case{"120", "same", 0}, Case{"60", "double", 3}, Case{"240", "half", 3},
+          Case{"80", "three_halves", 3}, Case{"180", "two_thirds", 3}, Case{"100", "other", 3}}) {
         const auto r = run_cli({"beats", song(), "--check-bpm", c.manual});
         ASSERT_EQ(r.exit_code, c.exit) << c.manual << ": " << r.err;
         const auto j = nlohmann::json::parse(r.out);
         EXPECT_EQ(j["check_bpm"]["relation"], c.relation) << c.manual;
         EXPECT_EQ(j["check_bpm"]["agrees"], c.exit == 0);
         EXPECT_DOUBLE_EQ(j["check_bpm"]["manual_bpm"].get<double>(), std::stod(c.manual));
-        EXPECT_NEAR(j["check_bpm"]["ratio"].get<double>(), j["tempo"]["bpm"].get<double>() / std::stod(c.manual), 1e-3);
+        EXPECT_NEAR(j["check_bpm"]["ratio"].get<double>(),
+                    j["tempo"]["bpm"].get<double>() / std::stod(c.manual), 1e-3);
         if (c.exit == 3) {
             EXPECT_NE(r.err.find(song()), std::string::npos) << r.err;
         }
     }
     // 123 is 2.5% off: disagrees at the default 2%, agrees at 3%.
     EXPECT_EQ(run_cli({"beats", song(), "--check-bpm", "123"}).exit_code, 3);
-    EXPECT_EQ(run_cli({"beats", song(), "--check-bpm", "123", "--bpm-tolerance", "3"}).exit_code, 0);
+    EXPECT_EQ(run_cli({"beats", song(), "--check-bpm", "123", "--bpm-tolerance", "3"}).exit_code,
+              0);
 }
 
 TEST(BeatsCli, AubioTrackerUsesTheSameContract) {
@@ -134,7 +139,8 @@ TEST(BeatsCli, AubioTrackerUsesTheSameContract) {
 }
 
 TEST(BeatsCli, OverridesAndTheirValidation) {
-    const auto r = run_cli({"beats", song(), "--meter", "3", "--bpm", "120", "--first-downbeat", "1.0"});
+    const auto r =
+        run_cli({"beats", song(), "--meter", "3", "--bpm", "120", "--first-downbeat", "1.0"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["meter"], 3);
@@ -159,8 +165,43 @@ TEST(BeatsCli, GtzanClipsGetTheirAnnotatedTempo) {
         ASSERT_EQ(r.exit_code, 0) << r.err;
         const auto j = nlohmann::json::parse(r.out);
         ++total;
-        right += !j["tempo"].is_null() && std::abs(j["tempo"]["bpm"].get<double>() / truth - 1) <= 0.04;
+        right +=
+            !j["tempo"].is_null() && std::abs(j["tempo"]["bpm"].get<double>() / truth - 1) <= 0.04;
     }
     ASSERT_EQ(total, 11);
     EXPECT_GE(right, 10) << "tempo Acc1 on the shared GTZAN clips";
+}
+
+TEST(BeatsCli, CheckBpmComparesWithTheFreelyHeardTempoEvenWithBpm) {
+    // --bpm 60 holds the tracker at half the music's tempo; the check still hears 120.
+    const auto r = run_cli({"beats", song(), "--bpm", "60", "--check-bpm", "60"});
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["check_bpm"]["relation"], "double");
+    EXPECT_NEAR(j["tempo"]["bpm"].get<double>(), 60, 2.4);
+}
+
+TEST(BeatsCli, GtzanClipsGetTheirAnnotatedBeats) {
+    CHOREOSEG_REQUIRE_SHARED_DATA(dir, "gtzan_beats/audio16k");
+    double sum = 0;
+    int total = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+        if (e.path().extension() != ".beats") continue;
+        std::vector<double> truth;
+        std::istringstream in(read_file(e.path()));
+        std::string line;
+        while (std::getline(in, line))
+            if (!line.empty()) truth.push_back(std::stod(line));
+        auto wav = e.path();
+        wav.replace_extension(".wav");
+        const auto r = run_cli({"beats", wav.string()});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        std::vector<double> est;
+        const auto j = nlohmann::json::parse(r.out);
+        for (const auto& t : j["beats"]) est.push_back(t.get<double>());
+        sum += hit_rate(truth, est, 0.07);
+        ++total;
+    }
+    ASSERT_EQ(total, 11);
+    EXPECT_GE(sum / total, 0.9) << "share of annotated beats found within 70 ms";
 }
