@@ -179,3 +179,30 @@ TEST(MotionBeats, FlatBottomGivesOneBeat) {
     ASSERT_EQ(beats.size(), 1u);
     EXPECT_EQ(beats[0].frame, 18u);
 }
+
+// One arm pumps, then the other: between the two moves both elbows sit at the same angle for
+// a moment. That coincidence of posture is not a symmetric run.
+TEST(SymmetryDetector, AlternatingArmsStayAsymmetricThroughTheirCrossing) {
+    DancerScript s;
+    s.fps = 60;
+    s.duration_s = 6;
+    auto pump = [](double t, double start) {
+        const double u = (t - start) / 0.7;
+        return (u > 0 && u < 1) ? 160.0 - 80.0 * std::sin(M_PI * u) : 160.0;
+    };
+    s.left_elbow_deg = [&](double t) { return pump(t, 2.0); };
+    s.right_elbow_deg = [&](double t) { return pump(t, 3.0); };  // 0.3 s after the left's move ends
+    const Motion m = build_dancer(s);
+    const MotionCandidates c = detect_candidates(m, resolve_body_map(m));
+    ASSERT_EQ(c.symmetry.size(), 2u);
+    EXPECT_FALSE(c.symmetry[0].becomes_symmetric);
+    EXPECT_TRUE(c.symmetry[1].becomes_symmetric);
+    // theta_dif passes 20 deg when sin(pi u) = 0.25, u = 0.08: 2.056 s; it falls back under
+    // 20 deg at the mirror point of the second pump, 3.0 + 0.7 * 0.92 = 3.644 s.
+    EXPECT_NEAR(static_cast<double>(c.symmetry[0].frame), 2.056 * 60, 2.0);
+    EXPECT_NEAR(static_cast<double>(c.symmetry[1].frame), 3.644 * 60, 2.0);
+    // Without the agreement window the crossing splits the run in two (the paper's plain rule).
+    DetectorParams plain;
+    plain.symmetry.agreement_half_window_s = 0.0;
+    EXPECT_EQ(detect_candidates(m, resolve_body_map(m), plain).symmetry.size(), 4u);
+}

@@ -41,6 +41,7 @@ const char* side_name(mo::Side s) { return s == mo::Side::Left ? "left" : "right
 json params_json(const mo::DetectorParams& p) {
     return {{"theta_dif_threshold_deg", p.symmetry.theta_dif_threshold_deg},
             {"min_run_s", p.symmetry.min_run_s},
+            {"agreement_half_window_s", p.symmetry.agreement_half_window_s},
             {"contact_speed_hps", p.footsteps.contact_speed_hps},
             {"release_speed_factor", p.footsteps.release_speed_factor},
             {"liftoff_accel_hps2", p.footsteps.liftoff_accel_hps2},

@@ -22,6 +22,12 @@ struct SymmetryParams {
     double theta_dif_threshold_deg = 20.0;
     // Runs shorter than this are not trusted: the paper's 7 frames at Perfume's 40 fps.
     double min_run_s = 0.175;
+    // A frame is symmetric only if the arms agree throughout this distance either side of
+    // it: in an alternating phrase (one arm pumps, then the other) the elbows pass through
+    // the same angle for about 0.3 s between the two arms' moves, which is a coincidence of
+    // posture, not symmetry. Only which runs exist depends on it: each switch is still
+    // reported where theta_dif itself crosses the threshold.
+    double agreement_half_window_s = 0.2;
     // With a beat grid: also require runs of at least this many beats (0 = off).
     double min_run_beats = 0.0;
 };
@@ -72,8 +78,12 @@ struct SymmetryAnalysis {
     std::vector<SymmetryCandidate> candidates;    // one at the first frame of every run but the first
 };
 
-// min_run_frames >= 1. Short runs are absorbed into their neighbours, shortest first.
-SymmetryAnalysis detect_symmetry(const Eigen::VectorXd& theta_dif_deg, double threshold_deg, std::size_t min_run_frames);
+// min_run_frames >= 1. A frame is symmetric when theta_dif stays under the threshold within
+// agreement_half_window_frames either side; then runs shorter than min_run_frames are
+// absorbed into their neighbours, shortest first; finally each switch moves back to where
+// theta_dif itself crosses the threshold. Evidence is that frame's theta_dif.
+SymmetryAnalysis detect_symmetry(const Eigen::VectorXd& theta_dif_deg, double threshold_deg, std::size_t min_run_frames,
+                                 std::size_t agreement_half_window_frames = 0);
 
 // Contact intervals of one foot, in frame order. `height` is the body height in source units.
 std::vector<ContactInterval> detect_contacts(const FootTrack& foot, Side side, double fps, double height,

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The detectors on the project's own procedural sample (data/sample, made by choreoseg-gen):
+// its truth.json lists every symmetric/asymmetric switch and every footfall by construction.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "choreoseg/motion/detectors.h"
+#include "choreoseg/motion/load.h"
+#include "support/test_support.h"
+
+using namespace choreoseg::motion;
+
+namespace {
+
+struct Sample {
+    LoadedMocap mocap;
+    nlohmann::json truth;
+    MotionCandidates found;
+};
+
+const Sample* sample() {
+    static const std::optional<Sample> s = []() -> std::optional<Sample> {
+        const auto dir = choreoseg::test::source_dir() / "data" / "sample";
+        if (!std::filesystem::exists(dir / "dance.bvh") || !std::filesystem::exists(dir / "truth.json")) return std::nullopt;
+        Sample out{load_mocap((dir / "dance.bvh").string()),
+                   nlohmann::json::parse(choreoseg::test::read_file(dir / "truth.json")), {}};
+        out.found = detect_candidates(out.mocap.motion, resolve_body_map(out.mocap.motion));
+        return out;
+    }();
+    return s ? &*s : nullptr;
+}
+
+}  // namespace
+
+// The sample's arms leave and return to a rest pose smoothly, so theta_dif crosses the
+// threshold a little after an asymmetric phrase starts and a little before it ends; 0.2 s
+// is within the half-beat window the refiner snaps candidates with (0.25 s at 120 BPM).
+TEST(GeneratedSample, SymmetryDetectorFindsEverySwitch) {
+    const Sample* s = sample();
+    if (!s) GTEST_SKIP() << "data/sample not generated (build/choreoseg-gen sample --out data/sample)";
+    const double fps = s->mocap.motion.fps;
+    const double tolerance_frames = 0.2 * fps;
+    std::vector<std::pair<long, bool>> want;  // frame, becomes_symmetric
+    for (const auto& r : s->truth["asymmetric_runs"]) {
+        want.emplace_back(r["first_frame"].get<long>(), false);
+        want.emplace_back(r["last_frame"].get<long>() + 1, true);
+    }
+    ASSERT_EQ(s->found.symmetry.size(), want.size());
+    for (std::size_t i = 0; i < want.size(); ++i) {
+        EXPECT_EQ(s->found.symmetry[i].becomes_symmetric, want[i].second) << i;
+        EXPECT_NEAR(static_cast<double>(s->found.symmetry[i].frame), static_cast<double>(want[i].first), tolerance_frames)
+            << "switch " << i;
+    }
+}
+
+// A detected touch-down is the frame the foot is about to land: within 3 frames (0.05 s).
+TEST(GeneratedSample, FootstepDetectorFindsEveryFootfall) {
+    const Sample* s = sample();
+    if (!s) GTEST_SKIP() << "data/sample not generated";
+    for (const auto& [name, side] : {std::pair{"LeftFoot", Side::Left}, std::pair{"RightFoot", Side::Right}}) {
+        std::vector<long> found;
+        for (const auto& f : s->found.footsteps)
+            if (f.foot == side) found.push_back(static_cast<long>(f.frame));
+        const auto& truth = s->truth["footfalls"][name];
+        ASSERT_EQ(found.size(), truth.size()) << name;
+        for (std::size_t i = 0; i < found.size(); ++i)
+            EXPECT_NEAR(static_cast<double>(found[i]), truth[i]["frame"].get<double>(), 3.0) << name << " step " << i;
+    }
+}
+
+TEST(GeneratedSample, ContactsCoverTheTrueContacts) {
+    const Sample* s = sample();
+    if (!s) GTEST_SKIP() << "data/sample not generated";
+    for (const auto& [name, side] : {std::pair{"LeftFoot", Side::Left}, std::pair{"RightFoot", Side::Right}}) {
+        std::vector<ContactInterval> found;
+        for (const auto& c : s->found.contacts)
+            if (c.foot == side) found.push_back(c);
+        const auto& truth = s->truth["contacts"][name];
+        ASSERT_EQ(found.size(), truth.size()) << name;
+        for (std::size_t i = 0; i < found.size(); ++i) {
+            EXPECT_NEAR(static_cast<double>(found[i].start_frame), truth[i]["first_frame"].get<double>(), 3.0) << name << i;
+            EXPECT_NEAR(static_cast<double>(found[i].end_frame), truth[i]["last_frame"].get<double>(), 3.0) << name << i;
+        }
+    }
+}
