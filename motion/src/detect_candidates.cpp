@@ -22,7 +22,8 @@ std::size_t min_run_frames(const DetectorParams& p, double fps, const audio::Bea
 
 SymmetryAnalysis analyse_symmetry(const MotionFeatures& f, const DetectorParams& p, const audio::BeatGrid* grid) {
     const auto half_window = static_cast<std::size_t>(std::lround(std::max(0.0, p.symmetry.agreement_half_window_s) * f.fps));
-    return detect_symmetry(f.theta_dif_deg, p.symmetry.theta_dif_threshold_deg, min_run_frames(p, f.fps, grid), half_window);
+    return detect_symmetry(f.theta_dif_deg, p.symmetry.theta_dif_threshold_deg, min_run_frames(p, f.fps, grid), half_window,
+                           static_cast<std::size_t>(std::lround(std::max(0.0, p.symmetry.backtrack_max_s) * f.fps)));
 }
 
 MotionCandidates detect_candidates(const MotionFeatures& f, const BodyMap& map, const DetectorParams& p,

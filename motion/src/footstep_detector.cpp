@@ -15,15 +15,17 @@ std::vector<ContactInterval> detect_contacts(const FootTrack& foot, Side side, d
     const double release_speed = enter_speed * p.release_speed_factor;
     const double liftoff_accel = p.liftoff_accel_hps2 * height;
     const double floor_height = p.floor_contact_height_h * height;
+    const double max_height = p.max_contact_height_h * height;
 
     std::vector<bool> contact(n, false);
     bool in_contact = false;
     for (std::size_t f = 0; f < n; ++f) {
         const auto i = static_cast<Eigen::Index>(f);
         const double v = foot.speed[i], a = foot.accel[i];
+        const bool low = foot.height[i] < max_height;
         if (in_contact) {
-            if (v > release_speed || (a > liftoff_accel && v > enter_speed)) in_contact = false;
-        } else if (v < enter_speed) {
+            if (!low || v > release_speed || (a > liftoff_accel && v > enter_speed)) in_contact = false;
+        } else if (v < enter_speed && low) {
             in_contact = true;
         }
         if (foot.height[i] < floor_height) in_contact = true;  // on the floor, whatever speed says

@@ -56,7 +56,7 @@ std::vector<bool> widen_asymmetry(const std::vector<SymmetryRun>& runs, std::siz
 }  // namespace
 
 SymmetryAnalysis detect_symmetry(const Eigen::VectorXd& theta_dif_deg, double threshold_deg, std::size_t min_run_frames,
-                                 std::size_t half_window) {
+                                 std::size_t half_window, std::size_t backtrack_max) {
     SymmetryAnalysis out;
     const auto n = static_cast<std::size_t>(theta_dif_deg.size());
     if (n == 0) return out;
@@ -81,6 +81,25 @@ SymmetryAnalysis detect_symmetry(const Eigen::VectorXd& theta_dif_deg, double th
             runs[i].start_frame = frame;
             runs[i - 1].end_frame = frame - 1;
         }
+    }
+    // Move each switch to where the change begins: becoming asymmetric, back down theta_dif
+    // to its preceding minimum; becoming symmetric, forward down to the following minimum.
+    // Never past the neighbouring switches, so runs keep their order and stay non-empty.
+    const auto& d = theta_dif_deg;
+    for (std::size_t i = 1; i < runs.size() && backtrack_max > 0; ++i) {
+        std::size_t f = runs[i].start_frame;
+        auto at = [&](std::size_t k) { return d[static_cast<Eigen::Index>(k)]; };
+        if (!runs[i].symmetric) {
+            // Back to the frame just after the preceding minimum (the first frame of the rise).
+            const std::size_t limit = std::max(runs[i - 1].start_frame + 1, f > backtrack_max ? f - backtrack_max : 0);
+            while (f > limit && f >= 2 && at(f - 2) < at(f - 1)) --f;
+        } else {
+            // Forward to the following minimum (the first frame the descent has ended).
+            const std::size_t limit = std::min(runs[i].end_frame, f + backtrack_max);
+            while (f < limit && at(f + 1) < at(f)) ++f;
+        }
+        runs[i].start_frame = f;
+        runs[i - 1].end_frame = f - 1;
     }
     out.runs = runs;
     for (std::size_t i = 1; i < runs.size(); ++i)

@@ -46,16 +46,28 @@ TEST(SymmetryDetector, FindsEachSwitchAndIgnoresShortBlips) {
     }
 }
 
-TEST(SymmetryDetector, GradualChangesSwitchWhereTheThresholdIsCrossed) {
+TEST(SymmetryDetector, GradualChangesSwitchWhereTheChangeBegins) {
     DancerScript s;
     s.fps = 40;
     s.duration_s = 6;
-    // Ramps from 0 to 60 deg difference over [2, 3] s: crosses 20 deg at 2 + 1/3 s.
-    s.right_elbow_deg = [](double t) { return 150.0 - 60.0 * std::clamp(t - 2.0, 0.0, 1.0); };
+    // Ramps from 0 to 60 deg difference over [2, 3] s and back over [4, 5] s: the threshold
+    // (20 deg) is crossed at 2.33 s and 4.67 s, but the change begins at 2 s and ends at 5 s.
+    s.right_elbow_deg = [](double t) {
+        return 150.0 - 60.0 * std::clamp(t - 2.0, 0.0, 1.0) + 60.0 * std::clamp(t - 4.0, 0.0, 1.0);
+    };
     const Motion m = build_dancer(s);
-    const MotionCandidates c = detect_candidates(m, resolve_body_map(m));
-    ASSERT_EQ(c.symmetry.size(), 1u);
-    EXPECT_NEAR(static_cast<double>(c.symmetry[0].frame), 40.0 * (2.0 + 1.0 / 3.0), 1.0);
+    const BodyMap map = resolve_body_map(m);
+    const MotionCandidates c = detect_candidates(m, map);
+    ASSERT_EQ(c.symmetry.size(), 2u);
+    EXPECT_NEAR(static_cast<double>(c.symmetry[0].frame), 40.0 * 2.0, 1.0);
+    EXPECT_NEAR(static_cast<double>(c.symmetry[1].frame), 40.0 * 5.0, 1.0);
+    // The paper's plain rule, without backtracking, reports the threshold crossings.
+    DetectorParams plain;
+    plain.symmetry.backtrack_max_s = 0.0;
+    const MotionCandidates p = detect_candidates(m, map, plain);
+    ASSERT_EQ(p.symmetry.size(), 2u);
+    EXPECT_NEAR(static_cast<double>(p.symmetry[0].frame), 40.0 * (2.0 + 1.0 / 3.0), 1.0);
+    EXPECT_NEAR(static_cast<double>(p.symmetry[1].frame), 40.0 * (5.0 - 1.0 / 3.0), 1.0);
 }
 
 TEST(SymmetryDetector, ShortRunsAreAbsorbedShortestFirst) {
@@ -118,7 +130,7 @@ TEST(FootstepDetector, HysteresisKeepsOneContactThroughJitter) {
     FootTrack foot;
     const Eigen::Index n = 100;
     foot.speed = Eigen::VectorXd::Constant(n, 100.0);  // body height 100: enter < 15, release > 30
-    foot.height = Eigen::VectorXd::Constant(n, 50.0);  // well above the floor
+    foot.height = Eigen::VectorXd::Constant(n, 3.0);  // low (< 5), but above the floor rule (2)
     for (Eigen::Index i = 20; i < 80; ++i) foot.speed[i] = (i % 2) ? 10.0 : 25.0;  // jitter around 15
     foot.accel = Eigen::VectorXd::Zero(n);
     const auto c = detect_contacts(foot, Side::Left, 100.0, 100.0, FootstepParams{});
@@ -132,7 +144,7 @@ TEST(FootstepDetector, LiftOffByAccelerationAndContactByHeight) {
     const Eigen::Index n = 100;
     foot.speed = Eigen::VectorXd::Constant(n, 5.0);
     foot.accel = Eigen::VectorXd::Zero(n);
-    foot.height = Eigen::VectorXd::Constant(n, 50.0);
+    foot.height = Eigen::VectorXd::Constant(n, 3.0);
     // Frames 40..59: speeding up hard but still below the release speed -> lifted off.
     for (Eigen::Index i = 40; i < 60; ++i) {
         foot.speed[i] = 20.0;
@@ -145,6 +157,10 @@ TEST(FootstepDetector, LiftOffByAccelerationAndContactByHeight) {
     }
     const auto c = detect_contacts(foot, Side::Right, 100.0, 100.0, FootstepParams{});
     ASSERT_EQ(c.size(), 2u);
+    // A slow foot high in the air (the top of a swing, a held leg lift) is not in contact.
+    FootTrack raised = foot;
+    raised.height.segment(20, 10).setConstant(20.0);
+    EXPECT_EQ(detect_contacts(raised, Side::Right, 100.0, 100.0, FootstepParams{}).size(), 3u);
     EXPECT_EQ(c[0].start_frame, 0u);
     EXPECT_EQ(c[0].end_frame, 39u);
     EXPECT_EQ(c[1].start_frame, 60u);
@@ -197,10 +213,9 @@ TEST(SymmetryDetector, AlternatingArmsStayAsymmetricThroughTheirCrossing) {
     ASSERT_EQ(c.symmetry.size(), 2u);
     EXPECT_FALSE(c.symmetry[0].becomes_symmetric);
     EXPECT_TRUE(c.symmetry[1].becomes_symmetric);
-    // theta_dif passes 20 deg when sin(pi u) = 0.25, u = 0.08: 2.056 s; it falls back under
-    // 20 deg at the mirror point of the second pump, 3.0 + 0.7 * 0.92 = 3.644 s.
-    EXPECT_NEAR(static_cast<double>(c.symmetry[0].frame), 2.056 * 60, 2.0);
-    EXPECT_NEAR(static_cast<double>(c.symmetry[1].frame), 3.644 * 60, 2.0);
+    // The change begins with the first pump (2.0 s) and ends with the second (3.7 s).
+    EXPECT_NEAR(static_cast<double>(c.symmetry[0].frame), 2.0 * 60, 2.0);
+    EXPECT_NEAR(static_cast<double>(c.symmetry[1].frame), 3.7 * 60, 2.0);
     // Without the agreement window the crossing splits the run in two (the paper's plain rule).
     DetectorParams plain;
     plain.symmetry.agreement_half_window_s = 0.0;

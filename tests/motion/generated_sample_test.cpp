@@ -33,14 +33,11 @@ const Sample* sample() {
 
 }  // namespace
 
-// The sample's arms leave and return to a rest pose smoothly, so theta_dif crosses the
-// threshold a little after an asymmetric phrase starts and a little before it ends; 0.2 s
-// is within the half-beat window the refiner snaps candidates with (0.25 s at 120 BPM).
+// Every switch within 3 frames (0.05 s at 60 fps) of where the phrase changes.
 TEST(GeneratedSample, SymmetryDetectorFindsEverySwitch) {
     const Sample* s = sample();
     if (!s) GTEST_SKIP() << "data/sample not generated (build/choreoseg-gen sample --out data/sample)";
-    const double fps = s->mocap.motion.fps;
-    const double tolerance_frames = 0.2 * fps;
+    const double tolerance_frames = 3.0;
     std::vector<std::pair<long, bool>> want;  // frame, becomes_symmetric
     for (const auto& r : s->truth["asymmetric_runs"]) {
         want.emplace_back(r["first_frame"].get<long>(), false);

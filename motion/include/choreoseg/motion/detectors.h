@@ -28,6 +28,11 @@ struct SymmetryParams {
     // posture, not symmetry. Only which runs exist depends on it: each switch is still
     // reported where theta_dif itself crosses the threshold.
     double agreement_half_window_s = 0.2;
+    // Each switch then moves to where the change begins: back (or, for a return to symmetry,
+    // forward) to the neighbouring local minimum of theta_dif, at most this far, as onset
+    // detectors backtrack to the preceding energy minimum. Arms leave a pose gradually, so
+    // the threshold is crossed after the change has begun (by up to 0.25 s in the sample).
+    double backtrack_max_s = 0.5;
     // With a beat grid: also require runs of at least this many beats (0 = off).
     double min_run_beats = 0.0;
 };
@@ -45,6 +50,10 @@ struct FootstepParams {
     // Below this height above the estimated floor (body heights) the foot is in contact
     // whatever speed says (paper 4.3; 0.02 h is about 3.5 cm).
     double floor_contact_height_h = 0.02;
+    // Above this height over the floor (body heights) the foot is not in contact however
+    // slowly it moves: the top of a swing, a slow leg raise (0.05 h is about 8 cm, above any
+    // planted foot point and below any real lift).
+    double max_contact_height_h = 0.05;
     // Contacts shorter than this are jitter, not steps.
     double min_contact_s = 0.08;
     // Swings shorter than this are jitter inside one contact, not two steps.
@@ -81,9 +90,10 @@ struct SymmetryAnalysis {
 // min_run_frames >= 1. A frame is symmetric when theta_dif stays under the threshold within
 // agreement_half_window_frames either side; then runs shorter than min_run_frames are
 // absorbed into their neighbours, shortest first; finally each switch moves back to where
-// theta_dif itself crosses the threshold. Evidence is that frame's theta_dif.
+// theta_dif itself crosses the threshold, then up to backtrack_max_frames to where the change
+// begins (the local minimum of theta_dif next to it). Evidence is that frame's theta_dif.
 SymmetryAnalysis detect_symmetry(const Eigen::VectorXd& theta_dif_deg, double threshold_deg, std::size_t min_run_frames,
-                                 std::size_t agreement_half_window_frames = 0);
+                                 std::size_t agreement_half_window_frames = 0, std::size_t backtrack_max_frames = 0);
 
 // Contact intervals of one foot, in frame order. `height` is the body height in source units.
 std::vector<ContactInterval> detect_contacts(const FootTrack& foot, Side side, double fps, double height,
