@@ -66,6 +66,7 @@ SymmetryAnalysis detect_symmetry(const Eigen::VectorXd& theta_dif_deg, double th
 
     // The paper's rule first (untrusted short runs go), then the agreement window on what is
     // left, so a brief asymmetric blip is not widened into a trusted run.
+    const auto& d = theta_dif_deg;
     std::vector<SymmetryRun> runs = runs_of(symmetric);
     absorb_short_runs(runs, min_run_frames);
     if (half_window > 0) {
@@ -85,7 +86,6 @@ SymmetryAnalysis detect_symmetry(const Eigen::VectorXd& theta_dif_deg, double th
     // Move each switch to where the change begins: becoming asymmetric, back down theta_dif
     // to its preceding minimum; becoming symmetric, forward down to the following minimum.
     // Never past the neighbouring switches, so runs keep their order and stay non-empty.
-    const auto& d = theta_dif_deg;
     for (std::size_t i = 1; i < runs.size() && backtrack_max > 0; ++i) {
         std::size_t f = runs[i].start_frame;
         auto at = [&](std::size_t k) { return d[static_cast<Eigen::Index>(k)]; };
@@ -101,6 +101,9 @@ SymmetryAnalysis detect_symmetry(const Eigen::VectorXd& theta_dif_deg, double th
         runs[i].start_frame = f;
         runs[i - 1].end_frame = f - 1;
     }
+    // Backtracking can squeeze a symmetric gap between two asymmetric phrases (both arms pass
+    // a rest pose at the seam) to a frame or two: such runs are untrusted like any other.
+    absorb_short_runs(runs, min_run_frames);
     out.runs = runs;
     for (std::size_t i = 1; i < runs.size(); ++i)
         out.candidates.push_back({runs[i].start_frame, runs[i].symmetric,

@@ -78,7 +78,8 @@ def main():
     lo, hi = (int(x) for x in a.seeds.split("-"))
     fps_list = [int(x) for x in a.fps.split(",")]
     bpm_list = [int(x) for x in a.bpm.split(",")]
-    out_dir = a.out or tempfile.mkdtemp(prefix="choreoseg-eval-motion-")
+    scratch = None if a.out else tempfile.TemporaryDirectory(prefix="choreoseg-eval-motion-")
+    out_dir = a.out or scratch.name
     per_fps = {}
     for seed in range(lo, hi + 1):
         for fps in fps_list:
