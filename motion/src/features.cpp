@@ -81,7 +81,7 @@ FootPoints foot_points(const Motion& m, const BodyMap& map, Side side, Eigen::In
     return fp;
 }
 
-FootTrack foot_track(const FootPoints& fp, const BodyMap& map, double floor, double fps) {
+FootTrack foot_track(const FootPoints& fp, const BodyMap& map, const Eigen::VectorXd& floor, double fps) {
     const Eigen::Index n = fp.smoothed.front().rows();
     const auto up = static_cast<Eigen::Index>(map.up_axis);
     FootTrack t;
@@ -90,7 +90,7 @@ FootTrack foot_track(const FootPoints& fp, const BodyMap& map, double floor, dou
     for (const Track& p : fp.smoothed) {
         const Eigen::VectorXd s = derivative(p, fps).rowwise().norm();
         t.speed = t.speed.cwiseMin(s);
-        t.height = t.height.cwiseMin(p.col(up) * map.up_sign - Eigen::VectorXd::Constant(n, floor));
+        t.height = t.height.cwiseMin(p.col(up) * map.up_sign - floor);
     }
     t.accel = derivative(t.speed, fps);
     return t;
@@ -128,7 +128,14 @@ MotionFeatures compute_features(const Motion& m, const BodyMap& map, const Featu
             for (const Track& p : fp->smoothed) lo = std::min(lo, p(f, up) * map.up_sign);
         lowest[static_cast<std::size_t>(f)] = lo;
     }
-    out.floor = quantile(lowest, params.floor_quantile);
+    out.floor.resize(n);
+    const auto w = static_cast<Eigen::Index>(std::lround(params.floor_window_s * m.fps));
+    std::vector<double> window;
+    for (Eigen::Index f = 0; f < n; ++f) {
+        const Eigen::Index lo = std::max<Eigen::Index>(0, f - w), hi = std::min<Eigen::Index>(n - 1, f + w);
+        window.assign(lowest.begin() + lo, lowest.begin() + hi + 1);
+        out.floor[f] = quantile(std::move(window), params.floor_quantile);
+    }
     out.left_foot = foot_track(left, map, out.floor, m.fps);
     out.right_foot = foot_track(right, map, out.floor, m.fps);
 

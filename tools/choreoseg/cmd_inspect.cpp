@@ -116,7 +116,7 @@ json inspect(const InspectOptions& o) {
             {"up_axis", std::string(map.up_sign < 0 ? "-" : "") + axis_name(map.up_axis)},
             {"units", map.units},
             {"height", rounded(map.height, 3)},
-            {"floor", rounded(features.floor, 3)},
+            {"floor", features.floor.size() ? rounded(features.floor.mean(), 3) : 0.0},
             {"detectors",
              {{"params", params_json(params)},
               {"symmetry", {{"runs", runs}, {"candidates", sym_candidates}}},

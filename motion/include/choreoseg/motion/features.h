@@ -15,15 +15,18 @@ struct FeatureParams {
     // Moving-average window applied to positions before differentiating: mocap markers
     // jitter by a few millimetres per frame, which at 120 fps is a large speed.
     double smoothing_s = 0.05;
-    // The floor is this quantile of the lowest foot point over the take, not its minimum,
-    // so a few glitched frames cannot sink it.
-    double floor_quantile = 0.02;
+    // The floor under frame f is this quantile of the lowest foot point within floor_window_s
+    // either side, not its minimum, so a few glitched frames cannot sink it; local, because
+    // capture volumes are not level (the Dance-with-Melody takes travel across a floor whose
+    // height drifts by about 10 cm).
+    double floor_quantile = 0.05;
+    double floor_window_s = 2.0;
 };
 
 struct FootTrack {
     Eigen::VectorXd speed;   // source units / s: the slowest of the foot's points (ankle, toe, heel)
     Eigen::VectorXd accel;   // source units / s^2: d(speed)/dt, positive when the foot speeds up
-    Eigen::VectorXd height;  // source units above the estimated floor: the lowest foot point
+    Eigen::VectorXd height;  // source units above the local floor: the lowest foot point
 };
 
 struct MotionFeatures {
@@ -37,7 +40,7 @@ struct MotionFeatures {
     // shoulder and hip lines) of the bone's angular speed, rad/s. Computed from positions, so
     // it is the same for BVH and position-only input.
     Eigen::VectorXd weight_effort;
-    double floor = 0.0;  // up coordinate (times up_sign) of the floor, source units
+    Eigen::VectorXd floor;  // per frame: up coordinate (times up_sign) of the local floor, source units
 
     std::size_t frame_count() const { return static_cast<std::size_t>(theta_dif_deg.size()); }
 };
