@@ -244,3 +244,19 @@ TEST(BodyMapRealFiles, PerfumeIsAboutOneAndAHalfMetresInCentimetres) {
     EXPECT_LT(b.height, 160.0);
     EXPECT_EQ(b.units, "cm");
 }
+
+TEST(BodyMap, SideSuffixAndPrefixSpellings) {
+    std::vector<std::string> names = {"Root",     "Spine",   "Head",    "UpperArm.L", "Elbow.L",  "Wrist.L",
+                                      "r_shoulder", "r_elbow", "r_wrist", "Thigh_L",    "Knee_L",   "Ankle_L",
+                                      "Toe_L",    "HipRight", "KneeRight", "AnkleRight", "ToeRight"};
+    const Motion m = renamed(names);
+    const BodyMap b = resolve_body_map(m);
+    EXPECT_EQ(mapped(m, b, Role::Root), "Root");
+    EXPECT_EQ(mapped(m, b, Role::LeftShoulder), "UpperArm.L");
+    EXPECT_EQ(mapped(m, b, Role::LeftElbow), "Elbow.L");
+    EXPECT_EQ(mapped(m, b, Role::RightShoulder), "r_shoulder");
+    EXPECT_EQ(mapped(m, b, Role::RightWrist), "r_wrist");
+    EXPECT_EQ(mapped(m, b, Role::LeftHip), "Thigh_L");
+    EXPECT_EQ(mapped(m, b, Role::RightKnee), "KneeRight");
+    EXPECT_EQ(mapped(m, b, Role::RightToe), "ToeRight");
+}

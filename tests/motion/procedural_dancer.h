@@ -61,11 +61,16 @@ inline motion::Motion build_dancer(const DancerScript& s) {
     for (Eigen::Index f = 0; f < n; ++f) {
         const double t = static_cast<double>(f) / s.fps;
         std::vector<Vector3d> p(m.joint_names.size());
-        p[0] = {0, 95, 0};
-        p[1] = {0, 125, 0};
-        p[2] = {0, 160, 0};
+        // The body travels with its feet: the pelvis stays midway between them.
+        double fl = 0, fr = 0, unused = 0;
+        foot(s.left_touchdowns_s, t, fl, unused);
+        foot(s.right_touchdowns_s, t, fr, unused);
+        const double body = (fl + fr) / 2.0;
+        p[0] = {0, 95, body};
+        p[1] = {0, 125, body};
+        p[2] = {0, 160, body};
         auto arm = [&](std::size_t sh, double x, double elbow_deg) {
-            p[sh] = {x, 140, 0};
+            p[sh] = {x, 140, body};
             p[sh + 1] = p[sh] + Vector3d(0, -28, 0);
             const double bend = (180.0 - elbow_deg) * M_PI / 180.0;  // 0 = straight arm
             p[sh + 2] = p[sh + 1] + 25.0 * Vector3d(0, -std::cos(bend), std::sin(bend));
@@ -75,10 +80,10 @@ inline motion::Motion build_dancer(const DancerScript& s) {
         auto leg = [&](std::size_t hip, double x, const std::vector<double>& downs) {
             double fwd = 0, lift = 0;
             foot(downs, t, fwd, lift);
-            p[hip] = {x, 90, 0};
+            p[hip] = {x, 90, body};
             p[hip + 2] = {x, 8 + lift, fwd};          // ankle
             p[hip + 3] = {x, 2 + lift, fwd + 14};     // toe
-            p[hip + 1] = {x, 49 + lift / 2, fwd / 2 + 4};  // knee, bent a little forward
+            p[hip + 1] = {x, 49 + lift / 2, (fwd + body) / 2 + 4};  // knee, bent a little forward
         };
         leg(9, 10, s.left_touchdowns_s);
         leg(13, -10, s.right_touchdowns_s);
