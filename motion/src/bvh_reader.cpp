@@ -3,12 +3,10 @@
 // file and must parse at >= 100 MB/s, so numbers are read in place with std::from_chars.
 #include "choreoseg/motion/bvh_reader.h"
 
-#include <cerrno>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
-#include <memory>
 #include <optional>
 
 #include "text_file.h"
@@ -265,7 +263,6 @@ private:
                 ++p_;
                 continue;
             }
-            const char* line_start = p_;
             std::size_t count = 0;
             for (;;) {
                 while (p_ < end_ && is_space(*p_)) ++p_;
@@ -285,7 +282,6 @@ private:
                 ++count;
                 p_ = e;
             }
-            (void)line_start;
             if (count == 0) continue;  // a blank line (trailing whitespace, CR)
             if (frames >= static_cast<std::size_t>(declared))
                 fail("more frames than the " + std::to_string(declared) + " declared by 'Frames:' on line " +
