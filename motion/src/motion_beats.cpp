@@ -22,13 +22,17 @@ std::vector<MotionBeat> detect_motion_beats(const Eigen::VectorXd& we, double fp
         // The window must lie inside the take: a minimum at the edge may continue beyond it.
         if (i - w < 0 || i + w > n - 1) continue;
         bool is_min = true;
+        double left_max = s[i], right_max = s[i];
         for (Eigen::Index k = lo; k <= hi && is_min; ++k) {
+            if (k < i) left_max = std::max(left_max, s[k]);
+            if (k > i) right_max = std::max(right_max, s[k]);
             // Strictly lower than everything before it in the window and not higher after, so
             // a flat bottom yields one beat (its first frame).
             if (k < i && s[k] <= s[i]) is_min = false;
             if (k > i && s[k] < s[i]) is_min = false;
         }
-        if (is_min) out.push_back({static_cast<std::size_t>(i), s[i]});
+        const double prominence = std::min(left_max, right_max) - s[i];
+        if (is_min && prominence >= p.min_prominence_rad_s) out.push_back({static_cast<std::size_t>(i), s[i]});
     }
     return out;
 }

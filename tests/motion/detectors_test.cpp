@@ -221,3 +221,14 @@ TEST(SymmetryDetector, AlternatingArmsStayAsymmetricThroughTheirCrossing) {
     plain.symmetry.agreement_half_window_s = 0.0;
     EXPECT_EQ(detect_candidates(m, resolve_body_map(m), plain).symmetry.size(), 4u);
 }
+
+TEST(MotionBeats, AStillBodyHasNoBeats) {
+    DancerScript s;
+    s.fps = 60;
+    s.duration_s = 4;
+    const Motion m = build_dancer(s);  // nothing moves
+    Motion noisy = m;
+    noisy.positions += 0.01 * Eigen::MatrixXd::Random(m.positions.rows(), m.positions.cols());  // 0.1 mm jitter
+    EXPECT_TRUE(detect_candidates(m, resolve_body_map(m)).motion_beats.empty());
+    EXPECT_TRUE(detect_candidates(noisy, resolve_body_map(noisy)).motion_beats.empty());
+}

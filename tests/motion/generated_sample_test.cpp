@@ -81,3 +81,22 @@ TEST(GeneratedSample, ContactsCoverTheTrueContacts) {
         }
     }
 }
+
+// The sample's dancer bounces on the beat (its pelvis dips on every beat), so its stops,
+// the weight-effort minima, should fall on the music's beats (audio = mocap + offset).
+TEST(GeneratedSample, MotionBeatsFallOnTheMusicBeats) {
+    const Sample* s = sample();
+    if (!s) GTEST_SKIP() << "data/sample not generated";
+    const double offset = s->truth["offset_s"].get<double>();
+    const auto beats = s->truth["beats"].get<std::vector<double>>();
+    ASSERT_FALSE(s->found.motion_beats.empty());
+    std::size_t on_beat = 0;
+    for (const auto& b : s->found.motion_beats) {
+        const double t = s->mocap.motion.time_s(b.frame) + offset;
+        double nearest = 1e9;
+        for (double beat : beats) nearest = std::min(nearest, std::abs(beat - t));
+        on_beat += nearest < 0.1;
+    }
+    EXPECT_GE(static_cast<double>(on_beat), 0.9 * static_cast<double>(s->found.motion_beats.size()));
+    EXPECT_GE(static_cast<double>(s->found.motion_beats.size()), 0.75 * static_cast<double>(beats.size()));
+}

@@ -52,6 +52,7 @@ json params_json(const mo::DetectorParams& p) {
             {"min_swing_s", p.footsteps.min_swing_s},
             {"motion_beat_smoothing_s", p.motion_beats.smoothing_s},
             {"motion_beat_half_window_s", p.motion_beats.half_window_s},
+            {"motion_beat_min_prominence_rad_s", p.motion_beats.min_prominence_rad_s},
             {"feature_smoothing_s", p.features.smoothing_s}};
 }
 

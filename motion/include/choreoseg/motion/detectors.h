@@ -66,6 +66,10 @@ struct MotionBeatParams {
     // A minimum must be the lowest value within this distance either side: motion beats
     // closer than about 0.25 s (240 BPM) are not separate stops.
     double half_window_s = 0.125;
+    // ... and weight effort must rise by at least this much on both sides within that window:
+    // a still body has minima everywhere in its noise, a stop is only a stop after motion
+    // (1 rad/s summed over the 14 bones is about 4 deg/s per bone).
+    double min_prominence_rad_s = 1.0;
 };
 
 struct DetectorParams {
