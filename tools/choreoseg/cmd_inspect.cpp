@@ -41,14 +41,18 @@ const char* side_name(mo::Side s) { return s == mo::Side::Left ? "left" : "right
 json params_json(const mo::DetectorParams& p) {
     return {{"theta_dif_threshold_deg", p.symmetry.theta_dif_threshold_deg},
             {"min_run_s", p.symmetry.min_run_s},
+            {"agreement_half_window_s", p.symmetry.agreement_half_window_s},
+            {"backtrack_max_s", p.symmetry.backtrack_max_s},
             {"contact_speed_hps", p.footsteps.contact_speed_hps},
             {"release_speed_factor", p.footsteps.release_speed_factor},
             {"liftoff_accel_hps2", p.footsteps.liftoff_accel_hps2},
             {"floor_contact_height_h", p.footsteps.floor_contact_height_h},
+            {"max_contact_height_h", p.footsteps.max_contact_height_h},
             {"min_contact_s", p.footsteps.min_contact_s},
             {"min_swing_s", p.footsteps.min_swing_s},
             {"motion_beat_smoothing_s", p.motion_beats.smoothing_s},
             {"motion_beat_half_window_s", p.motion_beats.half_window_s},
+            {"motion_beat_min_prominence_rad_s", p.motion_beats.min_prominence_rad_s},
             {"feature_smoothing_s", p.features.smoothing_s}};
 }
 
@@ -113,7 +117,7 @@ json inspect(const InspectOptions& o) {
             {"up_axis", std::string(map.up_sign < 0 ? "-" : "") + axis_name(map.up_axis)},
             {"units", map.units},
             {"height", rounded(map.height, 3)},
-            {"floor", rounded(features.floor, 3)},
+            {"floor", features.floor.size() ? rounded(features.floor.mean(), 3) : 0.0},
             {"detectors",
              {{"params", params_json(params)},
               {"symmetry", {{"runs", runs}, {"candidates", sym_candidates}}},
