@@ -40,6 +40,8 @@ artifacts="$BUILD_DIR/artifacts/${target}"
 mkdir -p "$work" "$artifacts"
 [[ -d "$seeds" ]] || { echo "$0: no seed corpus $seeds" >&2; exit 2; }
 
+# Leaks in third-party libraries we cannot fix are listed, with their evidence, in lsan.supp.
+export LSAN_OPTIONS="suppressions=$PWD/tools/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 exec "$BUILD_DIR/tools/fuzz/fuzz_${target}" \
   -max_total_time="$seconds" -timeout="$PER_INPUT_TIMEOUT_S" -rss_limit_mb="$RSS_LIMIT_MB" \
   -print_final_stats=1 -artifact_prefix="$artifacts/" "$@" "$work" "$seeds"
