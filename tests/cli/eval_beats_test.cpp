@@ -8,7 +8,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <optional>
+#include <algorithm>
+#include <filesystem>
 #include <random>
+#include <sstream>
 
 #include "support/test_support.h"
 
@@ -196,4 +199,56 @@ TEST(EvalBeats, BadFlagsAreUsageErrors) {
     EXPECT_EQ(run_cli({"eval", "beats", "--truth", good, "--pred", good, "--format", "xml"}).exit_code, 2);
     EXPECT_EQ(run_cli({"eval", "beats", "--truth", good, "--pred", good, "--trim-s", "-1"}).exit_code, 2);
     EXPECT_EQ(run_cli({"eval", "beats", "--truth", good, "--pred", good, "--pred-bpm", "-3"}).exit_code, 2);
+}
+
+// The shared GTZAN annotations, read by numpy on mir_eval's side and by our reader on ours,
+// against a perturbed copy (shift, jitter, dropped and extra beats) written as beats JSON.
+TEST(EvalBeats, SharedGtzanAnnotationsEqualMirEval) {
+    CHOREOSEG_REQUIRE_SHARED_DATA(gtzan, "gtzan_beats/audio16k");
+    const TempDir tmp;
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> jitter(0.0, 0.02);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    json in;
+    in["cases"] = json::array();
+    std::vector<std::pair<std::string, json>> ours;
+    for (const auto& entry : std::filesystem::directory_iterator(gtzan)) {
+        if (entry.path().extension() != ".beats") continue;
+        const std::string name = entry.path().stem().string();
+        // Our perturbation needs the times; take them from the file with a plain stream.
+        std::istringstream text(choreoseg::test::read_file(entry.path()));
+        Times truth;
+        for (std::string line; std::getline(text, line);)
+            if (!line.empty() && line[0] != '#') truth.push_back(std::stod(line));
+        Times pred;
+        for (double t : truth) {
+            if (unit(rng) < 0.1) continue;  // a missed beat
+            pred.push_back(t + 0.015 + jitter(rng));
+            if (unit(rng) < 0.05) pred.push_back(t + 0.25);  // an extra off-beat
+        }
+        std::sort(pred.begin(), pred.end());
+        pred.erase(std::unique(pred.begin(), pred.end()), pred.end());
+        const auto pred_path = (tmp / (name + ".json")).string();
+        write_file(pred_path, json{{"beats", pred}}.dump());
+        const auto r = run_cli({"eval", "beats", "--truth", entry.path().string(), "--pred", pred_path});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        ours.emplace_back(name, json::parse(r.out)["beats"]);
+        in["cases"].push_back({{"name", name}, {"reference", {{"file", entry.path().string()}}},
+                               {"estimated", pred}, {"trim_s", 5.0}});
+    }
+    ASSERT_EQ(ours.size(), 11u);  // SOURCES.md lists 11 clips
+    write_file(tmp / "cases.json", in.dump());
+    const std::string cmd = "/usr/bin/python3 '" +
+                            (choreoseg::test::source_dir() / "tests/fusion/mir_eval_beats.py").string() +
+                            "' '" + (tmp / "cases.json").string() + "' > '" +
+                            (tmp / "scores.json").string() + "' 2>/dev/null";
+    const int status = std::system(cmd.c_str());
+    if (WIFEXITED(status) && (WEXITSTATUS(status) == 3 || WEXITSTATUS(status) == 127))
+        GTEST_SKIP() << "python3-mir-eval is not installed under /usr/bin/python3";
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+    const json theirs = json::parse(choreoseg::test::read_file(tmp / "scores.json"))["scores"];
+    for (const auto& [name, scores] : ours) {
+        SCOPED_TRACE(name);
+        expect_same_scores(scores, theirs[name]);
+    }
 }

@@ -3,7 +3,9 @@
 """Reference scores from mir_eval for the beat-metric tests.
 
 Reads {"cases": [{"name", "reference", "estimated", "trim_s"}]} (JSON) from argv[1] and
-writes {name: {metric: value}} to stdout. Exit 3 when mir_eval is not importable, so the
+writes {"scores": {name: {metric: value}}} to stdout. Instead of a list, "reference" or
+"estimated" may be {"file": PATH}: a whitespace-separated text file whose first column holds
+the times (one time per line, or GTZAN's "time position"), read here with numpy. Exit 3 when mir_eval is not importable, so the
 C++ test can skip with a message instead of failing.
 """
 import json
@@ -34,6 +36,12 @@ def scores(ref, est, trim_s):
     }
 
 
+def times(spec):
+    if isinstance(spec, dict):
+        return np.loadtxt(spec["file"], ndmin=2, comments="#")[:, 0]
+    return spec
+
+
 def main():
     with open(sys.argv[1]) as f:
         cases = json.load(f)["cases"]
@@ -41,7 +49,7 @@ def main():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # mir_eval warns on empty lists; the scores are defined
         for c in cases:
-            s = scores(c["reference"], c["estimated"], c["trim_s"])
+            s = scores(times(c["reference"]), times(c["estimated"]), c["trim_s"])
             out["scores"][c["name"]] = {k: float(v) for k, v in s.items()}
     json.dump(out, sys.stdout)
 

@@ -2,10 +2,13 @@
 # Builds the fuzz targets (clang, libFuzzer + ASan + UBSan) and runs one for a given time.
 #   tools/fuzz/run.sh TARGET SECONDS [extra libFuzzer flags...]
 #   tools/fuzz/run.sh list                      # the targets there are
+#   tools/fuzz/run.sh all SECONDS               # each target in turn (CI smoke run)
+#   tools/fuzz/run.sh regress                   # every seed and regression input once; fails on a crash
 # TARGET is the name after fuzz_ (time_list, beat_metrics, ...). Seeds are read from
 # tests/fuzz/corpus/TARGET/ (never written); inputs libFuzzer finds go to
 # $BUILD_DIR/corpus/TARGET/, crashes to $BUILD_DIR/artifacts/TARGET/. Every crash found
-# becomes a regression input in tests/fuzz/regressions/TARGET/ (see docs/fuzzing.md).
+# becomes a regression input in tests/fuzz/regressions/TARGET/ once fixed; inputs that still
+# fail (owned by another module, not fixed yet) wait in tests/fuzz/open/TARGET/. See docs/fuzzing.md.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 BUILD_DIR="${CHOREOSEG_FUZZ_BUILD_DIR:-build-fuzz}"
@@ -13,14 +16,37 @@ BUILD_DIR="${CHOREOSEG_FUZZ_BUILD_DIR:-build-fuzz}"
 PER_INPUT_TIMEOUT_S=1
 # libFuzzer's own cap on resident memory; a reader must refuse before getting near it.
 RSS_LIMIT_MB=2048
+# Replaying known inputs checks for crashes; a loaded machine may be slower than while fuzzing.
+REGRESS_TIMEOUT_S=5
 
 if [[ ! -f "$BUILD_DIR/CMakeCache.txt" ]]; then
   CC=clang CXX=clang++ cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCHOREOSEG_BUILD_FUZZERS=ON -DCHOREOSEG_BUILD_TESTS=OFF -DCHOREOSEG_WERROR=OFF >/dev/null
 fi
 
+targets() { ls tools/fuzz/fuzz_*.cpp | sed 's#.*/fuzz_##; s#\.cpp$##'; }
 if [[ "${1:-}" == "list" ]]; then
-  ls tools/fuzz/fuzz_*.cpp | sed 's#.*/fuzz_##; s#\.cpp$##'
+  targets
+  exit 0
+fi
+if [[ "${1:-}" == "all" ]]; then
+  (($# >= 2)) || { echo "usage: $0 all SECONDS" >&2; exit 2; }
+  for t in $(targets); do "$0" "$t" "$2" || exit 1; done
+  exit 0
+fi
+if [[ "${1:-}" == "regress" ]]; then
+  export LSAN_OPTIONS="suppressions=$PWD/tools/fuzz/lsan.supp"
+  for t in $(targets); do
+    cmake --build "$BUILD_DIR" -j"${CHOREOSEG_FUZZ_JOBS:-2}" --target "fuzz_${t}" >/dev/null
+    inputs=()
+    for d in "tests/fuzz/corpus/$t" "tests/fuzz/regressions/$t"; do
+      [[ -d "$d" ]] && while IFS= read -r f; do inputs+=("$f"); done < <(find "$d" -type f | sort)
+    done
+    ((${#inputs[@]})) || continue
+    echo "regress: $t (${#inputs[@]} inputs)" >&2
+    "$BUILD_DIR/tools/fuzz/fuzz_${t}" -timeout="$REGRESS_TIMEOUT_S" "${inputs[@]}" >/dev/null 2>&1 ||
+      { echo "regress: $t FAILED; rerun: $BUILD_DIR/tools/fuzz/fuzz_${t} ${inputs[*]}" >&2; exit 1; }
+  done
   exit 0
 fi
 if (($# < 2)); then
