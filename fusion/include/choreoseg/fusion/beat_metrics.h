@@ -6,6 +6,8 @@
 // Every function takes times in seconds, finite and strictly increasing (std::invalid_argument
 // otherwise). The per-metric functions score the lists as given; score_beats() first drops the
 // beats before `trim_before_s`, as the MIREX protocol does.
+// Goto's binary score, which mir_eval also reports, is not computed: nobody we compare with
+// quotes it, and it is a pass/fail heuristic rather than a graded score.
 #pragma once
 
 #include <array>
@@ -83,6 +85,11 @@ ContinuityScores continuity(const std::vector<double>& reference,
                             const std::vector<double>& estimated, double phase_fraction,
                             double period_fraction);
 
+// Information gain (Davies et al.): how peaked the histogram of beat errors (in beat periods)
+// is, against a uniform one, normalised to [0, 1]. Follows mir_eval 0.7 exactly, including its
+// handling of an event before the first anchor (it measures that error against the distance
+// from the last anchor to the first), which is why a constant 30 ms offset scores about 0.97
+// rather than 1. Kept so our numbers can be compared with published ones.
 double information_gain(const std::vector<double>& reference,
                         const std::vector<double>& estimated, int bins);
 
