@@ -249,6 +249,10 @@ std::vector<Case> generated_cases() {
         add("random_estimate", ref, random);
     }
     add("slow_tempo_shifted", slow_ref, shifted(slow_ref, 0.02));
+    // 41 beats 0.525 s apart: the median impulse interval is 52.5 samples, so the P-score
+    // window is round(10.5), which numpy rounds to 10 (half to even); at 105 ms offset half
+    // the pairs lie 11 samples apart, so rounding half up would give P = 1 instead of 0.44.
+    add("p_score_window_rounds_half_to_even", grid(5.0, 0.525, 41), shifted(grid(5.0, 0.525, 41), 0.105));
     add("empty_estimate", ref, {});
     add("empty_reference", {}, ref);
     add("both_empty", {}, {});
