@@ -41,10 +41,85 @@ double alignment_score(const std::vector<double>& beats, const std::vector<doubl
     }
     return sum / static_cast<double>(events.size());
 }
+// Two seconds: several beats at any dance tempo, short enough to keep where a dance starts.
+constexpr double kEnvelopeSmoothingS = 2.0;
+
+// Box-averages an envelope onto a grid at rate_hz starting at its start_s (bins without
+// samples take the previous value).
+std::vector<double> resample(const ActivityEnvelope& e, double rate_hz) {
+    if (e.values.empty() || !(e.rate_hz > 0.0)) return {};
+    const double dur = static_cast<double>(e.values.size()) / e.rate_hz;
+    const auto n = static_cast<std::size_t>(std::ceil(dur * rate_hz));
+    std::vector<double> sum(n, 0.0), cnt(n, 0.0);
+    for (std::size_t k = 0; k < e.values.size(); ++k) {
+        auto b = static_cast<std::size_t>(static_cast<double>(k) / e.rate_hz * rate_hz);
+        if (b >= n) b = n - 1;
+        sum[b] += e.values[k];
+        cnt[b] += 1.0;
+    }
+    for (std::size_t b = 0; b < n; ++b) sum[b] = cnt[b] > 0 ? sum[b] / cnt[b] : (b > 0 ? sum[b - 1] : 0.0);
+    // A centred moving average over kEnvelopeSmoothingS: beat-rate detail flips sign every half
+    // beat (novelty peaks on beats where weight effort has its minima), so only the slower
+    // swell and rest of activity is compared; the beat phase is the phase score's job.
+    const auto half = static_cast<std::size_t>(kEnvelopeSmoothingS * rate_hz / 2.0);
+    std::vector<double> prefix(n + 1, 0.0);
+    for (std::size_t b = 0; b < n; ++b) prefix[b + 1] = prefix[b] + sum[b];
+    std::vector<double> out(n);
+    for (std::size_t b = 0; b < n; ++b) {
+        const std::size_t lo = b > half ? b - half : 0, hi = std::min(n, b + half + 1);
+        out[b] = (prefix[hi] - prefix[lo]) / static_cast<double>(hi - lo);
+    }
+    return out;
+}
+
+double correlation_at(const std::vector<double>& a, const std::vector<double>& m, long lag) {
+    // motion sample i sits at audio sample i + lag
+    const long lo = std::max(0L, -lag);
+    const long hi = std::min(static_cast<long>(m.size()), static_cast<long>(a.size()) - lag);
+    if (hi - lo < static_cast<long>(m.size() / 2) || hi - lo < 4) return 0.0;
+    double sa = 0, sm = 0;
+    for (long i = lo; i < hi; ++i) {
+        sa += a[static_cast<std::size_t>(i + lag)];
+        sm += m[static_cast<std::size_t>(i)];
+    }
+    const double n = static_cast<double>(hi - lo);
+    const double ma = sa / n, mm = sm / n;
+    double sab = 0, saa = 0, smm = 0;
+    for (long i = lo; i < hi; ++i) {
+        const double x = a[static_cast<std::size_t>(i + lag)] - ma, y = m[static_cast<std::size_t>(i)] - mm;
+        sab += x * y;
+        saa += x * x;
+        smm += y * y;
+    }
+    return (saa > 0 && smm > 0) ? sab / std::sqrt(saa * smm) : 0.0;
+}
+
+// Correlation at every whole lag from lag_lo to lag_hi (in envelope samples).
+std::vector<double> correlations(const ActivityEnvelope& audio, const ActivityEnvelope& motion, long lag_lo,
+                                 long lag_hi, double rate_hz, long& lag0) {
+    const auto a = resample(audio, rate_hz);
+    const auto m = resample(motion, rate_hz);
+    // Starts that are not on the envelope grid shift every lag by the same amount.
+    lag0 = lag_lo;
+    std::vector<double> out;
+    for (long l = lag_lo; l <= lag_hi; ++l) out.push_back(a.empty() || m.empty() ? 0.0 : correlation_at(a, m, l));
+    return out;
+}
 }  // namespace
 
+double envelope_correlation(const ActivityEnvelope& audio, const ActivityEnvelope& motion, double offset_s,
+                            double rate_hz) {
+    const double lag = (offset_s + motion.start_s - audio.start_s) * rate_hz;
+    long lag0 = 0;
+    const auto lo = static_cast<long>(std::floor(lag));
+    const auto c = correlations(audio, motion, lo, lo + 1, rate_hz, lag0);
+    const double f = lag - static_cast<double>(lo);
+    return (1.0 - f) * c[0] + f * c[1];
+}
+
 OffsetEstimate estimate_offset(const std::vector<double>& beats, const std::vector<double>& events_in,
-                               const OffsetSearch& s) {
+                               const OffsetSearch& s, const ActivityEnvelope* audio_env,
+                               const ActivityEnvelope* motion_env) {
     if (beats.size() < 2) throw std::invalid_argument("offset estimation needs at least two audio beats");
     if (events_in.empty()) throw std::invalid_argument("offset estimation needs motion events");
     if (!(s.step_s > 0.0) || !(s.range_s >= 0.0) || !(s.kernel_beats > 0.0))
@@ -53,13 +128,31 @@ OffsetEstimate estimate_offset(const std::vector<double>& beats, const std::vect
     std::sort(events.begin(), events.end());
 
     const auto steps = static_cast<long>(std::floor(s.range_s / s.step_s + 1e-9));
-    std::vector<double> offsets, scores;
+    std::vector<double> offsets, scores, phase_scores;
     offsets.reserve(static_cast<std::size_t>(2 * steps + 1));
     scores.reserve(offsets.capacity());
+    std::vector<double> corr;
+    long lag0 = 0;
+    const bool use_env = audio_env && motion_env && s.envelope_weight > 0.0;
+    const double shift_s = use_env ? motion_env->start_s - audio_env->start_s : 0.0;
+    if (use_env) {
+        const auto lo = static_cast<long>(std::floor((s.center_s - s.range_s + shift_s) * s.envelope_rate_hz)) - 1;
+        const auto hi = static_cast<long>(std::ceil((s.center_s + s.range_s + shift_s) * s.envelope_rate_hz)) + 1;
+        corr = correlations(*audio_env, *motion_env, lo, hi, s.envelope_rate_hz, lag0);
+    }
     for (long k = -steps; k <= steps; ++k) {
         const double o = s.center_s + static_cast<double>(k) * s.step_s;
         offsets.push_back(o);
-        scores.push_back(alignment_score(beats, events, o, s.kernel_beats));
+        double score = alignment_score(beats, events, o, s.kernel_beats);
+        phase_scores.push_back(score);
+        if (use_env) {
+            const double lag = (o + shift_s) * s.envelope_rate_hz - static_cast<double>(lag0);
+            const auto i = static_cast<std::size_t>(std::clamp(std::floor(lag), 0.0, static_cast<double>(corr.size() - 2)));
+            const double f = std::clamp(lag - static_cast<double>(i), 0.0, 1.0);
+            const double r = (1.0 - f) * corr[i] + f * corr[i + 1];
+            score *= 1.0 + s.envelope_weight * std::max(0.0, r);
+        }
+        scores.push_back(score);
     }
     // Best score; among (near-)equal scores the offset nearest the centre, which is what a
     // caller who gives a centre expects when whole-beat shifts cannot be told apart.
@@ -91,7 +184,7 @@ OffsetEstimate estimate_offset(const std::vector<double>& beats, const std::vect
     // Chance: the mean kernel value for a uniformly random beat phase in [-0.5, 0.5] beats.
     const double chance = s.kernel_beats * std::sqrt(2.0 * std::numbers::pi) *
                           std::erf(0.5 / (s.kernel_beats * std::numbers::sqrt2));
-    out.confidence = std::clamp((out.score - chance) / (1.0 - chance), 0.0, 1.0);
+    out.confidence = std::clamp((phase_scores[best] - chance) / (1.0 - chance), 0.0, 1.0);
     return out;
 }
 

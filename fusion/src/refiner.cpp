@@ -62,15 +62,25 @@ std::vector<Candidate> snap_candidates(const audio::BeatGrid& grid, const std::v
 
 std::vector<EqualIntervalStretch> equal_interval_stretches(const audio::BeatGrid& grid,
                                                            const std::vector<double>& t, double tolerance_beats,
-                                                           int min_intervals) {
+                                                           int min_intervals, bool include_first_step) {
     std::vector<EqualIntervalStretch> out;
     if (t.size() < 3) return out;
-    const auto min_n = static_cast<std::size_t>(std::max(1, min_intervals));
-    // Run of intervals [run_start, k) whose neighbours agree; footsteps run_start .. k.
+    const auto min_n = std::max<std::size_t>(2, static_cast<std::size_t>(std::max(1, min_intervals)));
+    // The run of intervals [run_start, k) whose neighbours agree covers footsteps run_start .. k.
     std::size_t run_start = 0;
-    auto close_run = [&](std::size_t end_interval) {  // intervals run_start .. end_interval-1
-        const std::size_t n = end_interval - run_start;
-        if (n >= min_n && n >= 2) out.push_back({t[run_start], t[end_interval], n});
+    std::optional<std::size_t> last_end;  // footstep index where the previous stretch ended
+    auto close_run = [&](std::size_t end) {
+        const std::size_t n = end - run_start;
+        if (n < min_n) return;
+        EqualIntervalStretch s;
+        s.first_landing_s = t[run_start];
+        s.interval_s = t[run_start + 1] - t[run_start];
+        s.end_s = t[end];
+        s.intervals = n;
+        s.starts_with_lift = include_first_step && !(last_end && *last_end == run_start);
+        s.start_s = s.starts_with_lift ? s.first_landing_s - s.interval_s : s.first_landing_s;
+        out.push_back(s);
+        last_end = end;
     };
     for (std::size_t k = 1; k + 1 < t.size(); ++k) {
         const double prev = t[k] - t[k - 1];

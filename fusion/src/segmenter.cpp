@@ -30,6 +30,10 @@ std::vector<Candidate> every_four_beats(const audio::BeatGrid& grid) {
     return out;
 }
 
+void append(std::vector<Candidate>& into, std::vector<Candidate> more) {
+    into.insert(into.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+}
+
 template <class T>
 std::vector<double> audio_times(const std::vector<T>& items, const Timeline& tl) {
     std::vector<double> out;
@@ -39,23 +43,27 @@ std::vector<double> audio_times(const std::vector<T>& items, const Timeline& tl)
     return out;
 }
 
-void append(std::vector<Candidate>& into, std::vector<Candidate> more) {
-    into.insert(into.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
-}
-
 std::vector<Candidate> refined_footsteps(const audio::BeatGrid& grid, const motion::MotionCandidates& mc,
                                          const Timeline& tl, const SegmentParams& p) {
     return merge_candidates(snap_candidates(grid, audio_times(mc.footsteps, tl), BoundarySource::Footstep,
                                             p.snap_window_beats, Unsnapped::Keep));
 }
 
-// Paper 4.4, last step: inside a stretch of equal footstep intervals nothing but 8-counts cuts.
+// Paper 4.4, last step: a stretch of equal footstep intervals is one primitive. Its start is a
+// boundary; inside it nothing but 8-counts cuts.
 void apply_footstep_interval_rule(std::vector<Candidate>& c, const audio::BeatGrid& grid,
                                   const std::vector<Candidate>& footsteps, const SegmentParams& p) {
     std::vector<double> times;
     for (const Candidate& f : footsteps) times.push_back(f.audio_time_s);
-    remove_inside_stretches(c, equal_interval_stretches(grid, times, p.footstep_interval_tolerance_beats,
-                                                        p.footstep_min_equal_intervals));
+    const auto stretches = equal_interval_stretches(grid, times, p.footstep_interval_tolerance_beats,
+                                                    p.footstep_min_equal_intervals,
+                                                    p.footstep_stretch_includes_first_step);
+    std::vector<double> starts;
+    for (const auto& s : stretches)
+        if (s.starts_with_lift) starts.push_back(s.start_s);
+    append(c, snap_candidates(grid, starts, BoundarySource::Footstep, p.snap_window_beats, Unsnapped::Keep));
+    c = merge_candidates(std::move(c));
+    remove_inside_stretches(c, stretches);
 }
 
 std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCandidates& mc, const Timeline& tl,

@@ -58,3 +58,23 @@ TEST(OffsetEstimation, RejectsUnusableInput) {
     EXPECT_THROW(fusion::estimate_offset({1.0}, {1.0}), std::invalid_argument);
     EXPECT_THROW(fusion::estimate_offset({1.0, 2.0}, {}), std::invalid_argument);
 }
+
+TEST(OffsetEstimation, ActivityEnvelopesPickTheWholeBeatShift) {
+    // Constant tempo: phase alone ties every whole-beat shift. The music is quiet for its first
+    // 10 s and the dancer stands still for her first 4 s: only offset 6 s lines the starts up.
+    std::vector<double> beats;
+    for (int i = 0; i < 120; ++i) beats.push_back(0.5 * i);
+    std::vector<double> events;
+    for (double t = 4.0; t < 30.0; t += 0.5) events.push_back(t);  // mocap time
+    fusion::ActivityEnvelope audio{{}, 100.0, 0.0}, motion{{}, 50.0, 0.0};
+    for (int k = 0; k < 6000; ++k) audio.values.push_back(k < 1000 ? 0.1 : 1.0 + 0.3 * std::sin(k * 0.37));
+    for (int k = 0; k < 1500; ++k) motion.values.push_back(k < 200 ? 0.0 : 2.0 + 0.5 * std::cos(k * 0.21));
+    fusion::OffsetSearch s;
+    s.range_s = 10.0;
+    const auto plain = fusion::estimate_offset(beats, events, s);
+    EXPECT_NEAR(plain.runner_up_score, plain.score, 1e-6);  // ambiguous without envelopes
+    const auto e = fusion::estimate_offset(beats, events, s, &audio, &motion);
+    EXPECT_NEAR(e.offset_s, 6.0, 0.01);
+    EXPECT_LT(e.runner_up_score, e.score);
+    EXPECT_GT(fusion::envelope_correlation(audio, motion, 6.0), fusion::envelope_correlation(audio, motion, 3.0));
+}

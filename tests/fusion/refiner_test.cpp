@@ -54,6 +54,21 @@ TEST(EqualIntervalStretches, FindsRunsOfEqualIntervals) {
     EXPECT_DOUBLE_EQ(s[1].end_s, 8.0);
 }
 
+TEST(EqualIntervalStretches, FirstStepLiftsOneIntervalEarlyUnlessItEndsTheStretchBefore) {
+    const auto grid = test::grid_120();
+    // Landings every two beats (1 s) from 3 s to 5 s, then every beat from 5 s to 7 s.
+    const std::vector<double> t{3.0, 4.0, 5.0, 5.5, 6.0, 6.5, 7.0};
+    const auto s = fusion::equal_interval_stretches(grid, t, 0.25, 2, true);
+    ASSERT_EQ(s.size(), 2u);
+    EXPECT_TRUE(s[0].starts_with_lift);
+    EXPECT_DOUBLE_EQ(s[0].start_s, 2.0);  // the step landing at 3 s began at 2 s
+    EXPECT_DOUBLE_EQ(s[0].first_landing_s, 3.0);
+    EXPECT_FALSE(s[1].starts_with_lift);  // 5 s ends the first stretch: the second starts on it
+    EXPECT_DOUBLE_EQ(s[1].start_s, 5.0);
+    EXPECT_DOUBLE_EQ(s[1].end_s, 7.0);
+    EXPECT_DOUBLE_EQ(fusion::equal_interval_stretches(grid, t, 0.25, 2, false)[0].start_s, 3.0);
+}
+
 TEST(EqualIntervalStretches, ToleranceIsInBeats) {
     const auto grid = test::grid_120();
     const std::vector<double> t{0.0, 0.5, 1.1, 1.6};  // intervals 0.5, 0.6, 0.5: 0.2 beat apart

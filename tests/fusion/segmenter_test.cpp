@@ -72,12 +72,23 @@ TEST(Segment, FootstepIntervalRuleRemovesCandidatesInsideAnEvenStretch) {
     add_steps(d.mc, 22.0, 30.0, 2.0);  // then one every two beats
     d.mc.symmetry.push_back({frame_at_beat(12.0), true, 2.0});  // inside the first stretch: removed
     d.mc.symmetry.push_back({frame_at_beat(4.0), true, 2.0});   // outside any stretch: stays
-    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
+    fusion::SegmentParams p;
+    p.footstep_stretch_includes_first_step = false;  // the stretch starts at its first landing
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper, p);
     // 8, 16, 24 are 8-counts (kept); 20 is where the step rhythm changes (the first stretch
     // ends and the two-beat stretch 20..30 begins, so 22 is inside it); 30 ends the second.
     EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{0, 4, 8, 16, 20, 24, 30, 32}));
     EXPECT_TRUE(test::has(s.boundaries[2], BoundarySource::Footstep));  // 8: step and 8-count
     EXPECT_TRUE(test::has(s.boundaries[2], BoundarySource::EightCount));
+}
+
+TEST(Segment, AStretchStartsWhereItsFirstStepLifted) {
+    Dance d;
+    add_steps(d.mc, 13.0, 20.0, 1.0);  // landings 13..20: the first step lifted on beat 12
+    d.mc.symmetry.push_back({frame_at_beat(14.0), true, 2.0});  // inside: removed
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
+    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{0, 8, 12, 16, 20, 24, 32}));
+    EXPECT_TRUE(test::has(s.boundaries[2], BoundarySource::Footstep));
 }
 
 TEST(Segment, OkadaDropsOneCountSegmentsThatThePaperKeeps) {
@@ -107,9 +118,9 @@ TEST(Segment, SymmetryAndShiratoriBaselinesUseOnlyTheirCue) {
 
 TEST(Segment, FootstepsBaselineAppliesTheIntervalRule) {
     Dance d;
-    add_steps(d.mc, 2.0, 10.0, 1.0);
+    add_steps(d.mc, 2.0, 10.0, 1.0);  // landings 2..10: one primitive from the lift at 1 to 10
     const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Footsteps);
-    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{2, 10}));
+    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{1, 10}));
 }
 
 TEST(Segment, OffsetMovesTheGridOverTheTake) {

@@ -15,6 +15,7 @@
 #include "choreoseg/motion/body_map.h"
 #include "choreoseg/motion/bvh_writer.h"
 #include "choreoseg/motion/detectors.h"
+#include "choreoseg/motion/features.h"
 #include "choreoseg/motion/load.h"
 #include "grid_json.h"
 #include "segment_json.h"
@@ -159,6 +160,7 @@ nlohmann::json params_json(const SegmentOptions& o, const fusion::SegmentParams&
     return {{"snap_window_beats", p.snap_window_beats},
             {"footstep_interval_tolerance_beats", p.footstep_interval_tolerance_beats},
             {"footstep_min_equal_intervals", p.footstep_min_equal_intervals},
+            {"footstep_stretch_includes_first_step", p.footstep_stretch_includes_first_step},
             {"min_segment_beats", p.min_segment_beats},
             {"merge_window_beats", p.merge_window_beats},
             {"auto_offset", o.auto_offset},
@@ -230,7 +232,8 @@ int run(const SegmentOptions& o) {
     const auto map = body_map(o, mocap.motion);
     const double take_s = mocap.motion.duration_s();
     Music music = hear(o, take_s);
-    const auto mc = motion::detect_candidates(mocap.motion, map);
+    const auto features = motion::compute_features(mocap.motion, map);
+    const auto mc = motion::detect_candidates(features, map);
 
     SegmentReport r;
     r.offset_s = o.offset_s;
@@ -240,13 +243,21 @@ int run(const SegmentOptions& o) {
         search.range_s = o.offset_range_s;
         const auto events = motion_events_s(mc);
         if (events.empty()) throw InputError(o.mocap + ": no motion beats or footsteps to align with the music");
-        const auto e = fusion::estimate_offset(music.grid.beats, events, search);
+        // The music's onset novelty and the dancer's weight effort: activity on both clocks.
+        fusion::ActivityEnvelope audio_env{{music.novelty.begin(), music.novelty.end()}, music.novelty_rate_hz, 0.0};
+        fusion::ActivityEnvelope motion_env{{features.weight_effort.data(),
+                                             features.weight_effort.data() + features.weight_effort.size()},
+                                            mocap.motion.fps, 0.0};
+        const bool envelopes = !audio_env.values.empty() && audio_env.rate_hz > 0.0;
+        const auto e = fusion::estimate_offset(music.grid.beats, events, search, envelopes ? &audio_env : nullptr,
+                                               envelopes ? &motion_env : nullptr);
         r.offset_s = e.offset_s;
         r.offset_estimate = nlohmann::json{{"offset_s", e.offset_s},
                                            {"confidence", e.confidence},
                                            {"score", e.score},
                                            {"runner_up_offset_s", e.runner_up_offset_s},
-                                           {"runner_up_score", e.runner_up_score}};
+                                           {"runner_up_score", e.runner_up_score},
+                                           {"used_envelopes", envelopes}};
     }
     check_overlap(o, music, r.offset_s, take_s);
 
@@ -308,6 +319,8 @@ void add_segment_command(CLI::App& app, CommandRunner& selected) {
     cmd->add_option("--footstep-min-equal-intervals", p.footstep_min_equal_intervals,
                     "Equal intervals that make one primitive (default 2)")
         ->check(CLI::Range(2, 64));
+    cmd->add_option("--footstep-stretch-includes-first-step", p.footstep_stretch_includes_first_step,
+                    "A stretch of equal steps starts one interval before its first landing (default true)");
     cmd->add_option("--min-segment-beats", p.min_segment_beats,
                     "okada: of two boundaries closer than this, keep the better supported (default 2; 0 = off)")
         ->check(CLI::NonNegativeNumber);

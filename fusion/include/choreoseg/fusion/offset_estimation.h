@@ -14,14 +14,29 @@ struct OffsetSearch {
     // Width (standard deviation, in beats) of the kernel that scores how close a motion event
     // lies to a beat: a tenth of a beat tolerates mocap jitter of a frame or two.
     double kernel_beats = 0.1;
+    // With activity envelopes: how much their correlation weighs against the beat phase. Beats
+    // repeat, so phase alone cannot tell whole-beat shifts apart; when the music and the dancer
+    // start, stop, swell and rest together, the envelopes can.
+    double envelope_weight = 1.0;
+    // Envelopes are compared at this rate, averaged over its bins: 20 Hz keeps a beat's detail
+    // at up to 300 bpm and makes the whole-range scan cheap.
+    double envelope_rate_hz = 20.0;
+};
+
+// How active something is over time: audio onset novelty, or the dancer's weight effort.
+// Sample k is at start_s + k / rate_hz on its own clock (audio or mocap).
+struct ActivityEnvelope {
+    std::vector<double> values;
+    double rate_hz = 0.0;
+    double start_s = 0.0;
 };
 
 struct OffsetEstimate {
     double offset_s = 0.0;
-    // How far the best alignment rises above chance (0: no better than random phase, 1: every
-    // motion event exactly on a beat).
+    // How far the beat phase at offset_s rises above chance (0: no better than random phase,
+    // 1: every motion event exactly on a beat).
     double confidence = 0.0;
-    double score = 0.0;  // mean kernel value of the motion events at offset_s
+    double score = 0.0;  // mean kernel value of the motion events at offset_s (envelope-weighted)
     // Best alignment at least half a beat away from offset_s, and its score: beats repeat, so a
     // score close to `score` there means the whole-beat phase is ambiguous.
     double runner_up_offset_s = 0.0;
@@ -32,7 +47,15 @@ struct OffsetEstimate {
 // strictly increasing. Events that an offset pushes outside the beats score nothing there, so
 // the take has to fit inside the music. Throws std::invalid_argument with fewer than two beats
 // or no motion events.
+// With both envelopes given, each offset's phase score is weighted by (1 + envelope_weight *
+// max(0, r)), r the correlation of the two envelopes at that offset.
 OffsetEstimate estimate_offset(const std::vector<double>& audio_beats_s, const std::vector<double>& motion_events_s,
-                               const OffsetSearch& search = {});
+                               const OffsetSearch& search = {}, const ActivityEnvelope* audio_activity = nullptr,
+                               const ActivityEnvelope* motion_activity = nullptr);
+
+// Correlation (Pearson, over the overlap) of the motion envelope shifted by offset_s against
+// the audio envelope, both resampled to rate_hz; 0 when they overlap by less than half the take.
+double envelope_correlation(const ActivityEnvelope& audio, const ActivityEnvelope& motion, double offset_s,
+                            double rate_hz = 20.0);
 
 }  // namespace choreoseg::fusion

@@ -29,18 +29,27 @@ enum class Unsnapped { Drop, Keep };
 std::vector<Candidate> snap_candidates(const audio::BeatGrid& grid, const std::vector<double>& audio_times_s,
                                        BoundarySource source, double window_beats, Unsnapped unsnapped);
 
-// A stretch [start_s, end_s] of footsteps whose consecutive intervals are equal: one primitive.
+// Footsteps whose consecutive intervals are equal: one primitive, spanning [start_s, end_s].
 struct EqualIntervalStretch {
-    double start_s = 0.0;
-    double end_s = 0.0;
+    double start_s = 0.0;          // where the primitive starts (see starts_with_lift)
+    double end_s = 0.0;            // the last landing
+    double first_landing_s = 0.0;  // the first landing of the run
+    double interval_s = 0.0;       // the first interval of the run
     std::size_t intervals = 0;
+    // Footstep candidates are landings, so the run's first step began one interval before its
+    // first landing: the primitive starts there, unless that landing also ends the stretch before
+    // (then it is the previous primitive's last step and the new one starts on it).
+    bool starts_with_lift = false;
 };
 
-// Maximal stretches of at least `min_intervals` consecutive intervals that each differ from the
-// previous by at most tolerance_beats local beat periods (times sorted, audio time).
+// Maximal runs of at least `min_intervals` consecutive intervals that each differ from the
+// previous by at most tolerance_beats local beat periods (times sorted, audio time). With
+// include_first_step the primitive takes in the step that lands first (start_s moves back one
+// interval, see EqualIntervalStretch); without, it starts at the first landing.
 std::vector<EqualIntervalStretch> equal_interval_stretches(const audio::BeatGrid& grid,
                                                            const std::vector<double>& footstep_times_s,
-                                                           double tolerance_beats, int min_intervals);
+                                                           double tolerance_beats, int min_intervals,
+                                                           bool include_first_step = false);
 
 // Removes every candidate strictly inside a stretch, except 8-count boundaries.
 void remove_inside_stretches(std::vector<Candidate>& candidates, const std::vector<EqualIntervalStretch>& stretches);

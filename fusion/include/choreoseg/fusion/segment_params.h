@@ -18,6 +18,11 @@ struct SegmentParams {
     // is one primitive ("the interval has the same length as the next interval": two).
     int footstep_min_equal_intervals = 2;
 
+    // A footstep candidate is a landing (paper 4.3), so a stretch's first step began one
+    // interval earlier: the primitive ("the area around these footsteps") starts there, and
+    // that start is a footstep boundary. Off: the stretch starts at its first landing.
+    bool footstep_stretch_includes_first_step = true;
+
     // Our addition (paper 5.1 error analysis): segments one count long are almost never
     // real, so of two boundaries closer than this the better supported one stays. 0 = off.
     double min_segment_beats = 2.0;
