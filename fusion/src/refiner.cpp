@@ -145,6 +145,28 @@ void merge_into_eight_counts(std::vector<Candidate>& candidates, const audio::Be
     std::erase_if(candidates, [](const Candidate& c) { return c.sources.empty(); });
 }
 
+void move_to_downbeats(std::vector<Candidate>& c, const audio::BeatGrid& grid, double window_beats) {
+    if (window_beats <= 0.0 || grid.downbeat_indices.empty()) return;
+    for (Candidate& x : c) {
+        const auto pos = x.beat ? std::optional<double>(static_cast<double>(*x.beat)) : beat_position(grid, x.audio_time_s);
+        if (!pos) continue;
+        const auto& d = grid.downbeat_indices;
+        auto it = std::lower_bound(d.begin(), d.end(), static_cast<std::size_t>(std::max(0.0, *pos)));
+        std::optional<std::size_t> best;
+        double best_gap = INFINITY;
+        for (auto j : {it, it == d.begin() ? it : std::prev(it)}) {
+            if (j == d.end()) continue;
+            const double gap = std::fabs(static_cast<double>(*j) - *pos);
+            if (gap < best_gap) best_gap = gap, best = *j;
+        }
+        if (best && best_gap <= window_beats + 1e-9) {
+            x.beat = best;
+            x.audio_time_s = grid.beats[*best];
+        }
+    }
+    c = merge_candidates(std::move(c));
+}
+
 int support(const Candidate& c) {
     int s = static_cast<int>(c.sources.size()) * 2 + (c.beat ? 1 : 0);
     if (has_source(c, BoundarySource::EightCount)) s += 1000;

@@ -6,6 +6,7 @@ namespace choreoseg::fusion {
 SegmentParams paper_params(SegmentParams p) {
     p.min_segment_beats = 0.0;
     p.merge_window_beats = 0.0;
+    p.downbeat_window_beats = 0.0;
     return p;
 }
 

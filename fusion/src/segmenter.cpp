@@ -75,6 +75,7 @@ std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCa
     append(c, footsteps);
     c = merge_candidates(std::move(c));
     apply_footstep_interval_rule(c, grid, footsteps, p);
+    move_to_downbeats(c, grid, p.downbeat_window_beats);
     merge_into_eight_counts(c, grid, p.merge_window_beats);
     enforce_min_segment(c, grid, p.min_segment_beats);
     return c;

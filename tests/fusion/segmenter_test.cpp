@@ -58,7 +58,7 @@ TEST(Segment, OkadaSnapsSymmetryDropsStraysAndKeepsUnsnappedFootsteps) {
     d.mc.symmetry.push_back({frame_at_beat(13.5), false, 40.0});  // off-beat: a false detection
     d.mc.footsteps.push_back({frame_at_beat(20.5), motion::Side::Left});  // off-beat: stays where it is
     d.mc.footsteps.push_back({frame_at_beat(27.1), motion::Side::Right});  // snaps to 27
-    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Okada);
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
     EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{0, 4, 8, 16, kNoBeat, 24, 27, 32}));
     EXPECT_TRUE(test::has(s.boundaries[1], BoundarySource::Symmetry));
     EXPECT_NEAR(s.boundaries[4].time_s, 10.25, 1e-9);
@@ -101,7 +101,21 @@ TEST(Segment, OkadaDropsOneCountSegmentsThatThePaperKeeps) {
     EXPECT_EQ(test::beat_indices(ours.boundaries), (std::vector<std::size_t>{0, 8, 12, 16, 24, 32}));
     fusion::SegmentParams p;
     p.min_segment_beats = 0.0;
+    p.downbeat_window_beats = 0.0;
     EXPECT_EQ(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, p).boundaries.size(), 7u);
+}
+
+TEST(Segment, OkadaMovesCuesWithinABeatOfADownbeatOntoIt) {
+    Dance d;
+    d.mc.footsteps.push_back({frame_at_beat(20.5), motion::Side::Left});   // half a beat after a bar line
+    d.mc.footsteps.push_back({frame_at_beat(27.1), motion::Side::Right});  // snaps to 27, a beat before 28
+    d.mc.symmetry.push_back({frame_at_beat(10.0), true, 2.0});             // mid-bar: stays
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Okada);
+    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{0, 8, 10, 16, 20, 24, 28, 32}));
+    EXPECT_TRUE(test::has(s.boundaries[4], BoundarySource::Footstep));
+    // The paper's rules leave them where the beats put them.
+    const auto paper = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
+    EXPECT_EQ(test::beat_indices(paper.boundaries), (std::vector<std::size_t>{0, 8, 10, 16, kNoBeat, 24, 27, 32}));
 }
 
 TEST(Segment, SymmetryAndShiratoriBaselinesUseOnlyTheirCue) {

@@ -163,6 +163,7 @@ nlohmann::json params_json(const SegmentOptions& o, const fusion::SegmentParams&
             {"footstep_stretch_includes_first_step", p.footstep_stretch_includes_first_step},
             {"min_segment_beats", p.min_segment_beats},
             {"merge_window_beats", p.merge_window_beats},
+            {"downbeat_window_beats", p.downbeat_window_beats},
             {"auto_offset", o.auto_offset},
             {"offset_range_s", o.offset_range_s}};
 }
@@ -326,6 +327,9 @@ void add_segment_command(CLI::App& app, CommandRunner& selected) {
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--merge-window-beats", p.merge_window_beats,
                     "okada: cues this close to an 8-count merge into it (default 0 = off)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--downbeat-window-beats", p.downbeat_window_beats,
+                    "okada: cues this close to a downbeat move onto it (default 1; 0 = off)")
         ->check(CLI::NonNegativeNumber);
     cmd->callback([o, &selected] { selected = [o] { return run(*o); }; });
 }

@@ -60,6 +60,10 @@ std::vector<Candidate> merge_candidates(std::vector<Candidate> candidates);
 // Merges symmetry/footstep candidates within window_beats of an 8-count start into it.
 void merge_into_eight_counts(std::vector<Candidate>& candidates, const audio::BeatGrid& grid, double window_beats);
 
+// Moves each candidate within window_beats of a downbeat onto it (our addition: primitives
+// start on bar lines). Then merges candidates that meet there.
+void move_to_downbeats(std::vector<Candidate>& candidates, const audio::BeatGrid& grid, double window_beats);
+
 // How strongly a candidate is supported: an 8-count start beats everything, then the number
 // of cues that agree, then being on a beat.
 int support(const Candidate& c);

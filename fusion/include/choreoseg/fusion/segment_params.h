@@ -30,6 +30,11 @@ struct SegmentParams {
     // Our addition: symmetry and footstep candidates closer than this to an 8-count start
     // are the 8-count boundary seen by another cue and merge into it. 0 = off.
     double merge_window_beats = 0.0;
+
+    // Our addition: candidates within one beat of a downbeat move onto it, since primitives
+    // start on bar lines (Dance-with-Melody units all do; chosen on that data and the sample
+    // together, see docs/segmentation-accuracy.md). 0 = off.
+    double downbeat_window_beats = 1.0;
 };
 
 // The paper's rules exactly, without our additions (`--method okada-paper`).
