@@ -123,7 +123,8 @@ def main():
                 results[(gname, dance, m)] = score(truth, pred, 0.5 * period)
             if not args.no_auto_offset:
                 out = os.path.join(tmp, f"{dance}.{gname}.auto.json")
-                run(base + ["--grid", g, "--auto-offset", "-o", out])
+                src = ["--audio", mp3] if gname == "audio" else ["--grid", g]
+                run(base + src + ["--auto-offset", "-o", out])
                 j = json.load(open(out))
                 offsets[(gname, dance)] = (offset, j["offset_s"], j["offset_estimate"]["confidence"], period)
         print(f"# {dance}: {len(truth)} truth boundaries in the take (audio {lo:.2f}-{hi:.2f} s), "
