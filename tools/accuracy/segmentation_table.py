@@ -147,6 +147,27 @@ def main():
             four = [results[(gname, d[0], m)][2] for d in DANCES if d[1] == 4]
             cells.append(f"{sum(four) / len(four):.3f}")
             print("| " + " | ".join(cells) + " |" if args.markdown else sep.join(f"{c:>18}" for c in cells))
+    # The bundled sample (tools/gen, exact truth): its own truth grid and the audio grid.
+    sample = os.path.join(here, "..", "..", "data", "sample")
+    if os.path.isdir(sample):
+        truth_json = os.path.join(sample, "truth.json")
+        tj = json.load(open(truth_json))
+        truth = [b["audio_time_s"] for b in tj["boundaries"]]
+        period = 60.0 / tj["tempo"]["bpm"]
+        print(f"\n{'### ' if args.markdown else ''}generated sample (data/sample, offset {tj['offset_s']} s)\n")
+        if args.markdown:
+            print("| method | truth grid P/R/F | audio grid P/R/F |")
+            print("|---|---|---|")
+        for m in METHODS:
+            cells = [m]
+            for src in (["--grid", truth_json], ["--audio", os.path.join(sample, "song.wav")]):
+                out = os.path.join(tmp, f"sample.{m}.json")
+                run([args.bin, "segment", os.path.join(sample, "dance.bvh"), "--offset", str(tj["offset_s"]),
+                     "--method", m, "-o", out] + src + args.extra.split())
+                pred = [b["audio_time_s"] for b in json.load(open(out))["boundaries"]]
+                p, r, f = score(truth, pred, 0.5 * period)
+                cells.append(f"{p:.2f}/{r:.2f}/{f:.2f}")
+            print("| " + " | ".join(cells) + " |" if args.markdown else sep.join(f"{c:>18}" for c in cells))
     if offsets:
         print(f"\n{'### ' if args.markdown else ''}--auto-offset (search +-30 s around 0)\n")
         if args.markdown:
