@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `choreoseg segment MOCAP --audio SONG`: the choreographic primitives of a dance (issue 5).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -96,6 +97,19 @@ struct Music {
     double novelty_rate_hz = 0.0;
 };
 
+// Drops the beats before t_s (the backward extension only had to keep the 8-count phase).
+void trim_before(audio::BeatGrid& g, double t_s) {
+    const auto first = static_cast<std::size_t>(std::lower_bound(g.beats.begin(), g.beats.end(), t_s - 1e-9) - g.beats.begin());
+    if (first == 0) return;
+    g.beats.erase(g.beats.begin(), g.beats.begin() + static_cast<long>(first));
+    for (auto* idx : {&g.downbeat_indices, &g.eight_count_indices}) {
+        std::vector<std::size_t> kept;
+        for (std::size_t i : *idx)
+            if (i >= first) kept.push_back(i - first);
+        *idx = std::move(kept);
+    }
+}
+
 // A beats JSON written earlier by `choreoseg beats` (or any tool writing that shape).
 Music read_grid(const std::string& path) {
     Music m;
@@ -152,6 +166,7 @@ Music hear(const SegmentOptions& o, double take_s) {
     spec.first_downbeat_s = o.first_downbeat_s.value_or(o.first_beat_s);
     spec.end_s = hi;
     m.grid = audio::make_manual_grid(spec);
+    trim_before(m.grid, lo);
     m.grid_json = manual_grid_json(m.grid);
     return m;
 }
