@@ -55,6 +55,16 @@ std::vector<double> track_beats(const std::vector<float>& novelty, const std::ve
         beats.push_back(static_cast<double>(t));
     std::reverse(beats.begin(), beats.end());
 
+    // Sub-frame timing: a parabola through the novelty peak at each beat, so beat times do
+    // not flip by a whole 10 ms frame between two encodings of the same song.
+    for (auto& b : beats) {
+        const auto c = static_cast<std::size_t>(b);
+        if (c == 0 || c + 1 >= n) continue;
+        const double y0 = novelty[c - 1], y1 = novelty[c], y2 = novelty[c + 1];
+        const double curv = y0 - 2 * y1 + y2;
+        if (y1 >= y0 && y1 >= y2 && curv < 0) b += std::clamp(0.5 * (y0 - y2) / curv, -0.5, 0.5);
+    }
+
     // Anti-phase check: the kick sits on the beat; hats and snares on the off-beat pull the
     // tracker half a beat late.
     const auto kick = low_band_onset(features, 3);
@@ -91,6 +101,20 @@ std::vector<double> track_beats(const std::vector<float>& novelty, const std::ve
     };
     while (!beats.empty() && !audible(beats.front())) beats.erase(beats.begin());
     while (!beats.empty() && !audible(beats.back())) beats.pop_back();
+
+    // Nor in a decaying tail or a quiet intro: the DP runs on at the tempo for free, so
+    // beats at either end must show an onset of their own.
+    if (beats.size() >= 4) {
+        std::vector<double> strength(beats.size());
+        for (std::size_t i = 0; i < beats.size(); ++i) strength[i] = kick_evidence(novelty, beats[i], p.kick_search_frames);
+        auto sorted = strength;
+        std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+        const double floor_s = p.end_onset_ratio * sorted[sorted.size() / 2];
+        std::size_t a = 0, b = beats.size();
+        while (a < b && strength[a] < floor_s) ++a;
+        while (b > a && strength[b - 1] < floor_s) --b;
+        beats = std::vector<double>(beats.begin() + static_cast<long>(a), beats.begin() + static_cast<long>(b));
+    }
     return beats;
 }
 
