@@ -7,6 +7,7 @@ SegmentParams paper_params(SegmentParams p) {
     p.min_segment_beats = 0.0;
     p.merge_window_beats = 0.0;
     p.downbeat_window_beats = 0.0;
+    p.drop_unsnapped_footsteps = false;
     return p;
 }
 

@@ -76,6 +76,7 @@ std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCa
     c = merge_candidates(std::move(c));
     apply_footstep_interval_rule(c, grid, footsteps, p);
     move_to_downbeats(c, grid, p.downbeat_window_beats);
+    if (p.drop_unsnapped_footsteps) std::erase_if(c, [](const Candidate& x) { return !x.beat; });
     merge_into_eight_counts(c, grid, p.merge_window_beats);
     enforce_min_segment(c, grid, p.min_segment_beats);
     return c;

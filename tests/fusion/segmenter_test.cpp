@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "fusion_fixtures.h"
 
 using namespace choreoseg;
@@ -176,4 +178,17 @@ TEST(Method, NamesRoundTrip) {
     for (Method m : fusion::all_methods()) EXPECT_EQ(fusion::parse_method(fusion::method_name(m)), m);
     EXPECT_FALSE(fusion::parse_method("okada2"));
     EXPECT_EQ(fusion::all_methods().size(), 7u);
+}
+
+TEST(Segment, OkadaDropsFootstepsThatFoundNoBeatSoSegmentsAreWholeBeats) {
+    Dance d;
+    d.mc.footsteps.push_back({frame_at_beat(10.5), motion::Side::Left});  // off-beat, mid-bar
+    const auto ours = fusion::segment(d.grid, d.mc, d.tl, Method::Okada);
+    EXPECT_EQ(test::beat_indices(ours.boundaries), (std::vector<std::size_t>{0, 8, 16, 24, 32}));
+    for (const auto& s : ours.segments) EXPECT_DOUBLE_EQ(s.beats, std::round(s.beats));
+    const auto paper = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
+    EXPECT_EQ(test::beat_indices(paper.boundaries), (std::vector<std::size_t>{0, 8, kNoBeat, 16, 24, 32}));
+    fusion::SegmentParams keep;
+    keep.drop_unsnapped_footsteps = false;
+    EXPECT_EQ(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, keep).boundaries.size(), 6u);
 }

@@ -179,6 +179,7 @@ nlohmann::json params_json(const SegmentOptions& o, const fusion::SegmentParams&
             {"min_segment_beats", p.min_segment_beats},
             {"merge_window_beats", p.merge_window_beats},
             {"downbeat_window_beats", p.downbeat_window_beats},
+            {"drop_unsnapped_footsteps", p.drop_unsnapped_footsteps},
             {"auto_offset", o.auto_offset},
             {"offset_range_s", o.offset_range_s}};
 }
@@ -346,6 +347,8 @@ void add_segment_command(CLI::App& app, CommandRunner& selected) {
     cmd->add_option("--downbeat-window-beats", p.downbeat_window_beats,
                     "okada: cues this close to a downbeat move onto it (default 1; 0 = off)")
         ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--drop-unsnapped-footsteps", p.drop_unsnapped_footsteps,
+                    "okada: drop footstep boundaries that found no beat, for whole-beat segments (default true)");
     cmd->callback([o, &selected] { selected = [o] { return run(*o); }; });
 }
 

@@ -35,6 +35,12 @@ struct SegmentParams {
     // start on bar lines (Dance-with-Melody units all do; chosen on that data and the sample
     // together, see docs/segmentation-accuracy.md). 0 = off.
     double downbeat_window_beats = 1.0;
+
+    // Our addition: after the rules, footstep boundaries that found no beat (nor a downbeat
+    // within downbeat_window_beats) are dropped, so every segment is a whole number of beats.
+    // The paper keeps them ("we use the frame as it is"); dropping them scored better on the
+    // sample and Dance with Melody together. They still shape the footstep stretches.
+    bool drop_unsnapped_footsteps = true;
 };
 
 // The paper's rules exactly, without our additions (`--method okada-paper`).
