@@ -8,6 +8,7 @@ SegmentParams paper_params(SegmentParams p) {
     p.merge_window_beats = 0.0;
     p.downbeat_window_beats = 0.0;
     p.drop_unsnapped_footsteps = false;
+    p.min_cues = 1;
     return p;
 }
 

@@ -77,6 +77,11 @@ std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCa
     apply_footstep_interval_rule(c, grid, footsteps, p);
     move_to_downbeats(c, grid, p.downbeat_window_beats);
     if (p.drop_unsnapped_footsteps) std::erase_if(c, [](const Candidate& x) { return !x.beat; });
+    if (p.min_cues > 1)
+        std::erase_if(c, [&](const Candidate& x) {
+            const bool eight = std::find(x.sources.begin(), x.sources.end(), BoundarySource::EightCount) != x.sources.end();
+            return !eight && static_cast<int>(x.sources.size()) < p.min_cues;
+        });
     merge_into_eight_counts(c, grid, p.merge_window_beats);
     enforce_min_segment(c, grid, p.min_segment_beats);
     return c;

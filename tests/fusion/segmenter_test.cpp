@@ -192,3 +192,16 @@ TEST(Segment, OkadaDropsFootstepsThatFoundNoBeatSoSegmentsAreWholeBeats) {
     keep.drop_unsnapped_footsteps = false;
     EXPECT_EQ(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, keep).boundaries.size(), 6u);
 }
+
+TEST(Segment, MinCuesTwoKeepsOnlyBoundariesWhereCuesAgree) {
+    Dance d;
+    d.mc.symmetry.push_back({frame_at_beat(10.0), true, 2.0});
+    d.mc.footsteps.push_back({frame_at_beat(10.0), motion::Side::Left});  // agrees with symmetry
+    d.mc.symmetry.push_back({frame_at_beat(26.0), true, 2.0});             // alone
+    fusion::SegmentParams p;
+    EXPECT_EQ(test::beat_indices(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, p).boundaries),
+              (std::vector<std::size_t>{0, 8, 10, 16, 24, 26, 32}));
+    p.min_cues = 2;
+    EXPECT_EQ(test::beat_indices(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, p).boundaries),
+              (std::vector<std::size_t>{0, 8, 10, 16, 24, 32}));
+}

@@ -180,6 +180,7 @@ nlohmann::json params_json(const SegmentOptions& o, const fusion::SegmentParams&
             {"merge_window_beats", p.merge_window_beats},
             {"downbeat_window_beats", p.downbeat_window_beats},
             {"drop_unsnapped_footsteps", p.drop_unsnapped_footsteps},
+            {"min_cues", p.min_cues},
             {"auto_offset", o.auto_offset},
             {"offset_range_s", o.offset_range_s}};
 }
@@ -349,6 +350,9 @@ void add_segment_command(CLI::App& app, CommandRunner& selected) {
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--drop-unsnapped-footsteps", p.drop_unsnapped_footsteps,
                     "okada: drop footstep boundaries that found no beat, for whole-beat segments (default true)");
+    cmd->add_option("--min-cues", p.min_cues,
+                    "okada: cues (symmetry, footstep) a boundary off the 8-counts needs (default 1)")
+        ->check(CLI::Range(1, 2));
     cmd->callback([o, &selected] { selected = [o] { return run(*o); }; });
 }
 

@@ -41,6 +41,10 @@ struct SegmentParams {
     // The paper keeps them ("we use the frame as it is"); dropping them scored better on the
     // sample and Dance with Melody together. They still shape the footstep stretches.
     bool drop_unsnapped_footsteps = true;
+
+    // Our addition: a boundary that is not an 8-count needs this many distinct cues (symmetry,
+    // footstep) agreeing on its beat. 1 = any cue (the paper).
+    int min_cues = 1;
 };
 
 // The paper's rules exactly, without our additions (`--method okada-paper`).
