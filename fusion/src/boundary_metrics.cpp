@@ -10,7 +10,8 @@ namespace choreoseg::fusion {
 
 BoundaryScore score_boundaries(const std::vector<double>& truth, const std::vector<double>& pred,
                                const std::vector<double>& tol) {
-    if (tol.size() != truth.size()) throw std::invalid_argument("one tolerance per truth boundary is needed");
+    if (tol.size() != truth.size())
+        throw std::invalid_argument("one tolerance per truth boundary is needed");
     // Bipartite maximum matching by augmenting paths (Kuhn): boundary lists are a few hundred
     // long, and greedy nearest-first matching can lose a match that a re-assignment would keep.
     std::vector<std::vector<std::size_t>> adj(truth.size());
@@ -37,19 +38,23 @@ BoundaryScore score_boundaries(const std::vector<double>& truth, const std::vect
         seen.assign(pred.size(), 0);
         if (augment(t)) ++s.matched;
     }
-    if (s.predicted > 0) s.precision = static_cast<double>(s.matched) / static_cast<double>(s.predicted);
+    if (s.predicted > 0)
+        s.precision = static_cast<double>(s.matched) / static_cast<double>(s.predicted);
     if (s.truth > 0) s.recall = static_cast<double>(s.matched) / static_cast<double>(s.truth);
-    if (s.precision + s.recall > 0.0) s.f1 = 2.0 * s.precision * s.recall / (s.precision + s.recall);
+    if (s.precision + s.recall > 0.0)
+        s.f1 = 2.0 * s.precision * s.recall / (s.precision + s.recall);
     return s;
 }
 
-BoundaryScore score_boundaries(const std::vector<double>& truth, const std::vector<double>& pred, double tol_s) {
+BoundaryScore score_boundaries(const std::vector<double>& truth, const std::vector<double>& pred,
+                               double tol_s) {
     return score_boundaries(truth, pred, std::vector<double>(truth.size(), tol_s));
 }
 
 std::vector<double> beat_tolerances_s(const audio::BeatGrid& grid, const std::vector<double>& truth,
                                       double tolerance_beats) {
-    if (grid.beats.size() < 2) throw std::invalid_argument("a tolerance in beats needs a grid of at least two beats");
+    if (grid.beats.size() < 2)
+        throw std::invalid_argument("a tolerance in beats needs a grid of at least two beats");
     std::vector<double> out;
     out.reserve(truth.size());
     for (double t : truth) out.push_back(tolerance_beats * *grid.beat_period_at(t));

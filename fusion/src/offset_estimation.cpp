@@ -11,8 +11,8 @@ namespace choreoseg::fusion {
 namespace {
 // Mean kernel value of the events shifted by `offset`, each scored by its distance in local
 // beat periods to the nearest beat; events outside the beats score nothing.
-double alignment_score(const std::vector<double>& beats, const std::vector<double>& events, double offset,
-                       double kernel_beats) {
+double alignment_score(const std::vector<double>& beats, const std::vector<double>& events,
+                       double offset, double kernel_beats) {
     const double inv_two_var = 1.0 / (2.0 * kernel_beats * kernel_beats);
     const double lo = beats.front() - 0.5 * (beats[1] - beats[0]);
     const double hi = beats.back() + 0.5 * (beats.back() - beats[beats.size() - 2]);
@@ -57,7 +57,8 @@ std::vector<double> resample(const ActivityEnvelope& e, double rate_hz) {
         sum[b] += e.values[k];
         cnt[b] += 1.0;
     }
-    for (std::size_t b = 0; b < n; ++b) sum[b] = cnt[b] > 0 ? sum[b] / cnt[b] : (b > 0 ? sum[b - 1] : 0.0);
+    for (std::size_t b = 0; b < n; ++b)
+        sum[b] = cnt[b] > 0 ? sum[b] / cnt[b] : (b > 0 ? sum[b - 1] : 0.0);
     // A centred moving average over kEnvelopeSmoothingS: beat-rate detail flips sign every half
     // beat (novelty peaks on beats where weight effort has its minima), so only the slower
     // swell and rest of activity is compared; the beat phase is the phase score's job.
@@ -86,7 +87,8 @@ double correlation_at(const std::vector<double>& a, const std::vector<double>& m
     const double ma = sa / n, mm = sm / n;
     double sab = 0, saa = 0, smm = 0;
     for (long i = lo; i < hi; ++i) {
-        const double x = a[static_cast<std::size_t>(i + lag)] - ma, y = m[static_cast<std::size_t>(i)] - mm;
+        const double x = a[static_cast<std::size_t>(i + lag)] - ma,
+                     y = m[static_cast<std::size_t>(i)] - mm;
         sab += x * y;
         saa += x * x;
         smm += y * y;
@@ -95,20 +97,21 @@ double correlation_at(const std::vector<double>& a, const std::vector<double>& m
 }
 
 // Correlation at every whole lag from lag_lo to lag_hi (in envelope samples).
-std::vector<double> correlations(const ActivityEnvelope& audio, const ActivityEnvelope& motion, long lag_lo,
-                                 long lag_hi, double rate_hz, long& lag0) {
+std::vector<double> correlations(const ActivityEnvelope& audio, const ActivityEnvelope& motion,
+                                 long lag_lo, long lag_hi, double rate_hz, long& lag0) {
     const auto a = resample(audio, rate_hz);
     const auto m = resample(motion, rate_hz);
     // Starts that are not on the envelope grid shift every lag by the same amount.
     lag0 = lag_lo;
     std::vector<double> out;
-    for (long l = lag_lo; l <= lag_hi; ++l) out.push_back(a.empty() || m.empty() ? 0.0 : correlation_at(a, m, l));
+    for (long l = lag_lo; l <= lag_hi; ++l)
+        out.push_back(a.empty() || m.empty() ? 0.0 : correlation_at(a, m, l));
     return out;
 }
 }  // namespace
 
-double envelope_correlation(const ActivityEnvelope& audio, const ActivityEnvelope& motion, double offset_s,
-                            double rate_hz) {
+double envelope_correlation(const ActivityEnvelope& audio, const ActivityEnvelope& motion,
+                            double offset_s, double rate_hz) {
     const double lag = (offset_s + motion.start_s - audio.start_s) * rate_hz;
     long lag0 = 0;
     const auto lo = static_cast<long>(std::floor(lag));
@@ -117,10 +120,12 @@ double envelope_correlation(const ActivityEnvelope& audio, const ActivityEnvelop
     return (1.0 - f) * c[0] + f * c[1];
 }
 
-OffsetEstimate estimate_offset(const std::vector<double>& beats, const std::vector<double>& events_in,
-                               const OffsetSearch& s, const ActivityEnvelope* audio_env,
+OffsetEstimate estimate_offset(const std::vector<double>& beats,
+                               const std::vector<double>& events_in, const OffsetSearch& s,
+                               const ActivityEnvelope* audio_env,
                                const ActivityEnvelope* motion_env) {
-    if (beats.size() < 2) throw std::invalid_argument("offset estimation needs at least two audio beats");
+    if (beats.size() < 2)
+        throw std::invalid_argument("offset estimation needs at least two audio beats");
     if (events_in.empty()) throw std::invalid_argument("offset estimation needs motion events");
     if (!(s.step_s > 0.0) || !(s.range_s >= 0.0) || !(s.kernel_beats > 0.0))
         throw std::invalid_argument("offset search: step, range and kernel must be positive");
@@ -136,8 +141,12 @@ OffsetEstimate estimate_offset(const std::vector<double>& beats, const std::vect
     const bool use_env = audio_env && motion_env && s.envelope_weight > 0.0;
     const double shift_s = use_env ? motion_env->start_s - audio_env->start_s : 0.0;
     if (use_env) {
-        const auto lo = static_cast<long>(std::floor((s.center_s - s.range_s + shift_s) * s.envelope_rate_hz)) - 1;
-        const auto hi = static_cast<long>(std::ceil((s.center_s + s.range_s + shift_s) * s.envelope_rate_hz)) + 1;
+        const auto lo =
+            static_cast<long>(std::floor((s.center_s - s.range_s + shift_s) * s.envelope_rate_hz)) -
+            1;
+        const auto hi =
+            static_cast<long>(std::ceil((s.center_s + s.range_s + shift_s) * s.envelope_rate_hz)) +
+            1;
         corr = correlations(*audio_env, *motion_env, lo, hi, s.envelope_rate_hz, lag0);
     }
     for (long k = -steps; k <= steps; ++k) {
@@ -147,7 +156,8 @@ OffsetEstimate estimate_offset(const std::vector<double>& beats, const std::vect
         phase_scores.push_back(score);
         if (use_env) {
             const double lag = (o + shift_s) * s.envelope_rate_hz - static_cast<double>(lag0);
-            const auto i = static_cast<std::size_t>(std::clamp(std::floor(lag), 0.0, static_cast<double>(corr.size() - 2)));
+            const auto i = static_cast<std::size_t>(
+                std::clamp(std::floor(lag), 0.0, static_cast<double>(corr.size() - 2)));
             const double f = std::clamp(lag - static_cast<double>(i), 0.0, 1.0);
             const double r = (1.0 - f) * corr[i] + f * corr[i + 1];
             score *= 1.0 + s.envelope_weight * std::max(0.0, r);
@@ -170,7 +180,8 @@ OffsetEstimate estimate_offset(const std::vector<double>& beats, const std::vect
     // Median beat period: "half a beat away" for the runner-up.
     std::vector<double> periods;
     for (std::size_t i = 1; i < beats.size(); ++i) periods.push_back(beats[i] - beats[i - 1]);
-    std::nth_element(periods.begin(), periods.begin() + static_cast<long>(periods.size() / 2), periods.end());
+    std::nth_element(periods.begin(), periods.begin() + static_cast<long>(periods.size() / 2),
+                     periods.end());
     const double half_beat = 0.5 * periods[periods.size() / 2];
     bool any = false;
     for (std::size_t i = 0; i < scores.size(); ++i) {

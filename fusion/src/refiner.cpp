@@ -27,7 +27,8 @@ void add_sources(Candidate& into, const Candidate& from) {
 
 // Distance in beats between two candidates, along the grid where it can.
 double gap_beats(const audio::BeatGrid& grid, const Candidate& a, const Candidate& b) {
-    if (a.beat && b.beat) return std::fabs(static_cast<double>(*b.beat) - static_cast<double>(*a.beat));
+    if (a.beat && b.beat)
+        return std::fabs(static_cast<double>(*b.beat) - static_cast<double>(*a.beat));
     const auto pa = beat_position(grid, a.audio_time_s);
     const auto pb = beat_position(grid, b.audio_time_s);
     if (pa && pb) return std::fabs(*pb - *pa);
@@ -46,8 +47,9 @@ std::optional<std::size_t> snap_beat(const audio::BeatGrid& grid, double t, doub
     return std::nullopt;
 }
 
-std::vector<Candidate> snap_candidates(const audio::BeatGrid& grid, const std::vector<double>& times,
-                                       BoundarySource source, double window_beats, Unsnapped unsnapped) {
+std::vector<Candidate> snap_candidates(const audio::BeatGrid& grid,
+                                       const std::vector<double>& times, BoundarySource source,
+                                       double window_beats, Unsnapped unsnapped) {
     std::vector<Candidate> out;
     out.reserve(times.size());
     for (double t : times) {
@@ -61,11 +63,14 @@ std::vector<Candidate> snap_candidates(const audio::BeatGrid& grid, const std::v
 }
 
 std::vector<EqualIntervalStretch> equal_interval_stretches(const audio::BeatGrid& grid,
-                                                           const std::vector<double>& t, double tolerance_beats,
-                                                           int min_intervals, bool include_first_step) {
+                                                           const std::vector<double>& t,
+                                                           double tolerance_beats,
+                                                           int min_intervals,
+                                                           bool include_first_step) {
     std::vector<EqualIntervalStretch> out;
     if (t.size() < 3) return out;
-    const auto min_n = std::max<std::size_t>(2, static_cast<std::size_t>(std::max(1, min_intervals)));
+    const auto min_n =
+        std::max<std::size_t>(2, static_cast<std::size_t>(std::max(1, min_intervals)));
     // The run of intervals [run_start, k) whose neighbours agree covers footsteps run_start .. k.
     std::size_t run_start = 0;
     std::optional<std::size_t> last_end;  // footstep index where the previous stretch ended
@@ -96,20 +101,23 @@ std::vector<EqualIntervalStretch> equal_interval_stretches(const audio::BeatGrid
     return out;
 }
 
-void remove_inside_stretches(std::vector<Candidate>& candidates, const std::vector<EqualIntervalStretch>& stretches) {
+void remove_inside_stretches(std::vector<Candidate>& candidates,
+                             const std::vector<EqualIntervalStretch>& stretches) {
     // Strictly inside, with a millisecond of slack so the stretch's own end footsteps stay.
     constexpr double kEdgeSlackS = 1e-3;
     std::erase_if(candidates, [&](const Candidate& c) {
         if (has_source(c, BoundarySource::EightCount)) return false;
         for (const auto& s : stretches)
-            if (c.audio_time_s > s.start_s + kEdgeSlackS && c.audio_time_s < s.end_s - kEdgeSlackS) return true;
+            if (c.audio_time_s > s.start_s + kEdgeSlackS && c.audio_time_s < s.end_s - kEdgeSlackS)
+                return true;
         return false;
     });
 }
 
 std::vector<Candidate> merge_candidates(std::vector<Candidate> c) {
-    std::stable_sort(c.begin(), c.end(),
-                     [](const Candidate& a, const Candidate& b) { return a.audio_time_s < b.audio_time_s; });
+    std::stable_sort(c.begin(), c.end(), [](const Candidate& a, const Candidate& b) {
+        return a.audio_time_s < b.audio_time_s;
+    });
     std::vector<Candidate> out;
     for (Candidate& x : c) {
         if (!out.empty()) {
@@ -130,12 +138,14 @@ std::vector<Candidate> merge_candidates(std::vector<Candidate> c) {
     return out;
 }
 
-void merge_into_eight_counts(std::vector<Candidate>& candidates, const audio::BeatGrid& grid, double window_beats) {
+void merge_into_eight_counts(std::vector<Candidate>& candidates, const audio::BeatGrid& grid,
+                             double window_beats) {
     if (window_beats <= 0.0) return;
     for (Candidate& e : candidates) {
         if (!has_source(e, BoundarySource::EightCount)) continue;
         for (Candidate& c : candidates) {
-            if (&c == &e || c.sources.empty() || has_source(c, BoundarySource::EightCount)) continue;
+            if (&c == &e || c.sources.empty() || has_source(c, BoundarySource::EightCount))
+                continue;
             if (gap_beats(grid, e, c) <= window_beats + 1e-9) {
                 add_sources(e, c);
                 c.sources.clear();  // absorbed
@@ -145,13 +155,16 @@ void merge_into_eight_counts(std::vector<Candidate>& candidates, const audio::Be
     std::erase_if(candidates, [](const Candidate& c) { return c.sources.empty(); });
 }
 
-void move_to_downbeats(std::vector<Candidate>& c, const audio::BeatGrid& grid, double window_beats) {
+void move_to_downbeats(std::vector<Candidate>& c, const audio::BeatGrid& grid,
+                       double window_beats) {
     if (window_beats <= 0.0 || grid.downbeat_indices.empty()) return;
     for (Candidate& x : c) {
-        const auto pos = x.beat ? std::optional<double>(static_cast<double>(*x.beat)) : beat_position(grid, x.audio_time_s);
+        const auto pos = x.beat ? std::optional<double>(static_cast<double>(*x.beat))
+                                : beat_position(grid, x.audio_time_s);
         if (!pos) continue;
         const auto& d = grid.downbeat_indices;
-        auto it = std::lower_bound(d.begin(), d.end(), static_cast<std::size_t>(std::max(0.0, *pos)));
+        auto it =
+            std::lower_bound(d.begin(), d.end(), static_cast<std::size_t>(std::max(0.0, *pos)));
         std::optional<std::size_t> best;
         double best_gap = INFINITY;
         for (auto j : {it, it == d.begin() ? it : std::prev(it)}) {
@@ -188,7 +201,8 @@ void enforce_min_segment(std::vector<Candidate>& c, const audio::BeatGrid& grid,
     c = std::move(kept);
 }
 
-std::vector<Boundary> to_boundaries(const std::vector<Candidate>& candidates, const Timeline& timeline) {
+std::vector<Boundary> to_boundaries(const std::vector<Candidate>& candidates,
+                                    const Timeline& timeline) {
     std::vector<Boundary> out;
     for (const Candidate& c : candidates) {
         const double t = timeline.to_mocap_s(c.audio_time_s);
@@ -200,7 +214,8 @@ std::vector<Boundary> to_boundaries(const std::vector<Candidate>& candidates, co
         b.beat = c.beat;
         b.sources = c.sources;
         std::sort(b.sources.begin(), b.sources.end());
-        if (!out.empty() && out.back().frame == b.frame) {  // two beats in one frame: keep the first
+        if (!out.empty() &&
+            out.back().frame == b.frame) {  // two beats in one frame: keep the first
             continue;
         }
         out.push_back(std::move(b));

@@ -15,7 +15,8 @@ std::optional<double> beat_position(const audio::BeatGrid& grid, double t) {
         const std::size_t n = b.size();
         return static_cast<double>(n - 1) + (t - b[n - 1]) / (b[n - 1] - b[n - 2]);
     }
-    const auto i = static_cast<std::size_t>(std::upper_bound(b.begin(), b.end(), t) - b.begin()) - 1;
+    const auto i =
+        static_cast<std::size_t>(std::upper_bound(b.begin(), b.end(), t) - b.begin()) - 1;
     return static_cast<double>(i) + (t - b[i]) / (b[i + 1] - b[i]);
 }
 
@@ -30,8 +31,8 @@ std::string source_list(const Boundary& b) {
 }
 }  // namespace
 
-std::vector<Segment> make_segments(const std::vector<Boundary>& boundaries, const Timeline& timeline,
-                                   const audio::BeatGrid& grid) {
+std::vector<Segment> make_segments(const std::vector<Boundary>& boundaries,
+                                   const Timeline& timeline, const audio::BeatGrid& grid) {
     std::vector<Segment> out;
     if (timeline.frame_count == 0) return out;
     const std::size_t last = timeline.frame_count - 1;

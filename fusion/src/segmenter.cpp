@@ -11,15 +11,18 @@ namespace choreoseg::fusion {
 namespace {
 std::vector<Candidate> eight_counts(const audio::BeatGrid& grid) {
     std::vector<Candidate> out;
-    for (std::size_t i : grid.eight_count_indices) out.push_back({grid.beats[i], i, {BoundarySource::EightCount}});
+    for (std::size_t i : grid.eight_count_indices)
+        out.push_back({grid.beats[i], i, {BoundarySource::EightCount}});
     return out;
 }
 
 // Every fourth beat, in phase with the 8-counts (or the downbeats) so that beats8 is a subset.
 std::vector<Candidate> every_four_beats(const audio::BeatGrid& grid) {
     std::size_t phase = 0;
-    if (!grid.eight_count_indices.empty()) phase = grid.eight_count_indices.front() % 4;
-    else if (!grid.downbeat_indices.empty()) phase = grid.downbeat_indices.front() % 4;
+    if (!grid.eight_count_indices.empty())
+        phase = grid.eight_count_indices.front() % 4;
+    else if (!grid.downbeat_indices.empty())
+        phase = grid.downbeat_indices.front() % 4;
     std::vector<Candidate> out;
     for (std::size_t i = phase; i < grid.beats.size(); i += 4) {
         Candidate c{grid.beats[i], i, {BoundarySource::FourBeats}};
@@ -31,7 +34,8 @@ std::vector<Candidate> every_four_beats(const audio::BeatGrid& grid) {
 }
 
 void append(std::vector<Candidate>& into, std::vector<Candidate> more) {
-    into.insert(into.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+    into.insert(into.end(), std::make_move_iterator(more.begin()),
+                std::make_move_iterator(more.end()));
 }
 
 template <class T>
@@ -43,10 +47,12 @@ std::vector<double> audio_times(const std::vector<T>& items, const Timeline& tl)
     return out;
 }
 
-std::vector<Candidate> refined_footsteps(const audio::BeatGrid& grid, const motion::MotionCandidates& mc,
-                                         const Timeline& tl, const SegmentParams& p) {
-    return merge_candidates(snap_candidates(grid, audio_times(mc.footsteps, tl), BoundarySource::Footstep,
-                                            p.snap_window_beats, Unsnapped::Keep));
+std::vector<Candidate> refined_footsteps(const audio::BeatGrid& grid,
+                                         const motion::MotionCandidates& mc, const Timeline& tl,
+                                         const SegmentParams& p) {
+    return merge_candidates(snap_candidates(grid, audio_times(mc.footsteps, tl),
+                                            BoundarySource::Footstep, p.snap_window_beats,
+                                            Unsnapped::Keep));
 }
 
 // Paper 4.4, last step: a stretch of equal footstep intervals is one primitive. Its start is a
@@ -55,22 +61,23 @@ void apply_footstep_interval_rule(std::vector<Candidate>& c, const audio::BeatGr
                                   const std::vector<Candidate>& footsteps, const SegmentParams& p) {
     std::vector<double> times;
     for (const Candidate& f : footsteps) times.push_back(f.audio_time_s);
-    const auto stretches = equal_interval_stretches(grid, times, p.footstep_interval_tolerance_beats,
-                                                    p.footstep_min_equal_intervals,
-                                                    p.footstep_stretch_includes_first_step);
+    const auto stretches = equal_interval_stretches(
+        grid, times, p.footstep_interval_tolerance_beats, p.footstep_min_equal_intervals,
+        p.footstep_stretch_includes_first_step);
     std::vector<double> starts;
     for (const auto& s : stretches)
         if (s.starts_with_lift) starts.push_back(s.start_s);
-    append(c, snap_candidates(grid, starts, BoundarySource::Footstep, p.snap_window_beats, Unsnapped::Keep));
+    append(c, snap_candidates(grid, starts, BoundarySource::Footstep, p.snap_window_beats,
+                              Unsnapped::Keep));
     c = merge_candidates(std::move(c));
     remove_inside_stretches(c, stretches);
 }
 
-std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCandidates& mc, const Timeline& tl,
-                             const SegmentParams& p) {
+std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCandidates& mc,
+                             const Timeline& tl, const SegmentParams& p) {
     std::vector<Candidate> c = eight_counts(grid);
-    append(c, snap_candidates(grid, audio_times(mc.symmetry, tl), BoundarySource::Symmetry, p.snap_window_beats,
-                              Unsnapped::Drop));
+    append(c, snap_candidates(grid, audio_times(mc.symmetry, tl), BoundarySource::Symmetry,
+                              p.snap_window_beats, Unsnapped::Drop));
     const auto footsteps = refined_footsteps(grid, mc, tl, p);
     append(c, footsteps);
     c = merge_candidates(std::move(c));
@@ -79,7 +86,8 @@ std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCa
     if (p.drop_unsnapped_footsteps) std::erase_if(c, [](const Candidate& x) { return !x.beat; });
     if (p.min_cues > 1)
         std::erase_if(c, [&](const Candidate& x) {
-            const bool eight = std::find(x.sources.begin(), x.sources.end(), BoundarySource::EightCount) != x.sources.end();
+            const bool eight = std::find(x.sources.begin(), x.sources.end(),
+                                         BoundarySource::EightCount) != x.sources.end();
             return !eight && static_cast<int>(x.sources.size()) < p.min_cues;
         });
     merge_into_eight_counts(c, grid, p.merge_window_beats);
@@ -88,20 +96,29 @@ std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCa
 }
 }  // namespace
 
-Segmentation segment(const audio::BeatGrid& grid, const motion::MotionCandidates& mc, const Timeline& tl,
-                     Method method, const SegmentParams& params) {
+Segmentation segment(const audio::BeatGrid& grid, const motion::MotionCandidates& mc,
+                     const Timeline& tl, Method method, const SegmentParams& params) {
     grid.validate();
     if (tl.frame_count == 0) throw std::invalid_argument("the take has no frames");
     if (!(tl.fps > 0.0)) throw std::invalid_argument("frame rate must be positive");
     std::vector<Candidate> c;
     switch (method) {
-        case Method::Okada: c = okada(grid, mc, tl, params); break;
-        case Method::OkadaPaper: c = okada(grid, mc, tl, paper_params(params)); break;
-        case Method::Beats8: c = eight_counts(grid); break;
-        case Method::Beats4: c = every_four_beats(grid); break;
+        case Method::Okada:
+            c = okada(grid, mc, tl, params);
+            break;
+        case Method::OkadaPaper:
+            c = okada(grid, mc, tl, paper_params(params));
+            break;
+        case Method::Beats8:
+            c = eight_counts(grid);
+            break;
+        case Method::Beats4:
+            c = every_four_beats(grid);
+            break;
         case Method::Symmetry:
-            c = merge_candidates(snap_candidates(grid, audio_times(mc.symmetry, tl), BoundarySource::Symmetry,
-                                                 params.snap_window_beats, Unsnapped::Drop));
+            c = merge_candidates(snap_candidates(grid, audio_times(mc.symmetry, tl),
+                                                 BoundarySource::Symmetry, params.snap_window_beats,
+                                                 Unsnapped::Drop));
             break;
         case Method::Footsteps: {
             c = refined_footsteps(grid, mc, tl, params);
@@ -110,7 +127,8 @@ Segmentation segment(const audio::BeatGrid& grid, const motion::MotionCandidates
             break;
         }
         case Method::Shiratori:
-            c = merge_candidates(snap_candidates(grid, audio_times(mc.motion_beats, tl), BoundarySource::MotionBeat,
+            c = merge_candidates(snap_candidates(grid, audio_times(mc.motion_beats, tl),
+                                                 BoundarySource::MotionBeat,
                                                  params.snap_window_beats, Unsnapped::Drop));
             break;
     }

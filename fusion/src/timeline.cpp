@@ -15,7 +15,8 @@ std::size_t Timeline::nearest_frame(double mocap_time_s) const {
 
 bool Timeline::contains(double mocap_time_s) const {
     const double half_frame_s = 0.5 / fps;
-    return frame_count > 0 && mocap_time_s >= -half_frame_s && mocap_time_s <= duration_s() + half_frame_s;
+    return frame_count > 0 && mocap_time_s >= -half_frame_s &&
+           mocap_time_s <= duration_s() + half_frame_s;
 }
 
 }  // namespace choreoseg::fusion

@@ -71,7 +71,8 @@ TEST(EvalBoundariesCli, SegmentTableTruthIncludesTheLastEnd) {
 TEST(EvalBoundariesCli, BeatToleranceWithoutAnyGridIsAUsageError) {
     TempDir d;
     write_file(d / "a.txt", "1.0\n");
-    const auto r = run_cli({"eval", "boundaries", "--truth", (d / "a.txt").string(), "--pred", (d / "a.txt").string()});
+    const auto r = run_cli({"eval", "boundaries", "--truth", (d / "a.txt").string(), "--pred",
+                            (d / "a.txt").string()});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("--bpm"), std::string::npos) << r.err;
 }
@@ -91,12 +92,12 @@ TEST(EvalBoundariesCli, BadJsonAndMissingFilesAreNamed) {
     TempDir d;
     write_file(d / "bad.json", "{\"boundaries\": [1.0, ");
     write_file(d / "ok.txt", "1.0\n");
-    auto r = run_cli({"eval", "boundaries", "--truth", (d / "ok.txt").string(), "--pred", (d / "bad.json").string(),
-                      "--tolerance-s", "0.1"});
+    auto r = run_cli({"eval", "boundaries", "--truth", (d / "ok.txt").string(), "--pred",
+                      (d / "bad.json").string(), "--tolerance-s", "0.1"});
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("bad.json"), std::string::npos) << r.err;
-    r = run_cli({"eval", "boundaries", "--truth", "/no/such/truth.csv", "--pred", (d / "ok.txt").string(),
-                 "--tolerance-s", "0.1"});
+    r = run_cli({"eval", "boundaries", "--truth", "/no/such/truth.csv", "--pred",
+                 (d / "ok.txt").string(), "--tolerance-s", "0.1"});
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("/no/such/truth.csv"), std::string::npos) << r.err;
 }

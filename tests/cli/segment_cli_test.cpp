@@ -48,38 +48,42 @@ TEST(SegmentCli, JsonFollowsTheOutputContract) {
     EXPECT_EQ(j["parameters"]["min_segment_beats"], 2.0);
     ASSERT_FALSE(j["boundaries"].empty());
     for (const auto& b : j["boundaries"]) {
-        for (const char* k : {"time_s", "audio_time_s", "frame", "beat", "sources"}) EXPECT_TRUE(b.contains(k)) << k;
+        for (const char* k : {"time_s", "audio_time_s", "frame", "beat", "sources"})
+            EXPECT_TRUE(b.contains(k)) << k;
         EXPECT_FALSE(b["sources"].empty());
         if (b["beat"].is_number()) {  // a snapped boundary sits on its grid beat
-            EXPECT_NEAR(b["audio_time_s"].get<double>(), j["grid"]["beats"][b["beat"].get<std::size_t>()].get<double>(),
-                        1e-3);
+            EXPECT_NEAR(b["audio_time_s"].get<double>(),
+                        j["grid"]["beats"][b["beat"].get<std::size_t>()].get<double>(), 1e-3);
         }
     }
     const auto& s = j["segments"];
     ASSERT_FALSE(s.empty());
     EXPECT_EQ(s.front()["start_frame"], 0);
     EXPECT_EQ(s.back()["end_frame"], 499);
-    for (std::size_t i = 1; i < s.size(); ++i) EXPECT_EQ(s[i]["start_frame"], s[i - 1]["end_frame"].get<int>() + 1);
+    for (std::size_t i = 1; i < s.size(); ++i)
+        EXPECT_EQ(s[i]["start_frame"], s[i - 1]["end_frame"].get<int>() + 1);
     for (const char* k : {"start_s", "end_s", "start_frame", "end_frame", "beats", "label"})
         EXPECT_TRUE(s.front().contains(k)) << k;
 }
 
 TEST(SegmentCli, HandBuiltGridGivesWholeBeatSegmentsAndNullAudio) {
     Inputs in;
-    const auto j = run_json({"segment", in.bvh, "--bpm", "120", "--first-beat", "0.5", "--method", "beats4"});
+    const auto j =
+        run_json({"segment", in.bvh, "--bpm", "120", "--first-beat", "0.5", "--method", "beats4"});
     EXPECT_TRUE(j["audio"].is_null());
     EXPECT_EQ(j["grid"]["tracker"], "manual");
     const auto& s = j["segments"];
     ASSERT_GE(s.size(), 4u);
     // First segment: frame 0 to the first 4-beat line at 0.5 s; then whole 4-beat segments.
     EXPECT_DOUBLE_EQ(s[1]["start_s"].get<double>(), 0.5);
-    for (std::size_t i = 1; i + 1 < s.size(); ++i) EXPECT_DOUBLE_EQ(s[i]["beats"].get<double>(), 4.0);
+    for (std::size_t i = 1; i + 1 < s.size(); ++i)
+        EXPECT_DOUBLE_EQ(s[i]["beats"].get<double>(), 4.0);
 }
 
 TEST(SegmentCli, MeterAndOffsetShapeTheHandBuiltGrid) {
     Inputs in;
-    const auto j = run_json({"segment", in.bvh, "--bpm", "120", "--first-beat", "1.0", "--meter", "3", "--offset",
-                             "0.5", "--method", "beats8"});
+    const auto j = run_json({"segment", in.bvh, "--bpm", "120", "--first-beat", "1.0", "--meter",
+                             "3", "--offset", "0.5", "--method", "beats8"});
     // 3/4: an "8-count" is two bars, six beats = 3 s; audio 1.0 s is mocap 0.5 s.
     const auto& b = j["boundaries"];
     ASSERT_GE(b.size(), 3u);
@@ -101,19 +105,22 @@ TEST(SegmentCli, RefusesWithoutAudioOrBpm) {
 
 TEST(SegmentCli, EveryDefaultIsOverridableAndReported) {
     Inputs in;
-    const auto j = run_json({"segment", in.bvh, "--bpm", "120", "--snap-window-beats", "0.1", "--min-segment-beats",
-                             "3", "--footstep-interval-tolerance-beats", "0.5", "--footstep-min-equal-intervals", "3",
-                             "--merge-window-beats", "1"});
+    const auto j =
+        run_json({"segment", in.bvh, "--bpm", "120", "--snap-window-beats", "0.1",
+                  "--min-segment-beats", "3", "--footstep-interval-tolerance-beats", "0.5",
+                  "--footstep-min-equal-intervals", "3", "--merge-window-beats", "1"});
     EXPECT_EQ(j["parameters"]["snap_window_beats"], 0.1);
     EXPECT_EQ(j["parameters"]["min_segment_beats"], 3.0);
     EXPECT_EQ(j["parameters"]["footstep_interval_tolerance_beats"], 0.5);
     EXPECT_EQ(j["parameters"]["footstep_min_equal_intervals"], 3);
     EXPECT_EQ(j["parameters"]["merge_window_beats"], 1.0);
     // okada-paper turns our additions off, whatever was asked.
-    const auto p = run_json({"segment", in.bvh, "--bpm", "120", "--method", "okada-paper", "--min-segment-beats", "3"});
+    const auto p = run_json(
+        {"segment", in.bvh, "--bpm", "120", "--method", "okada-paper", "--min-segment-beats", "3"});
     EXPECT_EQ(p["parameters"]["min_segment_beats"], 0.0);
     EXPECT_EQ(p["method"], "okada-paper");
-    EXPECT_EQ(run_cli({"segment", in.bvh, "--bpm", "120", "--snap-window-beats", "0.7"}).exit_code, 2);
+    EXPECT_EQ(run_cli({"segment", in.bvh, "--bpm", "120", "--snap-window-beats", "0.7"}).exit_code,
+              2);
     EXPECT_EQ(run_cli({"segment", in.bvh, "--bpm", "120", "--method", "nope"}).exit_code, 2);
 }
 
@@ -121,15 +128,16 @@ TEST(SegmentCli, CsvAndLabelsFormats) {
     Inputs in;
     TempDir out;
     const auto csv_path = (out / "seg.csv").string();
-    ASSERT_EQ(run_cli({"segment", in.bvh, "--bpm", "120", "--offset", "2", "--method", "beats8", "--format", "csv",
-                       "-o", csv_path})
+    ASSERT_EQ(run_cli({"segment", in.bvh, "--bpm", "120", "--offset", "2", "--method", "beats8",
+                       "--format", "csv", "-o", csv_path})
                   .exit_code,
               0);
     const auto csv = choreoseg::test::read_file(csv_path);
     EXPECT_EQ(csv.rfind("index,start_s,end_s,", 0), 0u) << csv;
     // Beats8 from beat 0 at audio 0: 8-counts at audio 4, 8 -> mocap 2, 6: three segments.
     EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
-    const auto r = run_cli({"segment", in.bvh, "--bpm", "120", "--offset", "2", "--method", "beats8", "--format", "labels"});
+    const auto r = run_cli({"segment", in.bvh, "--bpm", "120", "--offset", "2", "--method",
+                            "beats8", "--format", "labels"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     // Labels are on the audio timeline: the take starts at audio 2 s.
     EXPECT_EQ(r.out.rfind("2.000000\t4.000000\t", 0), 0u) << r.out;
@@ -139,19 +147,22 @@ TEST(SegmentCli, ClipsAreBvhFilesNamedByIndexAndStartBeat) {
     Inputs in;
     TempDir out;
     const auto clips = out / "clips";
-    const auto j = run_json({"segment", in.bvh, "--bpm", "120", "--first-beat", "0.5", "--method", "beats4", "--clips",
-                             clips.string()});
+    const auto j = run_json({"segment", in.bvh, "--bpm", "120", "--first-beat", "0.5", "--method",
+                             "beats4", "--clips", clips.string()});
     const auto& s = j["segments"];
     std::size_t frames = 0;
     fs::path second;
     for (std::size_t i = 0; i < s.size(); ++i) {
         char idx[32];
         std::snprintf(idx, sizeof idx, "_%03zu_", i);
-        const std::string beat = s[i]["start_beat"].is_null() ? "offbeat" : std::to_string(s[i]["start_beat"].get<int>());
+        const std::string beat = s[i]["start_beat"].is_null()
+                                     ? "offbeat"
+                                     : std::to_string(s[i]["start_beat"].get<int>());
         const auto p = clips / ("dance" + std::string(idx) + beat + ".bvh");
         ASSERT_TRUE(fs::exists(p)) << p;
         const auto text = choreoseg::test::read_file(p);
-        const auto n = s[i]["end_frame"].get<std::size_t>() - s[i]["start_frame"].get<std::size_t>() + 1;
+        const auto n =
+            s[i]["end_frame"].get<std::size_t>() - s[i]["start_frame"].get<std::size_t>() + 1;
         EXPECT_NE(text.find("Frames: " + std::to_string(n)), std::string::npos) << p;
         frames += n;
         if (i == 1) second = p;
@@ -164,7 +175,8 @@ TEST(SegmentCli, ClipsAreBvhFilesNamedByIndexAndStartBeat) {
 
 TEST(SegmentCli, AutoOffsetReportsItsEstimate) {
     Inputs in;
-    const auto j = run_json({"segment", in.bvh, "--audio", in.wav, "--auto-offset", "--offset-range", "2"});
+    const auto j =
+        run_json({"segment", in.bvh, "--audio", in.wav, "--auto-offset", "--offset-range", "2"});
     ASSERT_TRUE(j.contains("offset_estimate"));
     const double est = j["offset_s"].get<double>();
     EXPECT_LE(std::fabs(est), 2.0 + 1e-9);

@@ -16,18 +16,22 @@ namespace choreoseg::test {
 
 // A Perfume-named skeleton (every role the body map needs) whose feet step alternately on
 // every beat of a 120 bpm grid and whose arms swing; `with_arms=false` leaves the elbows out.
-inline motion::BvhDocument stepping_dancer(std::size_t frames, double fps = 50.0, bool with_arms = true) {
+inline motion::BvhDocument stepping_dancer(std::size_t frames, double fps = 50.0,
+                                           bool with_arms = true) {
     using motion::Channel;
     motion::BvhDocument d;
     d.frame_time_s = 1.0 / fps;
-    auto add = [&](const std::string& name, int parent, double x, double y, double z, bool end = false) {
+    auto add = [&](const std::string& name, int parent, double x, double y, double z,
+                   bool end = false) {
         motion::BvhJoint j;
         j.name = name;
         j.parent = parent;
         j.offset = {x, y, z};
-        j.channels = parent < 0 ? std::vector<Channel>{Channel::Xposition, Channel::Yposition, Channel::Zposition,
-                                                       Channel::Zrotation, Channel::Xrotation, Channel::Yrotation}
-                                : std::vector<Channel>{Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
+        j.channels =
+            parent < 0
+                ? std::vector<Channel>{Channel::Xposition, Channel::Yposition, Channel::Zposition,
+                                       Channel::Zrotation, Channel::Xrotation, Channel::Yrotation}
+                : std::vector<Channel>{Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
         j.has_end_site = end;
         j.end_site = {0, -3, 5};
         d.joints.push_back(j);
@@ -53,7 +57,8 @@ inline motion::BvhDocument stepping_dancer(std::size_t frames, double fps = 50.0
         const int ankle = add(n + "Ankle", knee, 0, -40, 0);
         add(n + "Toe", ankle, 0, -5, 12, true);
     }
-    d.frames = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(frames), static_cast<Eigen::Index>(d.channel_count()));
+    d.frames = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(frames),
+                                     static_cast<Eigen::Index>(d.channel_count()));
     const auto col = d.channel_offsets();
     const double beat_s = 0.5;
     for (std::size_t f = 0; f < frames; ++f) {
@@ -66,8 +71,10 @@ inline motion::BvhDocument stepping_dancer(std::size_t frames, double fps = 50.0
         for (std::size_t j = 0; j < d.joints.size(); ++j) {
             const std::string& n = d.joints[j].name;
             const auto c = static_cast<Eigen::Index>(col[j]);
-            if (n == (lifted ? "RightHip" : "LeftHip")) d.frames(r, c + 1) = -35.0 * std::sin(M_PI * phase);
-            if (n == (lifted ? "RightKnee" : "LeftKnee")) d.frames(r, c + 1) = 50.0 * std::sin(M_PI * phase);
+            if (n == (lifted ? "RightHip" : "LeftHip"))
+                d.frames(r, c + 1) = -35.0 * std::sin(M_PI * phase);
+            if (n == (lifted ? "RightKnee" : "LeftKnee"))
+                d.frames(r, c + 1) = 50.0 * std::sin(M_PI * phase);
             if (n == "LeftElbow") d.frames(r, c) = 60.0 + 40.0 * std::sin(2 * M_PI * t / 4.0);
             if (n == "RightElbow") d.frames(r, c) = -(60.0 + 40.0 * std::sin(2 * M_PI * t / 8.0));
         }
@@ -98,7 +105,8 @@ inline void write_click_wav(const std::filesystem::path& p, double seconds, doub
                 seed = seed * 1664525u + 1013904223u;
                 const double noise = static_cast<double>(seed >> 8) / 8388608.0 - 1.0;
                 const double env = std::exp(-static_cast<double>(i) / (0.012 * rate));
-                pcm[s0 + i] = static_cast<std::int16_t>(amp * env * (0.6 * noise + 0.4 * std::sin(2 * M_PI * 180.0 * i / rate)));
+                pcm[s0 + i] = static_cast<std::int16_t>(
+                    amp * env * (0.6 * noise + 0.4 * std::sin(2 * M_PI * 180.0 * i / rate)));
             }
         }
     }

@@ -14,7 +14,8 @@ TEST(SegmentPerfume, HandBuiltGridGivesWholeBeatSegmentsOfAtLeastTwoBeats) {
     CHOREOSEG_REQUIRE_SHARED_DATA(perfume, "perfume");
     // 130 bpm from SOURCES.md; the first beat 0.42 s from the dancers' own motion beats
     // (--auto-offset over +-0.25 s on a grid from 0 puts all three within 0.05 s of it).
-    const auto r = run_cli({"segment", (perfume / "aachan.bvh").string(), "--bpm", "130", "--first-beat", "0.42"});
+    const auto r = run_cli(
+        {"segment", (perfume / "aachan.bvh").string(), "--bpm", "130", "--first-beat", "0.42"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = json::parse(r.out);
     const auto& s = j["segments"];
@@ -31,8 +32,8 @@ TEST(SegmentPerfume, TheThreeDancersShareTheirBeatPhase) {
     CHOREOSEG_REQUIRE_SHARED_DATA(perfume, "perfume");
     std::vector<double> offsets;
     for (const char* who : {"aachan.bvh", "kashiyuka.bvh", "nocchi.bvh"}) {
-        const auto r = run_cli({"segment", (perfume / who).string(), "--bpm", "130", "--first-beat", "0",
-                                "--auto-offset", "--offset-range", "0.25"});
+        const auto r = run_cli({"segment", (perfume / who).string(), "--bpm", "130", "--first-beat",
+                                "0", "--auto-offset", "--offset-range", "0.25"});
         ASSERT_EQ(r.exit_code, 0) << r.err;
         offsets.push_back(json::parse(r.out)["offset_s"].get<double>());
     }

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "choreoseg/fusion/boundary_metrics.h"
-
 #include <gtest/gtest.h>
 
+#include "choreoseg/fusion/boundary_metrics.h"
 #include "fusion_fixtures.h"
 
 using namespace choreoseg;
@@ -42,5 +41,6 @@ TEST(BoundaryScore, BeatTolerancesFollowTheLocalPeriod) {
     EXPECT_DOUBLE_EQ(tol[0], 0.25);
     EXPECT_DOUBLE_EQ(tol[1], 0.5);
     EXPECT_THROW(fusion::beat_tolerances_s(audio::BeatGrid{}, {1.0}, 0.5), std::invalid_argument);
-    EXPECT_THROW(fusion::score_boundaries({1.0}, {1.0}, std::vector<double>{}), std::invalid_argument);
+    EXPECT_THROW(fusion::score_boundaries({1.0}, {1.0}, std::vector<double>{}),
+                 std::invalid_argument);
 }

@@ -11,7 +11,8 @@ namespace {
 // A tempo that drifts (an accelerando), so only one offset puts every event on a beat.
 std::vector<double> drifting_beats(std::size_t n) {
     std::vector<double> b{0.0};
-    for (std::size_t i = 1; i < n; ++i) b.push_back(b.back() + 0.6 - 0.002 * static_cast<double>(i));
+    for (std::size_t i = 1; i < n; ++i)
+        b.push_back(b.back() + 0.6 - 0.002 * static_cast<double>(i));
     return b;
 }
 }  // namespace
@@ -45,7 +46,8 @@ TEST(OffsetEstimation, ConstantTempoIsAmbiguousByWholeBeatsAndSaysSo) {
     std::vector<double> beats;
     for (int i = 0; i < 200; ++i) beats.push_back(0.5 * i);
     std::vector<double> events;
-    for (int i = 10; i < 100; ++i) events.push_back(0.5 * i - 2.1);  // true offset 2.1 s (+ k beats)
+    for (int i = 10; i < 100; ++i)
+        events.push_back(0.5 * i - 2.1);  // true offset 2.1 s (+ k beats)
     fusion::OffsetSearch s;
     s.center_s = 2.0;
     s.range_s = 5.0;
@@ -67,8 +69,10 @@ TEST(OffsetEstimation, ActivityEnvelopesPickTheWholeBeatShift) {
     std::vector<double> events;
     for (double t = 4.0; t < 30.0; t += 0.5) events.push_back(t);  // mocap time
     fusion::ActivityEnvelope audio{{}, 100.0, 0.0}, motion{{}, 50.0, 0.0};
-    for (int k = 0; k < 6000; ++k) audio.values.push_back(k < 1000 ? 0.1 : 1.0 + 0.3 * std::sin(k * 0.37));
-    for (int k = 0; k < 1500; ++k) motion.values.push_back(k < 200 ? 0.0 : 2.0 + 0.5 * std::cos(k * 0.21));
+    for (int k = 0; k < 6000; ++k)
+        audio.values.push_back(k < 1000 ? 0.1 : 1.0 + 0.3 * std::sin(k * 0.37));
+    for (int k = 0; k < 1500; ++k)
+        motion.values.push_back(k < 200 ? 0.0 : 2.0 + 0.5 * std::cos(k * 0.21));
     fusion::OffsetSearch s;
     s.range_s = 10.0;
     const auto plain = fusion::estimate_offset(beats, events, s);
@@ -76,5 +80,6 @@ TEST(OffsetEstimation, ActivityEnvelopesPickTheWholeBeatShift) {
     const auto e = fusion::estimate_offset(beats, events, s, &audio, &motion);
     EXPECT_NEAR(e.offset_s, 6.0, 0.01);
     EXPECT_LT(e.runner_up_score, e.score);
-    EXPECT_GT(fusion::envelope_correlation(audio, motion, 6.0), fusion::envelope_correlation(audio, motion, 3.0));
+    EXPECT_GT(fusion::envelope_correlation(audio, motion, 6.0),
+              fusion::envelope_correlation(audio, motion, 3.0));
 }

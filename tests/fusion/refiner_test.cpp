@@ -12,10 +12,12 @@ using fusion::Candidate;
 TEST(SnapBeat, PullsInWithinAQuarterBeatAndNotBeyond) {
     const auto grid = test::grid_120();  // 0.5 s beats
     EXPECT_EQ(fusion::snap_beat(grid, 4.0 + 0.12, 0.25), std::optional<std::size_t>(8));
-    EXPECT_EQ(fusion::snap_beat(grid, 4.0 - 0.125, 0.25), std::optional<std::size_t>(8));  // on the edge
+    EXPECT_EQ(fusion::snap_beat(grid, 4.0 - 0.125, 0.25),
+              std::optional<std::size_t>(8));  // on the edge
     EXPECT_FALSE(fusion::snap_beat(grid, 4.0 + 0.13, 0.25));
     EXPECT_FALSE(fusion::snap_beat(grid, 4.25, 0.25));  // the off-beat
-    EXPECT_EQ(fusion::snap_beat(grid, 4.25, 0.5), std::optional<std::size_t>(8));  // ties go to the earlier
+    EXPECT_EQ(fusion::snap_beat(grid, 4.25, 0.5),
+              std::optional<std::size_t>(8));  // ties go to the earlier
 }
 
 TEST(SnapBeat, EmptyGridSnapsNothing) {
@@ -26,12 +28,14 @@ TEST(SnapBeat, EmptyGridSnapsNothing) {
 TEST(SnapCandidates, SymmetryWithoutBeatIsDroppedFootstepStays) {
     const auto grid = test::grid_120();
     const std::vector<double> t{2.05, 3.25, 6.9};
-    const auto sym = fusion::snap_candidates(grid, t, BoundarySource::Symmetry, 0.25, fusion::Unsnapped::Drop);
+    const auto sym =
+        fusion::snap_candidates(grid, t, BoundarySource::Symmetry, 0.25, fusion::Unsnapped::Drop);
     ASSERT_EQ(sym.size(), 2u);
     EXPECT_EQ(*sym[0].beat, 4u);
     EXPECT_DOUBLE_EQ(sym[0].audio_time_s, 2.0);
     EXPECT_EQ(*sym[1].beat, 14u);
-    const auto steps = fusion::snap_candidates(grid, t, BoundarySource::Footstep, 0.25, fusion::Unsnapped::Keep);
+    const auto steps =
+        fusion::snap_candidates(grid, t, BoundarySource::Footstep, 0.25, fusion::Unsnapped::Keep);
     ASSERT_EQ(steps.size(), 3u);
     EXPECT_FALSE(steps[1].beat);
     EXPECT_DOUBLE_EQ(steps[1].audio_time_s, 3.25);
@@ -109,8 +113,10 @@ TEST(EnforceMinSegment, KeepsTheBetterSupportedOfTwoBoundariesOneBeatApart) {
         {4.0, 8, {BoundarySource::EightCount}},
         {4.5, 9, {BoundarySource::Symmetry}},  // one beat after an 8-count: goes
         {6.5, 13, {BoundarySource::Symmetry}},
-        {7.0, 14, {BoundarySource::Symmetry, BoundarySource::Footstep}},  // two cues beat one: stays
-        {10.0, 20, {BoundarySource::Symmetry}},  // a tie: the earlier stays
+        {7.0,
+         14,
+         {BoundarySource::Symmetry, BoundarySource::Footstep}},  // two cues beat one: stays
+        {10.0, 20, {BoundarySource::Symmetry}},                  // a tie: the earlier stays
         {10.5, 21, {BoundarySource::Symmetry}},
         {11.5, 23, {BoundarySource::Footstep}},  // two beats after 21: both stay
     };
@@ -122,18 +128,21 @@ TEST(EnforceMinSegment, KeepsTheBetterSupportedOfTwoBoundariesOneBeatApart) {
 
 TEST(EnforceMinSegment, UnsnappedFootstepIsMeasuredAlongTheGrid) {
     const auto grid = test::grid_120();
-    std::vector<Candidate> c{{4.0, 8, {BoundarySource::EightCount}}, {4.9, std::nullopt, {BoundarySource::Footstep}}};
+    std::vector<Candidate> c{{4.0, 8, {BoundarySource::EightCount}},
+                             {4.9, std::nullopt, {BoundarySource::Footstep}}};
     fusion::enforce_min_segment(c, grid, 2.0);  // 1.8 beats apart
     ASSERT_EQ(c.size(), 1u);
     EXPECT_EQ(*c[0].beat, 8u);
-    std::vector<Candidate> d{{4.0, 8, {BoundarySource::EightCount}}, {5.1, std::nullopt, {BoundarySource::Footstep}}};
+    std::vector<Candidate> d{{4.0, 8, {BoundarySource::EightCount}},
+                             {5.1, std::nullopt, {BoundarySource::Footstep}}};
     fusion::enforce_min_segment(d, grid, 2.0);  // 2.2 beats apart
     EXPECT_EQ(d.size(), 2u);
 }
 
 TEST(EnforceMinSegment, ZeroTurnsItOff) {
     const auto grid = test::grid_120();
-    std::vector<Candidate> c{{4.0, 8, {BoundarySource::EightCount}}, {4.5, 9, {BoundarySource::Symmetry}}};
+    std::vector<Candidate> c{{4.0, 8, {BoundarySource::EightCount}},
+                             {4.5, 9, {BoundarySource::Symmetry}}};
     fusion::enforce_min_segment(c, grid, 0.0);
     EXPECT_EQ(c.size(), 2u);
 }

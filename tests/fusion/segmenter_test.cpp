@@ -24,7 +24,8 @@ struct Dance {
 
 void add_steps(motion::MotionCandidates& mc, double from_beat, double to_beat, double every_beats) {
     for (double b = from_beat; b <= to_beat + 1e-9; b += every_beats)
-        mc.footsteps.push_back({frame_at_beat(b), mc.footsteps.size() % 2 ? motion::Side::Right : motion::Side::Left});
+        mc.footsteps.push_back(
+            {frame_at_beat(b), mc.footsteps.size() % 2 ? motion::Side::Right : motion::Side::Left});
 }
 }  // namespace
 
@@ -49,7 +50,8 @@ TEST(Segment, Beats4IsInPhaseWithTheEightCounts) {
     d.grid = test::grid_120(40, 0.0);
     audio::assign_eight_counts(d.grid, 1);  // 8-counts start at beat 4
     const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Beats4);
-    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{0, 4, 8, 12, 16, 20, 24, 28, 32}));
+    EXPECT_EQ(test::beat_indices(s.boundaries),
+              (std::vector<std::size_t>{0, 4, 8, 12, 16, 20, 24, 28, 32}));
     EXPECT_TRUE(test::has(s.boundaries[1], BoundarySource::EightCount));
     EXPECT_FALSE(test::has(s.boundaries[2], BoundarySource::EightCount));
 }
@@ -58,10 +60,12 @@ TEST(Segment, OkadaSnapsSymmetryDropsStraysAndKeepsUnsnappedFootsteps) {
     Dance d;
     d.mc.symmetry.push_back({frame_at_beat(4.2), true, 3.0});     // snaps to beat 4
     d.mc.symmetry.push_back({frame_at_beat(13.5), false, 40.0});  // off-beat: a false detection
-    d.mc.footsteps.push_back({frame_at_beat(20.5), motion::Side::Left});  // off-beat: stays where it is
+    d.mc.footsteps.push_back(
+        {frame_at_beat(20.5), motion::Side::Left});  // off-beat: stays where it is
     d.mc.footsteps.push_back({frame_at_beat(27.1), motion::Side::Right});  // snaps to 27
     const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
-    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{0, 4, 8, 16, kNoBeat, 24, 27, 32}));
+    EXPECT_EQ(test::beat_indices(s.boundaries),
+              (std::vector<std::size_t>{0, 4, 8, 16, kNoBeat, 24, 27, 32}));
     EXPECT_TRUE(test::has(s.boundaries[1], BoundarySource::Symmetry));
     EXPECT_NEAR(s.boundaries[4].time_s, 10.25, 1e-9);
     EXPECT_TRUE(test::has(s.boundaries[4], BoundarySource::Footstep));
@@ -79,7 +83,8 @@ TEST(Segment, FootstepIntervalRuleRemovesCandidatesInsideAnEvenStretch) {
     const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper, p);
     // 8, 16, 24 are 8-counts (kept); 20 is where the step rhythm changes (the first stretch
     // ends and the two-beat stretch 20..30 begins, so 22 is inside it); 30 ends the second.
-    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{0, 4, 8, 16, 20, 24, 30, 32}));
+    EXPECT_EQ(test::beat_indices(s.boundaries),
+              (std::vector<std::size_t>{0, 4, 8, 16, 20, 24, 30, 32}));
     EXPECT_TRUE(test::has(s.boundaries[2], BoundarySource::Footstep));  // 8: step and 8-count
     EXPECT_TRUE(test::has(s.boundaries[2], BoundarySource::EightCount));
 }
@@ -89,18 +94,21 @@ TEST(Segment, AStretchStartsWhereItsFirstStepLifted) {
     add_steps(d.mc, 13.0, 20.0, 1.0);  // landings 13..20: the first step lifted on beat 12
     d.mc.symmetry.push_back({frame_at_beat(14.0), true, 2.0});  // inside: removed
     const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
-    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{0, 8, 12, 16, 20, 24, 32}));
+    EXPECT_EQ(test::beat_indices(s.boundaries),
+              (std::vector<std::size_t>{0, 8, 12, 16, 20, 24, 32}));
     EXPECT_TRUE(test::has(s.boundaries[2], BoundarySource::Footstep));
 }
 
 TEST(Segment, OkadaDropsOneCountSegmentsThatThePaperKeeps) {
     Dance d;
-    d.mc.symmetry.push_back({frame_at_beat(9.0), true, 2.0});    // one beat after an 8-count
-    d.mc.symmetry.push_back({frame_at_beat(12.0), true, 2.0});   // legit
+    d.mc.symmetry.push_back({frame_at_beat(9.0), true, 2.0});   // one beat after an 8-count
+    d.mc.symmetry.push_back({frame_at_beat(12.0), true, 2.0});  // legit
     const auto paper = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
-    EXPECT_EQ(test::beat_indices(paper.boundaries), (std::vector<std::size_t>{0, 8, 9, 12, 16, 24, 32}));
+    EXPECT_EQ(test::beat_indices(paper.boundaries),
+              (std::vector<std::size_t>{0, 8, 9, 12, 16, 24, 32}));
     const auto ours = fusion::segment(d.grid, d.mc, d.tl, Method::Okada);
-    EXPECT_EQ(test::beat_indices(ours.boundaries), (std::vector<std::size_t>{0, 8, 12, 16, 24, 32}));
+    EXPECT_EQ(test::beat_indices(ours.boundaries),
+              (std::vector<std::size_t>{0, 8, 12, 16, 24, 32}));
     fusion::SegmentParams p;
     p.min_segment_beats = 0.0;
     p.downbeat_window_beats = 0.0;
@@ -109,15 +117,19 @@ TEST(Segment, OkadaDropsOneCountSegmentsThatThePaperKeeps) {
 
 TEST(Segment, OkadaMovesCuesWithinABeatOfADownbeatOntoIt) {
     Dance d;
-    d.mc.footsteps.push_back({frame_at_beat(20.5), motion::Side::Left});   // half a beat after a bar line
-    d.mc.footsteps.push_back({frame_at_beat(27.1), motion::Side::Right});  // snaps to 27, a beat before 28
-    d.mc.symmetry.push_back({frame_at_beat(10.0), true, 2.0});             // mid-bar: stays
+    d.mc.footsteps.push_back(
+        {frame_at_beat(20.5), motion::Side::Left});  // half a beat after a bar line
+    d.mc.footsteps.push_back(
+        {frame_at_beat(27.1), motion::Side::Right});            // snaps to 27, a beat before 28
+    d.mc.symmetry.push_back({frame_at_beat(10.0), true, 2.0});  // mid-bar: stays
     const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Okada);
-    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{0, 8, 10, 16, 20, 24, 28, 32}));
+    EXPECT_EQ(test::beat_indices(s.boundaries),
+              (std::vector<std::size_t>{0, 8, 10, 16, 20, 24, 28, 32}));
     EXPECT_TRUE(test::has(s.boundaries[4], BoundarySource::Footstep));
     // The paper's rules leave them where the beats put them.
     const auto paper = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
-    EXPECT_EQ(test::beat_indices(paper.boundaries), (std::vector<std::size_t>{0, 8, 10, 16, kNoBeat, 24, 27, 32}));
+    EXPECT_EQ(test::beat_indices(paper.boundaries),
+              (std::vector<std::size_t>{0, 8, 10, 16, kNoBeat, 24, 27, 32}));
 }
 
 TEST(Segment, SymmetryAndShiratoriBaselinesUseOnlyTheirCue) {
@@ -175,7 +187,8 @@ TEST(Segment, RejectsAnInvalidGridOrAnEmptyTake) {
 }
 
 TEST(Method, NamesRoundTrip) {
-    for (Method m : fusion::all_methods()) EXPECT_EQ(fusion::parse_method(fusion::method_name(m)), m);
+    for (Method m : fusion::all_methods())
+        EXPECT_EQ(fusion::parse_method(fusion::method_name(m)), m);
     EXPECT_FALSE(fusion::parse_method("okada2"));
     EXPECT_EQ(fusion::all_methods().size(), 7u);
 }
@@ -187,7 +200,8 @@ TEST(Segment, OkadaDropsFootstepsThatFoundNoBeatSoSegmentsAreWholeBeats) {
     EXPECT_EQ(test::beat_indices(ours.boundaries), (std::vector<std::size_t>{0, 8, 16, 24, 32}));
     for (const auto& s : ours.segments) EXPECT_DOUBLE_EQ(s.beats, std::round(s.beats));
     const auto paper = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
-    EXPECT_EQ(test::beat_indices(paper.boundaries), (std::vector<std::size_t>{0, 8, kNoBeat, 16, 24, 32}));
+    EXPECT_EQ(test::beat_indices(paper.boundaries),
+              (std::vector<std::size_t>{0, 8, kNoBeat, 16, 24, 32}));
     fusion::SegmentParams keep;
     keep.drop_unsnapped_footsteps = false;
     EXPECT_EQ(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, keep).boundaries.size(), 6u);
@@ -197,7 +211,7 @@ TEST(Segment, MinCuesTwoKeepsOnlyBoundariesWhereCuesAgree) {
     Dance d;
     d.mc.symmetry.push_back({frame_at_beat(10.0), true, 2.0});
     d.mc.footsteps.push_back({frame_at_beat(10.0), motion::Side::Left});  // agrees with symmetry
-    d.mc.symmetry.push_back({frame_at_beat(26.0), true, 2.0});             // alone
+    d.mc.symmetry.push_back({frame_at_beat(26.0), true, 2.0});            // alone
     fusion::SegmentParams p;
     EXPECT_EQ(test::beat_indices(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, p).boundaries),
               (std::vector<std::size_t>{0, 8, 10, 16, 24, 26, 32}));

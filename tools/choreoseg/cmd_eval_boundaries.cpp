@@ -28,7 +28,8 @@ struct EvalBoundariesOptions {
 
 std::vector<double> within(const std::vector<double>& t, double from, double to) {
     std::vector<double> out;
-    std::copy_if(t.begin(), t.end(), std::back_inserter(out), [&](double x) { return x >= from && x <= to; });
+    std::copy_if(t.begin(), t.end(), std::back_inserter(out),
+                 [&](double x) { return x >= from && x <= to; });
     return out;
 }
 
@@ -43,28 +44,34 @@ int run(const EvalBoundariesOptions& o) {
         s = fusion::score_boundaries(truth, pred, o.tolerance_s);
         tolerance = {{"seconds", o.tolerance_s}};
     } else {
-        const std::optional<audio::BeatGrid> grid = pred_file.grid ? pred_file.grid : truth_file.grid;
+        const std::optional<audio::BeatGrid> grid =
+            pred_file.grid ? pred_file.grid : truth_file.grid;
         if (grid && grid->beats.size() >= 2) {
-            s = fusion::score_boundaries(truth, pred, fusion::beat_tolerances_s(*grid, truth, o.tolerance_beats));
+            s = fusion::score_boundaries(
+                truth, pred, fusion::beat_tolerances_s(*grid, truth, o.tolerance_beats));
         } else if (o.bpm > 0.0) {
             s = fusion::score_boundaries(truth, pred, o.tolerance_beats * 60.0 / o.bpm);
         } else {
-            throw CLI::ValidationError("--tolerance-beats",
-                                       "neither file carries a beat grid: give --bpm N or --tolerance-s X");
+            throw CLI::ValidationError(
+                "--tolerance-beats",
+                "neither file carries a beat grid: give --bpm N or --tolerance-s X");
         }
         tolerance = {{"beats", o.tolerance_beats}};
     }
     std::string out;
     if (o.format == "text") {
         char buf[256];
-        std::snprintf(buf, sizeof buf, "precision %.4f  recall %.4f  F1 %.4f  (matched %zu of %zu truth, %zu predicted)\n",
-                      s.precision, s.recall, s.f1, s.matched, s.truth, s.predicted);
+        std::snprintf(
+            buf, sizeof buf,
+            "precision %.4f  recall %.4f  F1 %.4f  (matched %zu of %zu truth, %zu predicted)\n",
+            s.precision, s.recall, s.f1, s.matched, s.truth, s.predicted);
         out = buf;
     } else {
-        nlohmann::json j{{"truth", o.truth},         {"pred", o.pred},           {"timeline", o.timeline},
-                         {"tolerance", tolerance},   {"truth_count", s.truth},   {"predicted_count", s.predicted},
-                         {"matched", s.matched},     {"precision", s.precision}, {"recall", s.recall},
-                         {"f1", s.f1}};
+        nlohmann::json j{{"truth", o.truth},       {"pred", o.pred},
+                         {"timeline", o.timeline}, {"tolerance", tolerance},
+                         {"truth_count", s.truth}, {"predicted_count", s.predicted},
+                         {"matched", s.matched},   {"precision", s.precision},
+                         {"recall", s.recall},     {"f1", s.f1}};
         out = j.dump(2) + "\n";
     }
     write_output(o.output, out);
@@ -74,23 +81,30 @@ int run(const EvalBoundariesOptions& o) {
 
 void add_eval_boundaries_command(CLI::App& eval, CommandRunner& selected) {
     auto opts = std::make_shared<EvalBoundariesOptions>();
-    auto* cmd = eval.add_subcommand("boundaries", "Boundary precision, recall and F1 (one-to-one matching)");
+    auto* cmd = eval.add_subcommand("boundaries",
+                                    "Boundary precision, recall and F1 (one-to-one matching)");
     cmd->add_option("--truth", opts->truth,
-                    "Reference boundaries: times one per line, a CSV with time_s (or start_time_s/end_time_s), "
+                    "Reference boundaries: times one per line, a CSV with time_s (or "
+                    "start_time_s/end_time_s), "
                     "or segment JSON")
         ->required();
-    cmd->add_option("--pred", opts->pred, "Predicted boundaries: segment JSON or a list of times")->required();
+    cmd->add_option("--pred", opts->pred, "Predicted boundaries: segment JSON or a list of times")
+        ->required();
     auto* tb = cmd->add_option("--tolerance-beats", opts->tolerance_beats,
                                "Match within this many local beat periods (default 0.5)");
-    auto* ts = cmd->add_option("--tolerance-s", opts->tolerance_s, "Match within this many seconds instead");
+    auto* ts = cmd->add_option("--tolerance-s", opts->tolerance_s,
+                               "Match within this many seconds instead");
     tb->excludes(ts);
-    cmd->add_option("--bpm", opts->bpm, "Beat period for --tolerance-beats when neither file has a grid")
+    cmd->add_option("--bpm", opts->bpm,
+                    "Beat period for --tolerance-beats when neither file has a grid")
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--timeline", opts->timeline, "Which times of segment JSON to compare: audio or mocap")
+    cmd->add_option("--timeline", opts->timeline,
+                    "Which times of segment JSON to compare: audio or mocap")
         ->check(CLI::IsMember({"audio", "mocap"}));
     cmd->add_option("--from", opts->from_s, "Score only boundaries at or after this time (s)");
     cmd->add_option("--to", opts->to_s, "Score only boundaries at or before this time (s)");
-    cmd->add_option("--format", opts->format, "json or text")->check(CLI::IsMember({"json", "text"}));
+    cmd->add_option("--format", opts->format, "json or text")
+        ->check(CLI::IsMember({"json", "text"}));
     cmd->add_option("-o,--output", opts->output, "Write the result here instead of stdout");
     cmd->callback([opts, &selected] { selected = [opts] { return run(*opts); }; });
 }

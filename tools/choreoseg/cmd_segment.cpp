@@ -99,7 +99,8 @@ struct Music {
 
 // Drops the beats before t_s (the backward extension only had to keep the 8-count phase).
 void trim_before(audio::BeatGrid& g, double t_s) {
-    const auto first = static_cast<std::size_t>(std::lower_bound(g.beats.begin(), g.beats.end(), t_s - 1e-9) - g.beats.begin());
+    const auto first = static_cast<std::size_t>(
+        std::lower_bound(g.beats.begin(), g.beats.end(), t_s - 1e-9) - g.beats.begin());
     if (first == 0) return;
     g.beats.erase(g.beats.begin(), g.beats.begin() + static_cast<long>(first));
     for (auto* idx : {&g.downbeat_indices, &g.eight_count_indices}) {
@@ -121,7 +122,9 @@ Music read_grid(const std::string& path) {
         throw InputError(path + ": not a beats JSON (" + std::string(e.what()).substr(0, 80) + ")");
     }
     auto grid = grid_from_json(j);
-    if (!grid) throw InputError(path + ": not a beats JSON: needs increasing \"beats\" (and downbeats, eight_counts)");
+    if (!grid)
+        throw InputError(
+            path + ": not a beats JSON: needs increasing \"beats\" (and downbeats, eight_counts)");
     if (grid->beats.size() < 2) throw InputError(path + ": no beats in the grid");
     m.grid = std::move(*grid);
     m.grid_json = j;
@@ -140,8 +143,10 @@ Music hear(const SegmentOptions& o, double take_s) {
         ao.tracker = o.tracker == "aubio" ? audio::Tracker::Aubio : audio::Tracker::Choreoseg;
         auto a = audio::analyze_file(o.audio, ao);
         if (a.grid.beats.size() < 2)
-            throw InputError(o.audio + ": no beats found in the music; give --bpm N --first-beat S to build the "
-                                       "grid by hand");
+            throw InputError(
+                o.audio +
+                ": no beats found in the music; give --bpm N --first-beat S to build the "
+                "grid by hand");
         for (const auto& w : a.warnings) std::cerr << "choreoseg segment: " << w << "\n";
         m.grid_json = grid_to_json(a, o.tracker.c_str());
         m.audio = m.grid_json.contains("audio") ? m.grid_json["audio"] : nlohmann::json(nullptr);
@@ -158,7 +163,8 @@ Music hear(const SegmentOptions& o, double take_s) {
     const double lo = std::min(o.first_beat_s, o.offset_s - search) - period;
     const double hi = std::max(o.first_beat_s, o.offset_s + search + take_s) + period;
     const double eight_count_s = 2.0 * o.meter * period;
-    const double back = std::ceil(std::max(0.0, o.first_beat_s - lo) / eight_count_s) * eight_count_s;
+    const double back =
+        std::ceil(std::max(0.0, o.first_beat_s - lo) / eight_count_s) * eight_count_s;
     audio::ManualGridSpec spec;
     spec.bpm = o.bpm;
     spec.meter = o.meter;
@@ -204,15 +210,16 @@ void check_overlap(const SegmentOptions& o, const Music& m, double offset, doubl
                          " s) outside the audio (" + fmt(audio_s) + " s long)");
     if (offset + take_s > audio_s + kOverhangWarnS)
         std::cerr << "choreoseg segment: " << src << ": the audio (" << fmt(audio_s)
-                  << " s) ends before the take does (offset " << fmt(offset) << " s + " << fmt(take_s)
-                  << " s); its last " << fmt(offset + take_s - audio_s)
+                  << " s) ends before the take does (offset " << fmt(offset) << " s + "
+                  << fmt(take_s) << " s); its last " << fmt(offset + take_s - audio_s)
                   << " s get no beat boundaries, only unsnapped footsteps\n";
     if (offset < -kOverhangWarnS)
         std::cerr << "choreoseg segment: " << src << ": the take starts " << fmt(-offset)
                   << " s before the audio; that part gets no beat boundaries\n";
 }
 
-void write_clips(const SegmentOptions& o, const motion::LoadedMocap& m, const fusion::Segmentation& s) {
+void write_clips(const SegmentOptions& o, const motion::LoadedMocap& m,
+                 const fusion::Segmentation& s) {
     if (!m.bvh) throw InputError(o.mocap + ": --clips needs BVH input (this is " + m.format + ")");
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -226,7 +233,8 @@ void write_clips(const SegmentOptions& o, const motion::LoadedMocap& m, const fu
         clip.frames = m.bvh->frames.middleRows(static_cast<Eigen::Index>(seg.start_frame), rows);
         char name[64];
         std::snprintf(name, sizeof name, "_%03zu_", i);
-        const std::string beat = seg.start_beat ? std::to_string(*seg.start_beat) : std::string("offbeat");
+        const std::string beat =
+            seg.start_beat ? std::to_string(*seg.start_beat) : std::string("offbeat");
         std::ostringstream out;
         motion::write_bvh(clip, out);
         write_output((fs::path(o.clips_dir) / (stem + name + beat + ".bvh")).string(), out.str());
@@ -240,9 +248,10 @@ int run(const SegmentOptions& o) {
     if (!o.audio.empty() && !o.grid_file.empty())
         throw CLI::ValidationError("--grid", "give either --audio or --grid, not both");
     if (o.audio.empty() && o.grid_file.empty() && !(o.bpm > 0.0))
-        throw CLI::ValidationError("segment",
-                                   "no beat grid: give the soundtrack (--audio SONG) or the tempo by hand "
-                                   "(--bpm N --first-beat S [--meter 4])");
+        throw CLI::ValidationError(
+            "segment",
+            "no beat grid: give the soundtrack (--audio SONG) or the tempo by hand "
+            "(--bpm N --first-beat S [--meter 4])");
     const auto method = fusion::parse_method(o.method);
     if (!method) throw CLI::ValidationError("--method", "unknown method " + o.method);
 
@@ -260,14 +269,19 @@ int run(const SegmentOptions& o) {
         search.center_s = o.offset_s;
         search.range_s = o.offset_range_s;
         const auto events = motion_events_s(mc);
-        if (events.empty()) throw InputError(o.mocap + ": no motion beats or footsteps to align with the music");
+        if (events.empty())
+            throw InputError(o.mocap + ": no motion beats or footsteps to align with the music");
         // The music's onset novelty and the dancer's weight effort: activity on both clocks.
-        fusion::ActivityEnvelope audio_env{{music.novelty.begin(), music.novelty.end()}, music.novelty_rate_hz, 0.0};
-        fusion::ActivityEnvelope motion_env{{features.weight_effort.data(),
-                                             features.weight_effort.data() + features.weight_effort.size()},
-                                            mocap.motion.fps, 0.0};
+        fusion::ActivityEnvelope audio_env{
+            {music.novelty.begin(), music.novelty.end()}, music.novelty_rate_hz, 0.0};
+        fusion::ActivityEnvelope motion_env{
+            {features.weight_effort.data(),
+             features.weight_effort.data() + features.weight_effort.size()},
+            mocap.motion.fps,
+            0.0};
         const bool envelopes = !audio_env.values.empty() && audio_env.rate_hz > 0.0;
-        const auto e = fusion::estimate_offset(music.grid.beats, events, search, envelopes ? &audio_env : nullptr,
+        const auto e = fusion::estimate_offset(music.grid.beats, events, search,
+                                               envelopes ? &audio_env : nullptr,
                                                envelopes ? &motion_env : nullptr);
         r.offset_s = e.offset_s;
         r.offset_estimate = nlohmann::json{{"offset_s", e.offset_s},
@@ -280,7 +294,8 @@ int run(const SegmentOptions& o) {
     check_overlap(o, music, r.offset_s, take_s);
 
     const fusion::Timeline tl{mocap.motion.fps, mocap.motion.frame_count(), r.offset_s};
-    const auto params = *method == fusion::Method::OkadaPaper ? fusion::paper_params(o.params) : o.params;
+    const auto params =
+        *method == fusion::Method::OkadaPaper ? fusion::paper_params(o.params) : o.params;
     r.segmentation = fusion::segment(music.grid, mc, tl, *method, params);
     r.mocap = {o.mocap, mocap.format, mocap.motion.frame_count(), mocap.motion.fps};
     r.audio = music.audio;
@@ -289,9 +304,12 @@ int run(const SegmentOptions& o) {
     r.parameters = params_json(o, params);
 
     std::string out;
-    if (o.format == "csv") out = segments_csv(r);
-    else if (o.format == "labels") out = segments_labels(r);
-    else out = report_to_json(r).dump(2) + "\n";
+    if (o.format == "csv")
+        out = segments_csv(r);
+    else if (o.format == "labels")
+        out = segments_labels(r);
+    else
+        out = report_to_json(r).dump(2) + "\n";
     if (!o.clips_dir.empty()) write_clips(o, mocap, r.segmentation);
     write_output(o.output, out);
     return kExitOk;
@@ -303,30 +321,46 @@ void add_segment_command(CLI::App& app, CommandRunner& selected) {
     auto* cmd = app.add_subcommand("segment", "Segment a dance into choreographic primitives");
     cmd->add_option("mocap", o->mocap, "Mocap file (BVH, Dance-with-Melody JSON)")->required();
     cmd->add_option("--audio", o->audio, "The dance's soundtrack (WAV, FLAC, OGG, MP3)");
-    cmd->add_option("--grid", o->grid_file, "A beats JSON from `choreoseg beats` instead of hearing --audio");
+    cmd->add_option("--grid", o->grid_file,
+                    "A beats JSON from `choreoseg beats` instead of hearing --audio");
     cmd->add_option("-o,--output", o->output, "Write the result here instead of stdout");
-    cmd->add_option("--format", o->format, "json (default), csv (one segment a row), labels (Audacity regions)")
+    cmd->add_option("--format", o->format,
+                    "json (default), csv (one segment a row), labels (Audacity regions)")
         ->check(CLI::IsMember({"json", "csv", "labels"}));
-    cmd->add_option("--method", o->method, "okada (default), okada-paper, beats8, beats4, symmetry, footsteps, shiratori")
-        ->check(CLI::IsMember({"okada", "okada-paper", "beats8", "beats4", "symmetry", "footsteps", "shiratori"}));
-    cmd->add_option("--clips", o->clips_dir, "Write each segment as its own BVH into this directory");
+    cmd->add_option("--method", o->method,
+                    "okada (default), okada-paper, beats8, beats4, symmetry, footsteps, shiratori")
+        ->check(CLI::IsMember(
+            {"okada", "okada-paper", "beats8", "beats4", "symmetry", "footsteps", "shiratori"}));
+    cmd->add_option("--clips", o->clips_dir,
+                    "Write each segment as its own BVH into this directory");
     cmd->add_option("--offset", o->offset_s, "Audio time (s) of mocap frame 0 (default 0)");
-    cmd->add_flag("--auto-offset", o->auto_offset, "Estimate the offset by aligning motion beats with the beats");
-    cmd->add_option("--offset-range", o->offset_range_s, "Search the offset within +-this many seconds (default 30)")
+    cmd->add_flag("--auto-offset", o->auto_offset,
+                  "Estimate the offset by aligning motion beats with the beats");
+    cmd->add_option("--offset-range", o->offset_range_s,
+                    "Search the offset within +-this many seconds (default 30)")
         ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--bpm", o->bpm, "Tempo: without --audio builds the grid by hand; with it, holds the tracker there")
+    cmd->add_option(
+           "--bpm", o->bpm,
+           "Tempo: without --audio builds the grid by hand; with it, holds the tracker there")
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--first-beat", o->first_beat_s, "Hand-built grid: audio time (s) of a beat that starts an 8-count; the grid extends both ways");
+    cmd->add_option("--first-beat", o->first_beat_s,
+                    "Hand-built grid: audio time (s) of a beat that starts an 8-count; the grid "
+                    "extends both ways");
     cmd->add_option("--first-downbeat", o->first_downbeat_s,
                     "Hand-built grid: time of the first 8-count start (default: the first beat)");
-    cmd->add_option("--meter", o->meter, "Hand-built grid: beats per bar (default 4)")->check(CLI::Range(1, 16));
-    cmd->add_option("--tracker", o->tracker, "Beat tracker for --audio: choreoseg (default) or aubio")
+    cmd->add_option("--meter", o->meter, "Hand-built grid: beats per bar (default 4)")
+        ->check(CLI::Range(1, 16));
+    cmd->add_option("--tracker", o->tracker,
+                    "Beat tracker for --audio: choreoseg (default) or aubio")
         ->check(CLI::IsMember({"choreoseg", "aubio"}));
     cmd->add_option("--mocap-format", o->mocap_format, "auto (default), bvh, dwm-json")
         ->check(CLI::IsMember({"auto", "bvh", "dwm-json"}));
     cmd->add_option("--fps", o->fps, "Override the mocap frame rate")->check(CLI::PositiveNumber);
-    cmd->add_option("--joint", o->joints, "Name a body role's joint: ROLE=NAME (e.g. left_elbow=LArm2); repeatable");
-    cmd->add_option("--profile", o->body_profile, "Body map profile: JSON {\"left_elbow\": \"NAME\", ...} or the built-in dance-with-melody-23");
+    cmd->add_option("--joint", o->joints,
+                    "Name a body role's joint: ROLE=NAME (e.g. left_elbow=LArm2); repeatable");
+    cmd->add_option("--profile", o->body_profile,
+                    "Body map profile: JSON {\"left_elbow\": \"NAME\", ...} or the built-in "
+                    "dance-with-melody-23");
     auto& p = o->params;
     cmd->add_option("--snap-window-beats", p.snap_window_beats,
                     "A beat within +-this many beats pulls a candidate in (default 0.25)")
@@ -337,10 +371,12 @@ void add_segment_command(CLI::App& app, CommandRunner& selected) {
     cmd->add_option("--footstep-min-equal-intervals", p.footstep_min_equal_intervals,
                     "Equal intervals that make one primitive (default 2)")
         ->check(CLI::Range(2, 64));
-    cmd->add_option("--footstep-stretch-includes-first-step", p.footstep_stretch_includes_first_step,
-                    "A stretch of equal steps starts one interval before its first landing (default true)");
+    cmd->add_option(
+        "--footstep-stretch-includes-first-step", p.footstep_stretch_includes_first_step,
+        "A stretch of equal steps starts one interval before its first landing (default true)");
     cmd->add_option("--min-segment-beats", p.min_segment_beats,
-                    "okada: of two boundaries closer than this, keep the better supported (default 2; 0 = off)")
+                    "okada: of two boundaries closer than this, keep the better supported (default "
+                    "2; 0 = off)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--merge-window-beats", p.merge_window_beats,
                     "okada: cues this close to an 8-count merge into it (default 0 = off)")
@@ -349,9 +385,11 @@ void add_segment_command(CLI::App& app, CommandRunner& selected) {
                     "okada: cues this close to a downbeat move onto it (default 1; 0 = off)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--drop-unsnapped-footsteps", p.drop_unsnapped_footsteps,
-                    "okada: drop footstep boundaries that found no beat, for whole-beat segments (default true)");
-    cmd->add_option("--min-cues", p.min_cues,
-                    "okada: cues (symmetry, footstep) a boundary off the 8-counts needs (default 1)")
+                    "okada: drop footstep boundaries that found no beat, for whole-beat segments "
+                    "(default true)");
+    cmd->add_option(
+           "--min-cues", p.min_cues,
+           "okada: cues (symmetry, footstep) a boundary off the 8-counts needs (default 1)")
         ->check(CLI::Range(1, 2));
     cmd->callback([o, &selected] { selected = [o] { return run(*o); }; });
 }

@@ -34,7 +34,10 @@ std::string csv_field(const std::string& s) {
 
 json report_to_json(const SegmentReport& r) {
     json j;
-    j["mocap"] = {{"path", r.mocap.path}, {"format", r.mocap.format}, {"frames", r.mocap.frames}, {"fps", r.mocap.fps}};
+    j["mocap"] = {{"path", r.mocap.path},
+                  {"format", r.mocap.format},
+                  {"frames", r.mocap.frames},
+                  {"fps", r.mocap.fps}};
     j["audio"] = r.audio;
     j["grid"] = r.grid;
     j["offset_s"] = r.offset_s;
@@ -67,13 +70,17 @@ json report_to_json(const SegmentReport& r) {
 }
 
 std::string segments_csv(const SegmentReport& r) {
-    std::string out = "index,start_s,end_s,audio_start_s,audio_end_s,start_frame,end_frame,beats,start_beat,label\n";
+    std::string out =
+        "index,start_s,end_s,audio_start_s,audio_end_s,start_frame,end_frame,beats,start_beat,"
+        "label\n";
     std::size_t i = 0;
     for (const auto& s : r.segmentation.segments) {
         out += std::to_string(i++) + "," + fixed(s.start_s) + "," + fixed(s.end_s) + "," +
                fixed(s.start_s + r.offset_s) + "," + fixed(s.end_s + r.offset_s) + "," +
-               std::to_string(s.start_frame) + "," + std::to_string(s.end_frame) + "," + fixed(s.beats, 2) + "," +
-               (s.start_beat ? std::to_string(*s.start_beat) : std::string()) + "," + csv_field(s.label) + "\n";
+               std::to_string(s.start_frame) + "," + std::to_string(s.end_frame) + "," +
+               fixed(s.beats, 2) + "," +
+               (s.start_beat ? std::to_string(*s.start_beat) : std::string()) + "," +
+               csv_field(s.label) + "\n";
     }
     return out;
 }
@@ -81,13 +88,15 @@ std::string segments_csv(const SegmentReport& r) {
 std::string segments_labels(const SegmentReport& r) {
     std::string out;
     for (const auto& s : r.segmentation.segments)
-        out += fixed(s.start_s + r.offset_s) + "\t" + fixed(s.end_s + r.offset_s) + "\t" + s.label + "\n";
+        out += fixed(s.start_s + r.offset_s) + "\t" + fixed(s.end_s + r.offset_s) + "\t" + s.label +
+               "\n";
     return out;
 }
 
 json manual_grid_json(const audio::BeatGrid& g) {
     json j;
-    j["tempo"] = g.tempo ? json{{"bpm", g.tempo->bpm}, {"confidence", g.tempo->confidence}} : json(nullptr);
+    j["tempo"] =
+        g.tempo ? json{{"bpm", g.tempo->bpm}, {"confidence", g.tempo->confidence}} : json(nullptr);
     j["meter"] = g.meter;
     j["beats"] = g.beats;
     j["downbeats"] = g.downbeat_times();
@@ -101,14 +110,17 @@ std::vector<double> numbers(const json& a) {
     std::vector<double> out;
     if (!a.is_array()) return out;
     for (const auto& x : a) {
-        if (x.is_number()) out.push_back(x.get<double>());
-        else if (x.is_object() && x.contains("time_s") && x["time_s"].is_number()) out.push_back(x["time_s"].get<double>());
+        if (x.is_number())
+            out.push_back(x.get<double>());
+        else if (x.is_object() && x.contains("time_s") && x["time_s"].is_number())
+            out.push_back(x["time_s"].get<double>());
     }
     return out;
 }
 
 // Index of each time of `subset` in `beats` (nearest within a millisecond).
-std::vector<std::size_t> indices_of(const std::vector<double>& beats, const std::vector<double>& subset) {
+std::vector<std::size_t> indices_of(const std::vector<double>& beats,
+                                    const std::vector<double>& subset) {
     std::vector<std::size_t> out;
     for (double t : subset) {
         for (std::size_t i = 0; i < beats.size(); ++i)
@@ -129,7 +141,8 @@ std::optional<audio::BeatGrid> grid_from_json(const json& j) {
     if (j.contains("tempo") && j["tempo"].is_object() && j["tempo"].contains("bpm"))
         g.tempo = audio::Tempo{j["tempo"].value("bpm", 0.0), j["tempo"].value("confidence", 0.0)};
     if (j.contains("downbeats")) g.downbeat_indices = indices_of(g.beats, numbers(j["downbeats"]));
-    if (j.contains("eight_counts")) g.eight_count_indices = indices_of(g.beats, numbers(j["eight_counts"]));
+    if (j.contains("eight_counts"))
+        g.eight_count_indices = indices_of(g.beats, numbers(j["eight_counts"]));
     try {
         g.validate();
     } catch (const std::exception&) {
@@ -170,16 +183,20 @@ BoundaryFile from_json(const std::string& path, const json& j, const std::string
     BoundaryFile f;
     if (j.is_array()) {
         f.times_s = numbers(j);
-        if (f.times_s.size() != j.size()) throw InputError(path + ": expected an array of times in seconds");
+        if (f.times_s.size() != j.size())
+            throw InputError(path + ": expected an array of times in seconds");
         return f;
     }
     if (!j.is_object() || !j.contains("boundaries") || !j["boundaries"].is_array())
         throw InputError(path + ": JSON without a \"boundaries\" array");
     const char* key = timeline == "mocap" ? "time_s" : "audio_time_s";
     for (const auto& b : j["boundaries"]) {
-        if (b.is_number()) f.times_s.push_back(b.get<double>());
-        else if (b.is_object() && b.contains(key) && b[key].is_number()) f.times_s.push_back(b[key].get<double>());
-        else throw InputError(path + ": a boundary without a numeric \"" + key + "\"");
+        if (b.is_number())
+            f.times_s.push_back(b.get<double>());
+        else if (b.is_object() && b.contains(key) && b[key].is_number())
+            f.times_s.push_back(b[key].get<double>());
+        else
+            throw InputError(path + ": a boundary without a numeric \"" + key + "\"");
     }
     if (j.contains("grid")) f.grid = grid_from_json(j["grid"]);
     return f;
@@ -202,11 +219,13 @@ BoundaryFile from_text(const std::string& path, std::istream& in) {
             double v;
             if (!parse_number(cols[0], v)) {  // a header line
                 for (std::size_t c = 0; c < cols.size(); ++c) {
-                    if (cols[c] == "time_s" || (cols[c] == "start_time_s" && time_col < 0)) time_col = static_cast<long>(c);
+                    if (cols[c] == "time_s" || (cols[c] == "start_time_s" && time_col < 0))
+                        time_col = static_cast<long>(c);
                     if (cols[c] == "end_time_s") end_col = static_cast<long>(c);
                 }
                 if (time_col < 0)
-                    throw InputError(path + ":" + std::to_string(line_no) + ": no time_s column in the header");
+                    throw InputError(path + ":" + std::to_string(line_no) +
+                                     ": no time_s column in the header");
                 if (cols[static_cast<std::size_t>(time_col)] == "time_s") end_col = -1;
                 continue;
             }
@@ -214,14 +233,17 @@ BoundaryFile from_text(const std::string& path, std::istream& in) {
         }
         const auto cols = split(line, sep);
         double v;
-        if (static_cast<std::size_t>(time_col) >= cols.size() || !parse_number(cols[static_cast<std::size_t>(time_col)], v))
-            throw InputError(path + ":" + std::to_string(line_no) + ": not a time in seconds: " + line);
+        if (static_cast<std::size_t>(time_col) >= cols.size() ||
+            !parse_number(cols[static_cast<std::size_t>(time_col)], v))
+            throw InputError(path + ":" + std::to_string(line_no) +
+                             ": not a time in seconds: " + line);
         f.times_s.push_back(v);
         if (end_col >= 0 && static_cast<std::size_t>(end_col) < cols.size())
             parse_number(cols[static_cast<std::size_t>(end_col)], last_end);
     }
     // Segment tables (start_time_s, end_time_s): the end of the last segment is a boundary too.
-    if (end_col >= 0 && std::isfinite(last_end) && (f.times_s.empty() || last_end > f.times_s.back()))
+    if (end_col >= 0 && std::isfinite(last_end) &&
+        (f.times_s.empty() || last_end > f.times_s.back()))
         f.times_s.push_back(last_end);
     return f;
 }

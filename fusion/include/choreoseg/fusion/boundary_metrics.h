@@ -21,13 +21,14 @@ struct BoundaryScore {
 };
 
 // A prediction p matches truth t when |p - t| <= tolerance_s[t's index].
-BoundaryScore score_boundaries(const std::vector<double>& truth_s, const std::vector<double>& predicted_s,
+BoundaryScore score_boundaries(const std::vector<double>& truth_s,
+                               const std::vector<double>& predicted_s,
                                const std::vector<double>& tolerance_s);
-BoundaryScore score_boundaries(const std::vector<double>& truth_s, const std::vector<double>& predicted_s,
-                               double tolerance_s);
+BoundaryScore score_boundaries(const std::vector<double>& truth_s,
+                               const std::vector<double>& predicted_s, double tolerance_s);
 
 // Tolerance of tolerance_beats local beat periods at each truth time (grid needs two beats).
-std::vector<double> beat_tolerances_s(const audio::BeatGrid& grid, const std::vector<double>& truth_s,
-                                      double tolerance_beats);
+std::vector<double> beat_tolerances_s(const audio::BeatGrid& grid,
+                                      const std::vector<double>& truth_s, double tolerance_beats);
 
 }  // namespace choreoseg::fusion

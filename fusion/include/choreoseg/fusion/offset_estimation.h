@@ -49,13 +49,15 @@ struct OffsetEstimate {
 // or no motion events.
 // With both envelopes given, each offset's phase score is weighted by (1 + envelope_weight *
 // max(0, r)), r the correlation of the two envelopes at that offset.
-OffsetEstimate estimate_offset(const std::vector<double>& audio_beats_s, const std::vector<double>& motion_events_s,
-                               const OffsetSearch& search = {}, const ActivityEnvelope* audio_activity = nullptr,
+OffsetEstimate estimate_offset(const std::vector<double>& audio_beats_s,
+                               const std::vector<double>& motion_events_s,
+                               const OffsetSearch& search = {},
+                               const ActivityEnvelope* audio_activity = nullptr,
                                const ActivityEnvelope* motion_activity = nullptr);
 
 // Correlation (Pearson, over the overlap) of the motion envelope shifted by offset_s against
 // the audio envelope, both resampled to rate_hz; 0 when they overlap by less than half the take.
-double envelope_correlation(const ActivityEnvelope& audio, const ActivityEnvelope& motion, double offset_s,
-                            double rate_hz = 20.0);
+double envelope_correlation(const ActivityEnvelope& audio, const ActivityEnvelope& motion,
+                            double offset_s, double rate_hz = 20.0);
 
 }  // namespace choreoseg::fusion

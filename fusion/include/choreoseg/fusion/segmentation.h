@@ -30,8 +30,8 @@ struct Segmentation {
 };
 
 // Cuts the take at the boundaries. A boundary on the last frame starts no segment.
-std::vector<Segment> make_segments(const std::vector<Boundary>& boundaries, const Timeline& timeline,
-                                   const audio::BeatGrid& grid);
+std::vector<Segment> make_segments(const std::vector<Boundary>& boundaries,
+                                   const Timeline& timeline, const audio::BeatGrid& grid);
 
 // The fractional beat position of an audio time: beat index i at beats[i], linear between
 // beats, extrapolated with the end periods outside. nullopt with fewer than two beats.
