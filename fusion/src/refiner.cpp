@@ -27,7 +27,8 @@ void add_sources(Candidate& into, const Candidate& from) {
 
 // Distance in beats between two candidates, along the grid where it can.
 double gap_beats(const audio::BeatGrid& grid, const Candidate& a, const Candidate& b) {
-    if (a.beat && b.beat) return std::fabs(static_cast<double>(*b.beat) - static_cast<double>(*a.beat));
+    if (a.beat && b.beat)
+        return std::fabs(static_cast<double>(*b.beat) - static_cast<double>(*a.beat));
     const auto pa = beat_position(grid, a.audio_time_s);
     const auto pb = beat_position(grid, b.audio_time_s);
     if (pa && pb) return std::fabs(*pb - *pa);
@@ -46,8 +47,9 @@ std::optional<std::size_t> snap_beat(const audio::BeatGrid& grid, double t, doub
     return std::nullopt;
 }
 
-std::vector<Candidate> snap_candidates(const audio::BeatGrid& grid, const std::vector<double>& times,
-                                       BoundarySource source, double window_beats, Unsnapped unsnapped) {
+std::vector<Candidate> snap_candidates(const audio::BeatGrid& grid,
+                                       const std::vector<double>& times, BoundarySource source,
+                                       double window_beats, Unsnapped unsnapped) {
     std::vector<Candidate> out;
     out.reserve(times.size());
     for (double t : times) {
@@ -61,16 +63,29 @@ std::vector<Candidate> snap_candidates(const audio::BeatGrid& grid, const std::v
 }
 
 std::vector<EqualIntervalStretch> equal_interval_stretches(const audio::BeatGrid& grid,
-                                                           const std::vector<double>& t, double tolerance_beats,
-                                                           int min_intervals) {
+                                                           const std::vector<double>& t,
+                                                           double tolerance_beats,
+                                                           int min_intervals,
+                                                           bool include_first_step) {
     std::vector<EqualIntervalStretch> out;
     if (t.size() < 3) return out;
-    const auto min_n = static_cast<std::size_t>(std::max(1, min_intervals));
-    // Run of intervals [run_start, k) whose neighbours agree; footsteps run_start .. k.
+    const auto min_n =
+        std::max<std::size_t>(2, static_cast<std::size_t>(std::max(1, min_intervals)));
+    // The run of intervals [run_start, k) whose neighbours agree covers footsteps run_start .. k.
     std::size_t run_start = 0;
-    auto close_run = [&](std::size_t end_interval) {  // intervals run_start .. end_interval-1
-        const std::size_t n = end_interval - run_start;
-        if (n >= min_n && n >= 2) out.push_back({t[run_start], t[end_interval], n});
+    std::optional<std::size_t> last_end;  // footstep index where the previous stretch ended
+    auto close_run = [&](std::size_t end) {
+        const std::size_t n = end - run_start;
+        if (n < min_n) return;
+        EqualIntervalStretch s;
+        s.first_landing_s = t[run_start];
+        s.interval_s = t[run_start + 1] - t[run_start];
+        s.end_s = t[end];
+        s.intervals = n;
+        s.starts_with_lift = include_first_step && !(last_end && *last_end == run_start);
+        s.start_s = s.starts_with_lift ? s.first_landing_s - s.interval_s : s.first_landing_s;
+        out.push_back(s);
+        last_end = end;
     };
     for (std::size_t k = 1; k + 1 < t.size(); ++k) {
         const double prev = t[k] - t[k - 1];
@@ -86,20 +101,23 @@ std::vector<EqualIntervalStretch> equal_interval_stretches(const audio::BeatGrid
     return out;
 }
 
-void remove_inside_stretches(std::vector<Candidate>& candidates, const std::vector<EqualIntervalStretch>& stretches) {
+void remove_inside_stretches(std::vector<Candidate>& candidates,
+                             const std::vector<EqualIntervalStretch>& stretches) {
     // Strictly inside, with a millisecond of slack so the stretch's own end footsteps stay.
     constexpr double kEdgeSlackS = 1e-3;
     std::erase_if(candidates, [&](const Candidate& c) {
         if (has_source(c, BoundarySource::EightCount)) return false;
         for (const auto& s : stretches)
-            if (c.audio_time_s > s.start_s + kEdgeSlackS && c.audio_time_s < s.end_s - kEdgeSlackS) return true;
+            if (c.audio_time_s > s.start_s + kEdgeSlackS && c.audio_time_s < s.end_s - kEdgeSlackS)
+                return true;
         return false;
     });
 }
 
 std::vector<Candidate> merge_candidates(std::vector<Candidate> c) {
-    std::stable_sort(c.begin(), c.end(),
-                     [](const Candidate& a, const Candidate& b) { return a.audio_time_s < b.audio_time_s; });
+    std::stable_sort(c.begin(), c.end(), [](const Candidate& a, const Candidate& b) {
+        return a.audio_time_s < b.audio_time_s;
+    });
     std::vector<Candidate> out;
     for (Candidate& x : c) {
         if (!out.empty()) {
@@ -120,12 +138,14 @@ std::vector<Candidate> merge_candidates(std::vector<Candidate> c) {
     return out;
 }
 
-void merge_into_eight_counts(std::vector<Candidate>& candidates, const audio::BeatGrid& grid, double window_beats) {
+void merge_into_eight_counts(std::vector<Candidate>& candidates, const audio::BeatGrid& grid,
+                             double window_beats) {
     if (window_beats <= 0.0) return;
     for (Candidate& e : candidates) {
         if (!has_source(e, BoundarySource::EightCount)) continue;
         for (Candidate& c : candidates) {
-            if (&c == &e || c.sources.empty() || has_source(c, BoundarySource::EightCount)) continue;
+            if (&c == &e || c.sources.empty() || has_source(c, BoundarySource::EightCount))
+                continue;
             if (gap_beats(grid, e, c) <= window_beats + 1e-9) {
                 add_sources(e, c);
                 c.sources.clear();  // absorbed
@@ -133,6 +153,31 @@ void merge_into_eight_counts(std::vector<Candidate>& candidates, const audio::Be
         }
     }
     std::erase_if(candidates, [](const Candidate& c) { return c.sources.empty(); });
+}
+
+void move_to_downbeats(std::vector<Candidate>& c, const audio::BeatGrid& grid,
+                       double window_beats) {
+    if (window_beats <= 0.0 || grid.downbeat_indices.empty()) return;
+    for (Candidate& x : c) {
+        const auto pos = x.beat ? std::optional<double>(static_cast<double>(*x.beat))
+                                : beat_position(grid, x.audio_time_s);
+        if (!pos) continue;
+        const auto& d = grid.downbeat_indices;
+        auto it =
+            std::lower_bound(d.begin(), d.end(), static_cast<std::size_t>(std::max(0.0, *pos)));
+        std::optional<std::size_t> best;
+        double best_gap = INFINITY;
+        for (auto j : {it, it == d.begin() ? it : std::prev(it)}) {
+            if (j == d.end()) continue;
+            const double gap = std::fabs(static_cast<double>(*j) - *pos);
+            if (gap < best_gap) best_gap = gap, best = *j;
+        }
+        if (best && best_gap <= window_beats + 1e-9) {
+            x.beat = best;
+            x.audio_time_s = grid.beats[*best];
+        }
+    }
+    c = merge_candidates(std::move(c));
 }
 
 int support(const Candidate& c) {
@@ -156,7 +201,8 @@ void enforce_min_segment(std::vector<Candidate>& c, const audio::BeatGrid& grid,
     c = std::move(kept);
 }
 
-std::vector<Boundary> to_boundaries(const std::vector<Candidate>& candidates, const Timeline& timeline) {
+std::vector<Boundary> to_boundaries(const std::vector<Candidate>& candidates,
+                                    const Timeline& timeline) {
     std::vector<Boundary> out;
     for (const Candidate& c : candidates) {
         const double t = timeline.to_mocap_s(c.audio_time_s);
@@ -168,7 +214,8 @@ std::vector<Boundary> to_boundaries(const std::vector<Candidate>& candidates, co
         b.beat = c.beat;
         b.sources = c.sources;
         std::sort(b.sources.begin(), b.sources.end());
-        if (!out.empty() && out.back().frame == b.frame) {  // two beats in one frame: keep the first
+        if (!out.empty() &&
+            out.back().frame == b.frame) {  // two beats in one frame: keep the first
             continue;
         }
         out.push_back(std::move(b));

@@ -18,6 +18,11 @@ struct SegmentParams {
     // is one primitive ("the interval has the same length as the next interval": two).
     int footstep_min_equal_intervals = 2;
 
+    // A footstep candidate is a landing (paper 4.3), so a stretch's first step began one
+    // interval earlier: the primitive ("the area around these footsteps") starts there, and
+    // that start is a footstep boundary. Off: the stretch starts at its first landing.
+    bool footstep_stretch_includes_first_step = true;
+
     // Our addition (paper 5.1 error analysis): segments one count long are almost never
     // real, so of two boundaries closer than this the better supported one stays. 0 = off.
     double min_segment_beats = 2.0;
@@ -25,6 +30,21 @@ struct SegmentParams {
     // Our addition: symmetry and footstep candidates closer than this to an 8-count start
     // are the 8-count boundary seen by another cue and merge into it. 0 = off.
     double merge_window_beats = 0.0;
+
+    // Our addition: candidates within one beat of a downbeat move onto it, since primitives
+    // start on bar lines (Dance-with-Melody units all do; chosen on that data and the sample
+    // together, see docs/segmentation-accuracy.md). 0 = off.
+    double downbeat_window_beats = 1.0;
+
+    // Our addition: after the rules, footstep boundaries that found no beat (nor a downbeat
+    // within downbeat_window_beats) are dropped, so every segment is a whole number of beats.
+    // The paper keeps them ("we use the frame as it is"); dropping them scored better on the
+    // sample and Dance with Melody together. They still shape the footstep stretches.
+    bool drop_unsnapped_footsteps = true;
+
+    // Our addition: a boundary that is not an 8-count needs this many distinct cues (symmetry,
+    // footstep) agreeing on its beat. 1 = any cue (the paper).
+    int min_cues = 1;
 };
 
 // The paper's rules exactly, without our additions (`--method okada-paper`).
