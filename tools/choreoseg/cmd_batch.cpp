@@ -1,25 +1,33 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `choreoseg batch DIR|MANIFEST --out DIR`: whole databases (issue 6).
+// `choreoseg batch DIR|MANIFEST --out DIR`: whole databases (issue 6). See docs/batch.md.
 #include <memory>
 
+#include "choreoseg/batch_cli.h"
+#include "choreoseg/batch_runners.h"
 #include "choreoseg/commands.h"
 
 namespace choreoseg::cli {
 
-namespace {
-struct BatchOptions {
-    std::string input;
-    std::string out_dir;
-};
-}  // namespace
-
 void add_batch_command(CLI::App& app, CommandRunner& selected) {
-    auto opts = std::make_shared<BatchOptions>();
+    auto opts = std::make_shared<batch::BatchCliOptions>();
     auto* cmd = app.add_subcommand("batch", "Segment or tempo-check a directory or manifest of items");
-    cmd->add_option("input", opts->input, "Directory of mocap+audio pairs, or a manifest CSV")->required();
-    cmd->add_option("--out", opts->out_dir, "Output directory");
+    cmd->add_option("input", opts->input,
+                    "Directory of mocap+audio pairs (matched by stem) or a manifest CSV with columns "
+                    "id,mocap,audio[,offset_s,bpm,check_bpm,meter,truth]");
+    cmd->add_option("--out", opts->out_dir, "Output directory for <id>.segments.json|.beats.json and summary.*")
+        ->required();
+    cmd->add_flag("--beats-only", opts->beats_only, "Audio only: beat grids and --check-bpm per item");
+    cmd->add_flag("--recursive", opts->recursive, "Look for pairs in subdirectories too");
+    cmd->add_option("-j,--jobs", opts->jobs, "Items processed at once (default: the machine's cores)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_flag("--fail-fast", opts->fail_fast, "Stop at the first failed item");
+    cmd->add_flag("--resume", opts->resume, "Skip items whose result file is already complete");
+    cmd->add_option("--shard", opts->shard, "Process the K-th of N deterministic slices, e.g. 2/8");
+    cmd->add_option("--merge", opts->merge, "Join shard summaries found in these directories into --out")
+        ->expected(1, -1);
+    cmd->add_flag("-q,--quiet", opts->quiet, "No progress, warnings or final line on stderr");
     cmd->callback([opts, &selected] {
-        selected = [opts] { return not_built_yet("batch", 6); };
+        selected = [opts] { return batch::run_batch_cli(*opts, batch::make_item_kind, std::cerr); };
     });
 }
 
