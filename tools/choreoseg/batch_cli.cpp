@@ -75,6 +75,10 @@ int run_batch_cli(const BatchCliOptions& o, const KindFactory& kinds, std::ostre
     config.kind_name = mode == BatchMode::BeatsOnly ? "beats" : "segments";
     config.out_dir = o.out_dir;
     config.jobs = o.jobs > 0 ? o.jobs : default_jobs();
+    if (!kind->concurrent && config.jobs > 1) {
+        if (!o.quiet) err << "batch: this analysis cannot run on several threads here; using --jobs 1\n";
+        config.jobs = 1;
+    }
     config.fail_fast = o.fail_fast;
     config.resume = o.resume;
     config.shard = shard;

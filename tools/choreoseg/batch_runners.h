@@ -2,14 +2,26 @@
 // The real per-item analyses: a beat grid (--beats-only) or a segmentation.
 #pragma once
 
-#include <optional>
+#include <string>
 
 #include "choreoseg/batch_item.h"
 #include "choreoseg/batch_manifest.h"
 
 namespace choreoseg::cli::batch {
 
-// nullopt while the analysis the mode needs is not built.
-std::optional<ItemKind> make_item_kind(BatchMode mode);
+struct KindOptions {
+    std::string method = "okada";       // segment mode: as `segment --method`
+    double bpm_tolerance_pct = 2.0;     // as `beats --bpm-tolerance`: a manual BPM within 2% agrees
+    double truth_tolerance_beats = 0.5; // as `eval boundaries`: one count off is wrong, a frame off is not
+};
+
+// <id>.beats.json: the `choreoseg beats` JSON (with "check_bpm" when the item has one).
+ItemKind beats_kind(const KindOptions& options);
+
+// <id>.segments.json: the `choreoseg segment` JSON, its grid carrying "check_bpm" when the
+// item has one; P/R/F1 against the item's truth file on the audio timeline.
+ItemKind segments_kind(const KindOptions& options);
+
+ItemKind make_item_kind(BatchMode mode, const KindOptions& options);
 
 }  // namespace choreoseg::cli::batch

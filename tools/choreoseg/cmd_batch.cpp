@@ -26,8 +26,22 @@ void add_batch_command(CLI::App& app, CommandRunner& selected) {
     cmd->add_option("--merge", opts->merge, "Join shard summaries found in these directories into --out")
         ->expected(1, -1);
     cmd->add_flag("-q,--quiet", opts->quiet, "No progress, warnings or final line on stderr");
-    cmd->callback([opts, &selected] {
-        selected = [opts] { return batch::run_batch_cli(*opts, batch::make_item_kind, std::cerr); };
+    auto kind = std::make_shared<batch::KindOptions>();
+    cmd->add_option("--method", kind->method, "Segmentation method, as for `segment` (default okada)")
+        ->check(CLI::IsMember({"okada", "okada-paper", "beats8", "beats4", "symmetry", "footsteps", "shiratori"}));
+    cmd->add_option("--bpm-tolerance", kind->bpm_tolerance_pct,
+                    "Tolerance of the check_bpm column in percent (default 2)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--tolerance-beats", kind->truth_tolerance_beats,
+                    "Truth boundaries match within this many beats (default 0.5)")
+        ->check(CLI::PositiveNumber);
+    cmd->callback([opts, kind, &selected] {
+        selected = [opts, kind] {
+            const batch::KindFactory factory = [kind](batch::BatchMode mode) {
+                return std::optional<batch::ItemKind>(batch::make_item_kind(mode, *kind));
+            };
+            return batch::run_batch_cli(*opts, factory, std::cerr);
+        };
     });
 }
 

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// --beats-only items: the beat grid of each song, as `choreoseg beats SONG [--check-bpm N]`.
+#include "choreoseg/audio/analyze.h"
+#include "choreoseg/batch_bpm_check.h"
+#include "choreoseg/batch_runners.h"
+#include "choreoseg/cli_common.h"
+#include "grid_json.h"
+
+namespace choreoseg::cli::batch {
+
+namespace {
+constexpr const char* kTrackerName = "choreoseg";
+}  // namespace
+
+ItemKind beats_kind(const KindOptions& options) {
+    ItemKind k;
+    k.result_suffix = ".beats.json";
+    k.run = [options](const BatchItem& item, const std::atomic<bool>&) {
+        require_readable_file(item.audio);
+        audio::AnalysisOptions ao;
+        ao.bpm = item.bpm;
+        ao.meter = item.meter;
+        audio::AudioAnalysis a;
+        try {
+            a = audio::analyze_file(item.audio, ao);
+        } catch (const std::invalid_argument& e) {
+            throw InputError(item.audio + ": " + e.what());
+        }
+        ItemResult r;
+        auto j = grid_to_json(a, kTrackerName);
+        apply_bpm_check(item, options.bpm_tolerance_pct, j, r);
+        r.result_json = j.dump(2) + "\n";
+        return r;
+    };
+    k.recall = [](const BatchItem& item, const nlohmann::json& stored) {
+        ItemResult r;
+        if (!stored.at("audio").is_object()) throw std::runtime_error("no audio");
+        recall_bpm_check(item, stored, r);
+        return r;
+    };
+    return k;
+}
+
+}  // namespace choreoseg::cli::batch
