@@ -58,7 +58,7 @@ TEST(Segment, OkadaSnapsSymmetryDropsStraysAndKeepsUnsnappedFootsteps) {
     d.mc.symmetry.push_back({frame_at_beat(13.5), false, 40.0});  // off-beat: a false detection
     d.mc.footsteps.push_back({frame_at_beat(20.5), motion::Side::Left});  // off-beat: stays where it is
     d.mc.footsteps.push_back({frame_at_beat(27.1), motion::Side::Right});  // snaps to 27
-    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Okada);
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
     EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{0, 4, 8, 16, kNoBeat, 24, 27, 32}));
     EXPECT_TRUE(test::has(s.boundaries[1], BoundarySource::Symmetry));
     EXPECT_NEAR(s.boundaries[4].time_s, 10.25, 1e-9);
@@ -72,12 +72,23 @@ TEST(Segment, FootstepIntervalRuleRemovesCandidatesInsideAnEvenStretch) {
     add_steps(d.mc, 22.0, 30.0, 2.0);  // then one every two beats
     d.mc.symmetry.push_back({frame_at_beat(12.0), true, 2.0});  // inside the first stretch: removed
     d.mc.symmetry.push_back({frame_at_beat(4.0), true, 2.0});   // outside any stretch: stays
-    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
+    fusion::SegmentParams p;
+    p.footstep_stretch_includes_first_step = false;  // the stretch starts at its first landing
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper, p);
     // 8, 16, 24 are 8-counts (kept); 20 is where the step rhythm changes (the first stretch
     // ends and the two-beat stretch 20..30 begins, so 22 is inside it); 30 ends the second.
     EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{0, 4, 8, 16, 20, 24, 30, 32}));
     EXPECT_TRUE(test::has(s.boundaries[2], BoundarySource::Footstep));  // 8: step and 8-count
     EXPECT_TRUE(test::has(s.boundaries[2], BoundarySource::EightCount));
+}
+
+TEST(Segment, AStretchStartsWhereItsFirstStepLifted) {
+    Dance d;
+    add_steps(d.mc, 13.0, 20.0, 1.0);  // landings 13..20: the first step lifted on beat 12
+    d.mc.symmetry.push_back({frame_at_beat(14.0), true, 2.0});  // inside: removed
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
+    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{0, 8, 12, 16, 20, 24, 32}));
+    EXPECT_TRUE(test::has(s.boundaries[2], BoundarySource::Footstep));
 }
 
 TEST(Segment, OkadaDropsOneCountSegmentsThatThePaperKeeps) {
@@ -90,7 +101,21 @@ TEST(Segment, OkadaDropsOneCountSegmentsThatThePaperKeeps) {
     EXPECT_EQ(test::beat_indices(ours.boundaries), (std::vector<std::size_t>{0, 8, 12, 16, 24, 32}));
     fusion::SegmentParams p;
     p.min_segment_beats = 0.0;
+    p.downbeat_window_beats = 0.0;
     EXPECT_EQ(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, p).boundaries.size(), 7u);
+}
+
+TEST(Segment, OkadaMovesCuesWithinABeatOfADownbeatOntoIt) {
+    Dance d;
+    d.mc.footsteps.push_back({frame_at_beat(20.5), motion::Side::Left});   // half a beat after a bar line
+    d.mc.footsteps.push_back({frame_at_beat(27.1), motion::Side::Right});  // snaps to 27, a beat before 28
+    d.mc.symmetry.push_back({frame_at_beat(10.0), true, 2.0});             // mid-bar: stays
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Okada);
+    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{0, 8, 10, 16, 20, 24, 28, 32}));
+    EXPECT_TRUE(test::has(s.boundaries[4], BoundarySource::Footstep));
+    // The paper's rules leave them where the beats put them.
+    const auto paper = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
+    EXPECT_EQ(test::beat_indices(paper.boundaries), (std::vector<std::size_t>{0, 8, 10, 16, kNoBeat, 24, 27, 32}));
 }
 
 TEST(Segment, SymmetryAndShiratoriBaselinesUseOnlyTheirCue) {
@@ -107,9 +132,9 @@ TEST(Segment, SymmetryAndShiratoriBaselinesUseOnlyTheirCue) {
 
 TEST(Segment, FootstepsBaselineAppliesTheIntervalRule) {
     Dance d;
-    add_steps(d.mc, 2.0, 10.0, 1.0);
+    add_steps(d.mc, 2.0, 10.0, 1.0);  // landings 2..10: one primitive from the lift at 1 to 10
     const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Footsteps);
-    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{2, 10}));
+    EXPECT_EQ(test::beat_indices(s.boundaries), (std::vector<std::size_t>{1, 10}));
 }
 
 TEST(Segment, OffsetMovesTheGridOverTheTake) {
