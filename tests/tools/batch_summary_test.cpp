@@ -114,6 +114,16 @@ TEST(BatchSummary, JsonRoundTripsEveryRowField) {
         EXPECT_EQ(row_to_json(back.rows[i]), row_to_json(s.rows[i])) << i;
 }
 
+TEST(BatchSummary, StreamedTextIsTheSameJson) {
+    Summary s = sample();
+    s.stopped = StopReason::Interrupted;
+    s.stop_signal = 2;
+    EXPECT_EQ(nlohmann::json::parse(summary_json_text(s)), summary_to_json(s));
+    Summary empty;
+    empty.kind = "beats";
+    EXPECT_EQ(nlohmann::json::parse(summary_json_text(empty)), summary_to_json(empty));
+}
+
 TEST(BatchSummary, ForeignJsonIsAnInputErrorNamingTheFile) {
     try {
         summary_from_json(nlohmann::json{{"audio", 1}}, "x/summary.json");

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "choreoseg/batch_cli.h"
 
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <thread>
@@ -49,7 +47,7 @@ std::vector<BatchItem> list_items(const BatchCliOptions& o, std::ostream& err) {
 }
 
 int run_batch_cli(const BatchCliOptions& o, const KindFactory& kinds, std::ostream& err,
-                  std::optional<ProgressStyle> style) {
+                  std::optional<ProgressStyle> style, int err_fd) {
     if (o.out_dir.empty()) throw CLI::ValidationError("--out", "is required");
     if (!o.merge.empty()) {
         if (!o.input.empty()) throw CLI::ValidationError("--merge", "takes summaries, not an input to run");
@@ -75,20 +73,16 @@ int run_batch_cli(const BatchCliOptions& o, const KindFactory& kinds, std::ostre
     config.kind_name = mode == BatchMode::BeatsOnly ? "beats" : "segments";
     config.out_dir = o.out_dir;
     config.jobs = o.jobs > 0 ? o.jobs : default_jobs();
-    if (!kind->concurrent && config.jobs > 1) {
-        if (!o.quiet) err << "batch: this analysis cannot run on several threads here; using --jobs 1\n";
-        config.jobs = 1;
-    }
     config.fail_fast = o.fail_fast;
     config.resume = o.resume;
     config.shard = shard;
     config.input_items = all.size();
 
-    const ProgressStyle chosen = o.quiet ? ProgressStyle::Quiet : style.value_or(default_progress_style(STDERR_FILENO));
+    const ProgressStyle chosen = o.quiet ? ProgressStyle::Quiet : style.value_or(default_progress_style(err_fd));
     ProgressReporter progress(chosen, err, items.size());
     config.progress = &progress;
 
-    StopSignals signals;
+    StopSignals signals(err_fd);
     config.interrupt = &StopSignals::requested();
     config.interrupt_signal = &StopSignals::signal_number;
     const Summary s = run_batch(items, *kind, config);

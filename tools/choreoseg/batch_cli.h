@@ -36,9 +36,10 @@ using KindFactory = std::function<std::optional<ItemKind>(BatchMode)>;
 // Warnings go to `err` unless quiet.
 std::vector<BatchItem> list_items(const BatchCliOptions& options, std::ostream& err);
 
-// Runs the command; returns the exit status. Bad input throws InputError (exit 1);
+// Runs the command; returns the exit status. Messages go to `err`; `err_fd` is the file
+// descriptor behind it, for the signal handler's note and terminal detection. Bad input throws InputError (exit 1);
 // bad flag combinations throw CLI::ValidationError (exit 2).
 int run_batch_cli(const BatchCliOptions& options, const KindFactory& kinds, std::ostream& err,
-                  std::optional<ProgressStyle> style = std::nullopt);
+                  std::optional<ProgressStyle> style = std::nullopt, int err_fd = 2);
 
 }  // namespace choreoseg::cli::batch

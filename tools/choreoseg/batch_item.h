@@ -66,9 +66,6 @@ struct ItemKind {
     std::string result_suffix;  // ".segments.json" or ".beats.json"
     ItemRunner run;
     ResultRecaller recall;
-    // False when run() must not be called from two threads at once; the batch then runs
-    // one item at a time, whatever --jobs says.
-    bool concurrent = true;
 };
 
 }  // namespace choreoseg::cli::batch

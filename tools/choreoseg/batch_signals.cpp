@@ -11,6 +11,7 @@ namespace {
 
 std::atomic<bool> g_requested{false};
 std::atomic<int> g_signal{0};
+std::atomic<int> g_message_fd{STDERR_FILENO};
 static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free,
               "the handler may only touch lock-free atomics");
 
@@ -27,13 +28,14 @@ extern "C" void on_stop_signal(int sig) {
     ::sigaction(sig, &dfl, nullptr);
     static const char msg[] =
         "\nchoreoseg batch: stopping after the items in flight (signal again to abort)\n";
-    const ssize_t ignored = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+    const ssize_t ignored = ::write(g_message_fd.load(), msg, sizeof msg - 1);
     (void)ignored;
 }
 
 }  // namespace
 
-StopSignals::StopSignals() {
+StopSignals::StopSignals(int message_fd) {
+    g_message_fd.store(message_fd);
     g_requested.store(false);
     g_signal.store(0);
     struct sigaction sa {};

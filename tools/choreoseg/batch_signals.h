@@ -9,7 +9,8 @@ namespace choreoseg::cli::batch {
 
 class StopSignals {
 public:
-    StopSignals();   // installs the handlers
+    // Installs the handlers; the "stopping" note goes to `message_fd`.
+    explicit StopSignals(int message_fd = 2);
     ~StopSignals();  // restores the previous ones
     StopSignals(const StopSignals&) = delete;
     StopSignals& operator=(const StopSignals&) = delete;

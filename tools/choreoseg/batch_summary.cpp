@@ -122,33 +122,44 @@ SummaryRow row_from_json(const json& j) {
     return row;
 }
 
+namespace {
+
+json aggregate_json(const Aggregate& a) {
+    return json{{"items", a.items},
+                {"ok", a.ok},
+                {"failed", a.failed},
+                {"skipped", a.skipped},
+                {"bpm_mismatch", a.bpm_mismatch},
+                {"with_truth", a.with_truth},
+                {"mean_precision", opt(a.mean_precision)},
+                {"mean_recall", opt(a.mean_recall)},
+                {"mean_f1", opt(a.mean_f1)},
+                {"bpm_checked", a.bpm_checked},
+                {"bpm_agreed", a.bpm_agreed}};
+}
+
+json run_json(const Summary& s, const Aggregate& a) {
+    const char* stop = stop_name(s.stopped);
+    return json{{"jobs", s.jobs},
+                {"wall_seconds", s.wall_seconds},
+                {"item_seconds", a.item_seconds},
+                {"resumed", s.resumed},
+                {"stopped", stop ? json(stop) : json(nullptr)},
+                {"exit_code", exit_code(s)}};
+}
+
+}  // namespace
+
 json summary_to_json(const Summary& s) {
     json items = json::array();
     for (const auto& row : s.rows) items.push_back(row_to_json(row));
     const Aggregate a = aggregate(s.rows);
-    const char* stop = stop_name(s.stopped);
-    return json{
-        {"kind", s.kind},
-        {"shard", json{{"k", s.shard.k}, {"n", s.shard.n}}},
-        {"input_items", s.input_items},
-        {"items", items},
-        {"aggregate", json{{"items", a.items},
-                           {"ok", a.ok},
-                           {"failed", a.failed},
-                           {"skipped", a.skipped},
-                           {"bpm_mismatch", a.bpm_mismatch},
-                           {"with_truth", a.with_truth},
-                           {"mean_precision", opt(a.mean_precision)},
-                           {"mean_recall", opt(a.mean_recall)},
-                           {"mean_f1", opt(a.mean_f1)},
-                           {"bpm_checked", a.bpm_checked},
-                           {"bpm_agreed", a.bpm_agreed}}},
-        {"run", json{{"jobs", s.jobs},
-                     {"wall_seconds", s.wall_seconds},
-                     {"item_seconds", a.item_seconds},
-                     {"resumed", s.resumed},
-                     {"stopped", stop ? json(stop) : json(nullptr)},
-                     {"exit_code", exit_code(s)}}}};
+    return json{{"kind", s.kind},
+                {"shard", json{{"k", s.shard.k}, {"n", s.shard.n}}},
+                {"input_items", s.input_items},
+                {"items", items},
+                {"aggregate", aggregate_json(a)},
+                {"run", run_json(s, a)}};
 }
 
 Summary summary_from_json(const json& j, const std::string& file) {
@@ -187,9 +198,27 @@ std::string summary_to_csv(const Summary& s) {
     return out;
 }
 
+std::string summary_json_text(const Summary& s) {
+    // Row by row: a summary of many items never exists twice (as a JSON tree and as text),
+    // so memory grows with the item count only by the rows themselves.
+    const Aggregate a = aggregate(s.rows);
+    std::string out = "{\n  \"kind\": " + json(s.kind).dump() + ",\n";
+    out += "  \"shard\": " + json{{"k", s.shard.k}, {"n", s.shard.n}}.dump() + ",\n";
+    out += "  \"input_items\": " + std::to_string(s.input_items) + ",\n";
+    out += "  \"items\": [";
+    for (std::size_t i = 0; i < s.rows.size(); ++i) {
+        out += i ? ",\n    " : "\n    ";
+        out += row_to_json(s.rows[i]).dump();
+    }
+    out += s.rows.empty() ? "],\n" : "\n  ],\n";
+    out += "  \"aggregate\": " + aggregate_json(a).dump() + ",\n";
+    out += "  \"run\": " + run_json(s, a).dump() + "\n}\n";
+    return out;
+}
+
 void write_summary(const Summary& s, const std::string& out_dir, const std::string& base) {
     const std::filesystem::path dir(out_dir);
-    write_output((dir / (base + ".json")).string(), summary_to_json(s).dump(2) + "\n");
+    write_output((dir / (base + ".json")).string(), summary_json_text(s));
     write_output((dir / (base + ".csv")).string(), summary_to_csv(s));
 }
 

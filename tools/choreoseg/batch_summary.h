@@ -54,6 +54,8 @@ int exit_code(const Summary& s);
 nlohmann::json row_to_json(const SummaryRow& row);
 SummaryRow row_from_json(const nlohmann::json& j);  // throws std::exception on a malformed row
 nlohmann::json summary_to_json(const Summary& s);
+// The same JSON as text, built row by row (what write_summary writes).
+std::string summary_json_text(const Summary& s);
 // Throws InputError naming `file` when the JSON is not a batch summary.
 Summary summary_from_json(const nlohmann::json& j, const std::string& file);
 

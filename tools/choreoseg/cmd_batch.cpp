@@ -4,6 +4,7 @@
 
 #include "choreoseg/batch_cli.h"
 #include "choreoseg/batch_runners.h"
+#include "choreoseg/batch_stderr.h"
 #include "choreoseg/commands.h"
 
 namespace choreoseg::cli {
@@ -40,7 +41,8 @@ void add_batch_command(CLI::App& app, CommandRunner& selected) {
             const batch::KindFactory factory = [kind](batch::BatchMode mode) {
                 return std::optional<batch::ItemKind>(batch::make_item_kind(mode, *kind));
             };
-            return batch::run_batch_cli(*opts, factory, std::cerr);
+            batch::SavedStderr err;
+            return batch::run_batch_cli(*opts, factory, err.stream(), std::nullopt, err.fd());
         };
     });
 }
