@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Segment-mode batch on the bundled sample (data/sample): a good row scored against its
+// truth, a wrong manual BPM, a corrupt dance and a missing song; the result of the good
+// row is what `choreoseg segment` prints for the same inputs. (The 200-item generated set
+// runs in tools/bench/bench_batch.sh.)
+#include <gtest/gtest.h>
+
+#include "batch_fixture.h"
+
+using namespace choreoseg::test;
+namespace fs = std::filesystem;
+
+TEST(BatchSegment, SampleRowsEndWithTheRightStatuses) {
+    const fs::path sample = source_dir() / "data" / "sample";
+    ASSERT_TRUE(fs::exists(sample / "dance.bvh")) << "the committed sample is missing";
+    TempDir tmp;
+    const double offset = load_json(sample / "truth.json")["offset_s"].get<double>();
+    write_file(tmp / "broken.bvh", "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n");
+    const std::string s = sample.string();
+    const std::string off = std::to_string(offset);
+    write_file(tmp / "m.csv", "id,mocap,audio,offset_s,check_bpm,truth\n"
+                              "good," + s + "/dance.bvh," + s + "/song.wav," + off + ",120," + s + "/truth.json\n"
+                              "wrong_bpm," + s + "/dance.bvh," + s + "/song.wav," + off + ",80,\n"
+                              "broken,broken.bvh," + s + "/song.wav,,,\n"
+                              "no_song," + s + "/dance.bvh,no-song.wav,,,\n");
+    const auto r = run_cli({"batch", (tmp / "m.csv").string(), "--out", (tmp / "out").string(), "-j", "2"});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    const auto summary = load_json(tmp / "out" / "summary.json");
+    ASSERT_EQ(summary["items"].size(), 4u);
+    const auto& good = summary["items"][0];
+    EXPECT_EQ(good["status"], "ok") << good;
+    EXPECT_NEAR(good["tempo_bpm"].get<double>(), 120.0, 2.4);
+    EXPECT_EQ(good["bpm_relation"], "same");
+    EXPECT_GE(good["f1"].get<double>(), 0.9) << good;
+    EXPECT_GT(good["segments"].get<int>(), 4);
+    EXPECT_EQ(summary["items"][1]["status"], "bpm_mismatch");
+    EXPECT_EQ(summary["items"][1]["bpm_relation"], "three_halves");
+    EXPECT_EQ(summary["items"][2]["status"], "failed");
+    EXPECT_NE(summary["items"][2]["error"].get<std::string>().find("broken.bvh"), std::string::npos);
+    EXPECT_EQ(summary["items"][3]["status"], "failed");
+    EXPECT_NE(summary["items"][3]["error"].get<std::string>().find("no-song.wav"), std::string::npos);
+    EXPECT_DOUBLE_EQ(summary["aggregate"]["mean_f1"].get<double>(), good["f1"].get<double>());
+
+    // The batch result is the segment command's output for the same inputs.
+    const auto seg = run_cli({"segment", s + "/dance.bvh", "--audio", s + "/song.wav", "--offset", off});
+    ASSERT_EQ(seg.exit_code, 0) << seg.err;
+    const auto mine = load_json(tmp / "out" / "good.segments.json");
+    const auto theirs = nlohmann::json::parse(seg.out);
+    EXPECT_EQ(mine["boundaries"], theirs["boundaries"]);
+    EXPECT_EQ(mine["segments"], theirs["segments"]);
+    EXPECT_EQ(mine["grid"]["beats"], theirs["grid"]["beats"]);
+    EXPECT_EQ(mine["method"], theirs["method"]);
+    EXPECT_EQ(mine["grid"]["check_bpm"]["agrees"], true);
+
+    // --resume recalls the row from the file, F1 included.
+    const auto again = run_cli({"batch", (tmp / "m.csv").string(), "--out", (tmp / "out").string(), "--resume", "-q"});
+    EXPECT_EQ(again.exit_code, 1);
+    const auto resumed = load_json(tmp / "out" / "summary.json");
+    EXPECT_EQ(resumed["run"]["resumed"], 2);
+    EXPECT_EQ(comparable_items(resumed), comparable_items(summary));
+}
