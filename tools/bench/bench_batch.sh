@@ -9,6 +9,7 @@
 #     (target: 1000 items <= 1.2x 10 items);
 #  3. killing the set's run halfway (SIGKILL) and --resume: same summary as uninterrupted.
 # Usage: tools/bench/bench_batch.sh [BUILD_DIR]   (env: COUNT=200, WORK=tmp dir, KEEP=1)
+# The speed-up needs two idle cores: run it on a quiet machine (the load average is printed).
 set -eu
 
 here=$(cd "$(dirname "$0")/../.." && pwd)
@@ -57,10 +58,11 @@ open(os.path.join(work, "manifest.csv"), "w").write("\n".join(rows) + "\n")
 json.dump(expected, open(os.path.join(work, "expected.json"), "w"))
 PY
 
-run_set() {  # jobs out_dir -> prints seconds
+run_set() {  # jobs out_dir -> prints "wall_seconds cpu_seconds"
     t0=$(now)
-    "$bin" batch "$work/manifest.csv" --out "$2" --jobs "$1" --quiet || true
-    python3 -c "print($(now) - $t0)"
+    cpu=$(/usr/bin/time -f '%U %S' "$bin" batch "$work/manifest.csv" --out "$2" --jobs "$1" --quiet 2>&1 |
+          tail -n 1)
+    python3 -c "u, s = '$cpu'.split(); print($(now) - $t0, float(u) + float(s))"
 }
 
 check_statuses() {  # out_dir -> "N wrong" and the mean F1
@@ -78,8 +80,12 @@ PY
 }
 
 echo "# load average before: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
-s1=$(run_set 1 "$work/j1")
-s2=$(run_set 2 "$work/j2")
+read -r s1 c1 <<EOF2
+$(run_set 1 "$work/j1")
+EOF2
+read -r s2 c2 <<EOF2
+$(run_set 2 "$work/j2")
+EOF2
 read -r wrong1 ok1 failed1 mism1 f1_1 <<EOF2
 $(check_statuses "$work/j1")
 EOF2
@@ -123,17 +129,23 @@ done
 rss10=$(peak_rss_kb "$bin" batch "$work/mem/m10.csv" --beats-only --out "$work/mem/o10" --jobs 2 --quiet)
 rss1000=$(peak_rss_kb "$bin" batch "$work/mem/m1000.csv" --beats-only --out "$work/mem/o1000" --jobs 2 --quiet)
 
-python3 - "$count" "$s1" "$s2" "$wrong1" "$wrong2" "$ok2" "$failed2" "$mism2" "$f1_2" $same "$rss10" "$rss1000" <<'PY'
+BENCH_WORK=$work python3 - "$count" "$s1" "$s2" "$c1" "$c2" "$wrong1" "$wrong2" "$ok2" "$failed2" "$mism2" "$f1_2" $same "$rss10" "$rss1000" <<'PY'
 import sys
-count, s1, s2, w1, w2, ok, failed, mism, f1, same, resumed, r10, r1000 = sys.argv[1:]
-count, s1, s2, r10, r1000 = int(count), float(s1), float(s2), int(r10), int(r1000)
+count, s1, s2, c1, c2, w1, w2, ok, failed, mism, f1, same, resumed, r10, r1000 = sys.argv[1:]
+count, s1, s2, c1, c2, r10, r1000 = int(count), float(s1), float(s2), float(c1), float(c2), int(r10), int(r1000)
 print(f"| measurement | value | target |")
 print(f"|---|---|---|")
 print(f"| items | {count} ({ok} ok, {failed} failed, {mism} bpm_mismatch; mean F1 {f1 if f1 == 'None' else format(float(f1), '.3f')}) | |")
 print(f"| statuses not as expected, --jobs 1 / 2 | {w1} / {w2} | 0 |")
-print(f"| --jobs 1 | {s1:.1f} s, {count / s1:.2f} items/s | |")
-print(f"| --jobs 2 | {s2:.1f} s, {count / s2:.2f} items/s | |")
-print(f"| speed-up | {s1 / s2:.2f}x | >= 1.8x |")
+print(f"| --jobs 1 | {s1:.1f} s wall, {c1:.1f} s CPU, {count / s1:.2f} items/s | |")
+print(f"| --jobs 2 | {s2:.1f} s wall, {c2:.1f} s CPU, {count / s2:.2f} items/s | |")
+print(f"| speed-up (items/s) | {s1 / s2:.2f}x | >= 1.8x |")
+print(f"| CPU per item, --jobs 2 / --jobs 1 | {c2 / c1:.2f} | ~1 (no serialisation) |")
+import json, os
+def in_flight(d):
+    run = json.load(open(os.path.join(os.environ["BENCH_WORK"], d, "summary.json")))["run"]
+    return run["item_seconds"] / run["wall_seconds"]
+print(f"| items in flight on average (item seconds / wall), --jobs 1 / 2 | {in_flight('j1'):.2f} / {in_flight('j2'):.2f} | 1 / 2 |")
 print(f"| killed at half + --resume = uninterrupted summary | {same} ({resumed} recalled) | yes |")
 print(f"| peak RSS, 10 items | {r10 / 1024:.1f} MB | |")
 print(f"| peak RSS, 1000 items | {r1000 / 1024:.1f} MB | |")
