@@ -1,0 +1,13 @@
+# End-to-end tests of the report page in headless Chromium (driven by playwright-core).
+# run.sh installs what it needs when it can and otherwise skips with a message.
+add_executable(choreoseg_report_fixture report_fixture.cpp)
+target_link_libraries(choreoseg_report_fixture PRIVATE choreoseg_cli)
+choreoseg_target_defaults(choreoseg_report_fixture)
+
+add_test(NAME browser.report
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh
+                 --choreoseg $<TARGET_FILE:choreoseg>
+                 --fixture $<TARGET_FILE:choreoseg_report_fixture>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(browser.report PROPERTIES LABELS browser TIMEOUT 300
+                     SKIP_REGULAR_EXPRESSION "browser tests skipped")
