@@ -66,7 +66,7 @@ fi
 # Perfume's 70 s take, when the shared data is there: size and frame rate on a real dance.
 shared=${CHOREOSEG_SHARED_DATA:-$root/../shared/data}
 aachan="$shared/perfume/aachan.bvh"
-if [[ -n "$choreoseg" && -f "$aachan" && -f "$out/song.wav" ]]; then
+if [[ -n "$choreoseg" && -f "$aachan"]]; then
   # No soundtrack ships with Perfume: the page plays on its own clock against a hand grid
   # (130 BPM: the periodicity its SOURCES.md measured in the motion).
   if "$choreoseg" segment "$aachan" --bpm 130 --first-beat 0 -o "$out/aachan.json" 2>"$out/aachan.err" &&

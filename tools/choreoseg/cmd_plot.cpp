@@ -1,30 +1,39 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `choreoseg plot MOCAP --audio SONG -o FILE.svg` (issue 9).
+// `choreoseg plot MOCAP --audio SONG -o FILE.svg` (issue 9): the report's timeline as a
+// static SVG, for papers and README pictures.
 #include <memory>
 
 #include "choreoseg/commands.h"
+#include "choreoseg/report_inputs.h"
+#include "choreoseg/report_svg.h"
 
 namespace choreoseg::cli {
 
 namespace {
 struct PlotOptions {
-    std::string mocap;
-    std::string audio;
-    std::string output;
+    report::ReportInputs in;
+    report::SvgOptions svg;
 };
+
+int run(const PlotOptions& o) {
+    if (o.svg.to_s && o.svg.from_s && *o.svg.to_s <= *o.svg.from_s)
+        throw CLI::ValidationError("--to", "must be later than --from");
+    const auto data = report::gather_report_data(o.in);
+    write_output(o.in.output, report::render_timeline_svg(data, o.svg));
+    return kExitOk;
+}
 }  // namespace
 
 void add_plot_command(CLI::App& app, CommandRunner& selected) {
     auto opts = std::make_shared<PlotOptions>();
     auto* cmd = app.add_subcommand("plot", "Write a static SVG of the segmentation timeline");
-    cmd->add_option("mocap", opts->mocap, "Mocap file (BVH, Dance-with-Melody JSON)")->required();
-    cmd->add_option("--audio", opts->audio, "The dance's soundtrack");
-    cmd->add_option("-o,--output", opts->output, "Output file");
+    report::add_report_input_options(cmd, opts->in);
+    cmd->add_option("--from", opts->svg.from_s, "Start of the window shown (audio time, s; default 0)");
+    cmd->add_option("--to", opts->svg.to_s, "End of the window shown (audio time, s; default the end)");
+    cmd->add_option("--width", opts->svg.width_px, "Width of the picture in pixels (default 1200)")
+        ->check(CLI::Range(300, 20000));
     cmd->callback([opts, &selected] {
-        selected = [opts] {
-            require_readable_file(opts->mocap);
-            return not_built_yet("plot", 9);
-        };
+        selected = [opts] { return run(*opts); };
     });
 }
 

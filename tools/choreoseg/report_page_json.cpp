@@ -14,9 +14,10 @@ namespace {
 using nlohmann::json;
 
 // Times are shown, not computed with: 0.1 ms is far below a video frame and keeps JSON short.
-constexpr double kTimeResolution_s = 1e-4;
+constexpr double kTimeSteps_per_s = 1e4;
 
-double rounded(double t) { return std::round(t / kTimeResolution_s) * kTimeResolution_s; }
+// Dividing last makes the result the double nearest to the decimal (6.1, not 6.1000000000000005).
+double rounded(double t) { return std::round(t * kTimeSteps_per_s) / kTimeSteps_per_s; }
 
 json span_json(const TimeSpan& s) { return json::array({rounded(s.start_s), rounded(s.end_s)}); }
 
