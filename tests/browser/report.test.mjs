@@ -86,14 +86,16 @@ for (const spec of pages) {
     const box = await page.locator(`#timeline .segment[data-seg="${k}"] rect`).boundingBox();
     assert.ok(box, 'segment ' + k + ' is drawn');
     await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
-    const state = await page.evaluate(() => ({ t: document.getElementById('audio').currentTime,
-      usable: window.choreoseg.audioUsable, clock: window.choreoseg.now() }));
-    assert.ok(state.usable, 'the <audio> element plays the soundtrack');
+    // A page without a soundtrack plays on its own clock; with one, the <audio> element is the clock.
+    const readClock = silent => ({ t: silent ? window.choreoseg.now() : document.getElementById('audio').currentTime,
+      usable: window.choreoseg.audioUsable });
+    const state = await page.evaluate(readClock, !!spec.silent);
+    if (!spec.silent) assert.ok(state.usable, 'the <audio> element plays the soundtrack');
     assert.ok(state.t >= starts[k] - 0.01 && state.t <= starts[k] + kSeekSlack_s,
-      `audio at ${state.t} s after clicking segment ${k} starting at ${starts[k]} s`);
+      `clock at ${state.t} s after clicking segment ${k} starting at ${starts[k]} s`);
     await page.waitForTimeout(300);
-    const later = await page.evaluate(() => document.getElementById('audio').paused);
-    assert.equal(later, false, 'the segment plays');
+    const later = await page.evaluate(readClock, !!spec.silent);
+    assert.ok(later.t > state.t, 'the segment plays');
     await page.close();
   });
 

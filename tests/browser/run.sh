@@ -52,9 +52,14 @@ bvh_joints() { grep -cE '^\s*(ROOT|JOINT)\s' "$1"; }
 sample="$root/data/sample"
 if [[ -n "$choreoseg" && -f "$sample/dance.bvh" && -f "$sample/song.wav" ]]; then
   cp "$sample/song.wav" "$out/song.wav"
-  truth=(); [[ -f "$sample/truth.json" ]] && truth=(--truth "$sample/truth.json")
-  if "$choreoseg" segment "$sample/dance.bvh" --audio "$sample/song.wav" -o "$out/sample.json" 2>"$out/sample.err" &&
-     "$choreoseg" report "$sample/dance.bvh" --audio "$out/song.wav" "${truth[@]}" -o "$out/sample.html" 2>>"$out/sample.err"; then
+  # The sample's truth says where mocap frame 0 sits on the song's clock.
+  clock=(); truth=()
+  if [[ -f "$sample/truth.json" ]]; then
+    truth=(--truth "$sample/truth.json")
+    clock=(--offset "$(node -e 'console.log(JSON.parse(require("fs").readFileSync(process.argv[1])).offset_s || 0)' "$sample/truth.json")")
+  fi
+  if "$choreoseg" segment "$sample/dance.bvh" --audio "$sample/song.wav" "${clock[@]}" -o "$out/sample.json" 2>"$out/sample.err" &&
+     "$choreoseg" report "$sample/dance.bvh" --audio "$out/song.wav" "${clock[@]}" "${truth[@]}" -o "$out/sample.html" 2>>"$out/sample.err"; then
     pages+=("{\"name\":\"sample\",\"html\":\"$out/sample.html\",\"expect\":\"$out/sample.json\",\"joints\":$(bvh_joints "$sample/dance.bvh")}")
   else
     echo "run.sh: the sample's report could not be made (segment/report not built yet?): $(head -c 300 "$out/sample.err")" >&2
@@ -66,7 +71,7 @@ fi
 # Perfume's 70 s take, when the shared data is there: size and frame rate on a real dance.
 shared=${CHOREOSEG_SHARED_DATA:-$root/../shared/data}
 aachan="$shared/perfume/aachan.bvh"
-if [[ -n "$choreoseg" && -f "$aachan"]]; then
+if [[ -n "$choreoseg" && -f "$aachan" ]]; then
   # No soundtrack ships with Perfume: the page plays on its own clock against a hand grid
   # (130 BPM: the periodicity its SOURCES.md measured in the motion).
   if "$choreoseg" segment "$aachan" --bpm 130 --first-beat 0 -o "$out/aachan.json" 2>"$out/aachan.err" &&
