@@ -182,7 +182,7 @@ function lane(id, label, height) { lanes.push({ id, label, y: laneY, h: height }
 lane('axis', '', 20);
 lane('segments', 'segments', 30);
 lane('beats', 'beats · counts', 34);
-lane('audio', 'audio · onsets', 54);
+if (env || nov) lane('audio', 'audio · onsets', 54);
 if (theta) lane('arms', 'elbow Δθ (°)', 54);
 for (const f of D.feet) lane('foot-' + f.foot, f.foot + ' foot', 18);
 if (D.truth) lane('truth', 'truth', 28);
@@ -309,8 +309,8 @@ function renderTimeline() {
   });
   // audio lane: envelope + novelty
   const al = laneOf.audio;
-  if (env) o.push('<path class="envelope" d="' + envelopePath(env, al) + '" fill="' + C.envelope + '" opacity="0.55"/>');
-  if (nov) o.push('<polyline class="novelty" points="' + curvePoints(nov, al.y + 3, al.h - 6, nov.lo, nov.hi) + '" fill="none" stroke="' + C.novelty + '" stroke-width="1"/>');
+  if (al && env) o.push('<path class="envelope" d="' + envelopePath(env, al) + '" fill="' + C.envelope + '" opacity="0.55"/>');
+  if (al && nov) o.push('<polyline class="novelty" points="' + curvePoints(nov, al.y + 3, al.h - 6, nov.lo, nov.hi) + '" fill="none" stroke="' + C.novelty + '" stroke-width="1"/>');
   // arms lane: theta_dif + threshold
   if (arms && theta) {
     const hi = Math.max(theta.hi, D.symmetry_threshold_deg * 2, 1);
@@ -339,7 +339,7 @@ function renderTimeline() {
   const downs = new Set(D.downbeats), eights = new Set(D.eight_counts);
   let phrase = 0;
   D.beats.forEach((b, i) => {
-    if (eights.has(i)) phrase++;
+    if (eights.has(i) && b >= -1e-6) phrase++;
     if (!inView(b, 0.5)) return;
     const x = f1(X(b));
     if (eights.has(i)) {
@@ -542,6 +542,9 @@ function drawView(c, axis, name) {
 
 // ---------- HUD ----------
 let lastCountBeat = -2;
+// Beats and 8-counts are numbered from the audio clock's zero (a hand grid extends before it).
+const firstBeat = Math.max(0, lastAtOrBefore(D.beats, -1e-6) + 1);
+const firstPhrase = D.eight_counts.filter(i => D.beats[i] < -1e-6).length;
 function updateHud(t) {
   clockEl.textContent = fmtTime(t) + ' / ' + fmtTime(duration);
   const i = lastAtOrBefore(D.beats, t + 0.005);
@@ -553,8 +556,8 @@ function updateHud(t) {
       countEl.textContent = String(c);
       countEl.className = 'count pulse' + (c === 1 ? ' one' : '');
       setTimeout(() => countEl.classList.remove('pulse'), 90);
-      const ph = lastAtOrBefore(D.eight_counts, i);
-      phraseEl.textContent = 'beat ' + (i + 1) + (ph >= 0 ? ' · 8-count ' + (ph + 1) : '');
+      const ph = lastAtOrBefore(D.eight_counts, i) - firstPhrase;
+      phraseEl.textContent = 'beat ' + (i + 1 - firstBeat) + (ph >= 0 ? ' · 8-count ' + (ph + 1) : '');
     }
   }
   let si = -1;

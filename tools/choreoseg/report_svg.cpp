@@ -126,7 +126,9 @@ std::string render_timeline_svg(const ReportData& d, const SvgOptions& o) {
 
     double y = kTitle_px;
     auto take = [&](double h) { LaneBox b{y, h}; y += h; return b; };
-    const LaneBox axis = take(kAxis_px), segs = take(kSegments_px), beats = take(kBeats_px), aud = take(kAudio_px);
+    const LaneBox axis = take(kAxis_px), segs = take(kSegments_px), beats = take(kBeats_px);
+    const bool has_audio = !d.envelope.empty() || !d.novelty.empty();
+    const LaneBox aud = has_audio ? take(kAudio_px) : LaneBox{y, 0};
     const bool has_arms = !d.theta_dif_deg.empty();
     const LaneBox arms = has_arms ? take(kArms_px) : LaneBox{y, 0};
     std::vector<LaneBox> feet;
@@ -178,7 +180,7 @@ std::string render_timeline_svg(const ReportData& d, const SvgOptions& o) {
     };
     lane_bg(segs, "segments", false);
     lane_bg(beats, "beats · counts", true);
-    lane_bg(aud, "audio · onsets", false);
+    if (has_audio) lane_bg(aud, "audio · onsets", false);
     if (has_arms) lane_bg(arms, "elbow Δθ (°)", true);
     for (std::size_t i = 0; i < feet.size(); ++i) lane_bg(feet[i], d.feet[i].foot + " foot", i % 2 == 0);
     if (d.truth) lane_bg(truth, "truth", true);
