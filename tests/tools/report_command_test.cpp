@@ -182,6 +182,56 @@ TEST_F(ReportCommand, ASegmentJsonThatIsNotOneIsRefused) {
                  cli::InputError);
 }
 
+// The generated sample (data/sample, made by this project's generator) with its soundtrack.
+class ReportOnTheSample : public ::testing::Test {
+protected:
+    void SetUp() override {
+        sample = test::source_dir() / "data" / "sample";
+        if (!std::filesystem::exists(sample / "dance.bvh") || !std::filesystem::exists(sample / "song.wav"))
+            GTEST_SKIP() << "data/sample not generated";
+    }
+    std::filesystem::path sample;
+    TempDir dir;
+};
+
+TEST_F(ReportOnTheSample, LinksTheSongRelativeToThePageAndDrawsItsEnvelope) {
+    std::filesystem::create_directories(dir / "pages");
+    std::filesystem::copy_file(sample / "song.wav", dir / "song.wav");
+    ASSERT_EQ(run_command({"report", (sample / "dance.bvh").string(), "--audio", (dir / "song.wav").string(), "--offset",
+                           "0.25", "-o", (dir / "pages" / "p.html").string()}), 0);
+    const auto j = page_data(dir / "pages" / "p.html");
+    EXPECT_EQ(j["audio"], "../song.wav");
+    ASSERT_TRUE(j["envelope"].is_object());
+    // The envelope spans the 34.5 s song to within one of its ~10 ms steps.
+    const double step = j["envelope"]["step_s"];
+    EXPECT_NEAR(step, 0.01, 0.0005);
+    EXPECT_NEAR(j["envelope"]["count"].get<double>() * step, 34.5, step);
+    EXPECT_TRUE(j["novelty"].is_object());
+    EXPECT_NEAR(j["duration_s"].get<double>(), 34.5, 0.05);
+}
+
+TEST_F(ReportOnTheSample, EmbedsTheSongWhenAsked) {
+    ASSERT_EQ(run_command({"report", (sample / "dance.bvh").string(), "--audio", (sample / "song.wav").string(),
+                           "--offset", "0.25", "--embed-audio", "-o", (dir / "p.html").string()}), 0);
+    const std::string src = page_data(dir / "p.html")["audio"];
+    const std::string head = "data:audio/wav;base64,";
+    ASSERT_EQ(src.rfind(head, 0), 0u);
+    EXPECT_EQ(src.size() - head.size(), (std::filesystem::file_size(sample / "song.wav") + 2) / 3 * 4);
+}
+
+TEST(ReportOnPerfume, A70SecondTakeGivesAPageUnderFiveMegabytes) {
+    CHOREOSEG_REQUIRE_SHARED_DATA(perfume, "perfume");
+    TempDir dir;
+    // No soundtrack ships with Perfume: a hand grid at the 130 BPM its SOURCES.md measured.
+    ASSERT_EQ(run_command({"report", (perfume / "aachan.bvh").string(), "--bpm", "130", "--first-beat", "0", "-o",
+                           (dir / "p.html").string()}), 0);
+    const auto bytes = std::filesystem::file_size(dir / "p.html");
+    EXPECT_LT(bytes, 5u * 1000 * 1000);
+    const auto j = page_data(dir / "p.html");
+    EXPECT_EQ(j["skeleton"]["frames"].get<int>(), 2820);
+    std::cerr << "aachan.bvh report: " << bytes << " bytes\n";
+}
+
 TEST(ReportYUp, TurnsAZUpTakeSoHeightIsTheSecondCoordinate) {
     motion::Motion m;
     m.joint_names = {"a"};

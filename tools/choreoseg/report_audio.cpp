@@ -22,8 +22,9 @@ SampledSeries peak_envelope(const std::string& path, double& duration_s) {
     SNDFILE* f = sf_open(path.c_str(), SFM_READ, &info);
     if (!f) throw cli::InputError(path + ": cannot decode audio (" + sf_strerror(nullptr) + ")");
     SampledSeries env;
-    env.step_s = kEnvelopeStep_s;
     const auto per_step = std::max<sf_count_t>(1, static_cast<sf_count_t>(std::lround(info.samplerate * kEnvelopeStep_s)));
+    // The true step: a whole number of samples (221 at 22.05 kHz is 10.02 ms, not 10).
+    env.step_s = static_cast<double>(per_step) / info.samplerate;
     std::vector<float> buf(static_cast<std::size_t>(per_step * info.channels));
     sf_count_t got = 0;
     double loudest = 0.0;
