@@ -2,7 +2,7 @@
 // End-to-end tests of report pages in headless Chromium. run.sh writes the pages and a list
 // of them ($CHOREOSEG_PAGES): [{name, html, expect, joints, measure}], where `expect` is the
 // JSON the page was made from (`segment` output or the fixture's hand-built values).
-import { test, before, after } from 'node:test';
+import { test, describe, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync, writeFileSync, mkdtempSync, rmSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -18,7 +18,7 @@ const executablePath = process.env.CHOREOSEG_CHROMIUM || '/usr/bin/chromium';
 const kTimeTolerance_s = 0.001;
 // After a click the audio may already have played on for a few frames.
 const kSeekSlack_s = 0.35;
-const kFpsSample_ms = 3000;
+const kFpsSample_ms = 2000;
 
 let browser, userDataDir;
 before(async () => {
@@ -56,28 +56,27 @@ async function openPage(spec) {
   return { page, errors, requests };
 }
 
-for (const spec of pages) {
+for (const spec of pages) describe(spec.name, () => {
   const expect = JSON.parse(readFileSync(spec.expect, 'utf8'));
+  // One page per report, opened once: the checks below run in order on it.
+  let page, errors, requests;
+  before(async () => ({ page, errors, requests } = await openPage(spec)));
+  after(async () => { if (page) await page.close(); });
   test(spec.name + ': loads with no console error and reaches no network', async () => {
-    const { page, errors, requests } = await openPage(spec);
     await page.waitForTimeout(500);
     assert.deepEqual(errors, []);
     const remote = requests.filter(u => !u.startsWith('file:') && !u.startsWith('data:') && !u.startsWith('blob:'));
     assert.deepEqual(remote, []);
-    await page.close();
   });
 
   test(spec.name + ': one boundary mark per boundary of the JSON, at its time', async () => {
-    const { page } = await openPage(spec);
     const marks = await page.$$eval('#timeline .boundary', els => els.map(e => Number(e.getAttribute('data-t'))));
     const want = expectedBoundaries(expect);
     assert.equal(marks.length, want.length);
     marks.forEach((t, i) => assert.ok(Math.abs(t - want[i]) <= kTimeTolerance_s, `boundary ${i}: page ${t}, JSON ${want[i]}`));
-    await page.close();
   });
 
   test(spec.name + ': clicking a segment seeks the audio to its start and plays it', async () => {
-    const { page } = await openPage(spec);
     const starts = expectedSegmentStarts(expect, await page.evaluate(() => window.choreoseg.data.offset_s));
     assert.ok(starts.length >= 2, 'needs two segments');
     const k = Math.floor(starts.length / 2);
@@ -96,20 +95,21 @@ for (const spec of pages) {
     await page.waitForTimeout(300);
     const later = await page.evaluate(readClock, !!spec.silent);
     assert.ok(later.t > state.t, 'the segment plays');
-    await page.close();
   });
 
   test(spec.name + ': the figure draws every joint of the skeleton in both views', async () => {
-    const { page } = await openPage(spec);
     const drawn = await page.evaluate(() => window.choreoseg.stats.jointsDrawn);
     assert.equal(drawn.front, spec.joints);
     assert.equal(drawn.side, spec.joints);
-    await page.close();
   });
 
   test(spec.name + ': a screenshot is not blank', async () => {
-    const { page } = await openPage(spec);
-    await page.evaluate(() => window.choreoseg.seek(window.choreoseg.data.segments[1] ? window.choreoseg.data.segments[1].start_s + 0.3 : 1));
+    await page.evaluate(() => {
+      const c = window.choreoseg;
+      c.pause();
+      c.setView(0, c.data.duration_s);
+      c.seek(c.data.segments[1] ? c.data.segments[1].start_s + 0.3 : 1);
+    });
     await page.waitForTimeout(200);
     const png = await page.screenshot({ fullPage: true });
     if (outDir) writeFileSync(join(outDir, spec.name + '.png'), png);
@@ -117,15 +117,12 @@ for (const spec of pages) {
     assert.ok(s.variance > 200, 'luminance variance ' + s.variance.toFixed(1));
     assert.ok(s.nonDominantShare > 0.2, 'share of non-background pixels ' + s.nonDominantShare.toFixed(3));
     assert.ok(s.distinctColours > 50, 'distinct colours ' + s.distinctColours);
-    await page.close();
   });
 
   test(spec.name + ': playback frame timing (reported, not judged)', async (t) => {
-    const { page } = await openPage(spec);
     await page.evaluate(() => { window.choreoseg.stats.rafIntervals.length = 0; window.choreoseg.stats.drawn = 0; window.choreoseg.play(); });
     await page.waitForTimeout(kFpsSample_ms);
     const r = await page.evaluate(() => ({ iv: window.choreoseg.stats.rafIntervals.slice(), drawn: window.choreoseg.stats.drawn }));
-    await page.close();
     const iv = r.iv.sort((a, b) => a - b);
     const mean = iv.reduce((a, b) => a + b, 0) / Math.max(1, iv.length);
     const p95 = iv[Math.floor(0.95 * (iv.length - 1))] || 0;
@@ -135,4 +132,4 @@ for (const spec of pages) {
     console.log('# ' + line);
     if (outDir) writeFileSync(join(outDir, spec.name + '.timing.txt'), line + '\n');
   });
-}
+});
