@@ -61,6 +61,11 @@ if [[ -n "$choreoseg" && -f "$sample/dance.bvh" && -f "$sample/song.wav" ]]; the
   if "$choreoseg" segment "$sample/dance.bvh" --audio "$sample/song.wav" "${clock[@]}" -o "$out/sample.json" 2>"$out/sample.err" &&
      "$choreoseg" report "$sample/dance.bvh" --audio "$out/song.wav" "${clock[@]}" "${truth[@]}" -o "$out/sample.html" 2>>"$out/sample.err"; then
     pages+=("{\"name\":\"sample\",\"html\":\"$out/sample.html\",\"expect\":\"$out/sample.json\",\"joints\":$(bvh_joints "$sample/dance.bvh")}")
+    # The same page with the song inside it: the data: URI must play under the page's CSP.
+    if "$choreoseg" report "$sample/dance.bvh" --audio "$sample/song.wav" "${clock[@]}" --embed-audio \
+         --segments "$out/sample.json" -o "$out/sample-embedded.html" 2>>"$out/sample.err"; then
+      pages+=("{\"name\":\"sample-embedded\",\"html\":\"$out/sample-embedded.html\",\"expect\":\"$out/sample.json\",\"joints\":$(bvh_joints "$sample/dance.bvh")}")
+    fi
   else
     echo "run.sh: the sample's report could not be made (segment/report not built yet?): $(head -c 300 "$out/sample.err")" >&2
   fi

@@ -232,6 +232,14 @@ TEST(ReportOnPerfume, A70SecondTakeGivesAPageUnderFiveMegabytes) {
     std::cerr << "aachan.bvh report: " << bytes << " bytes\n";
 }
 
+TEST_F(ReportCommand, ASegmentJsonWithANegativeFrameIsRefused) {
+    test::write_file(dir / "seg.json",
+                     R"({"offset_s": 0, "boundaries": [{"audio_time_s": 1.0, "frame": -3, "beat": null, "sources": []}],
+                         "segments": []})");
+    EXPECT_THROW(run_command({"report", bvh(), "--segments", (dir / "seg.json").string(), "-o", (dir / "p.html").string()}),
+                 cli::InputError);
+}
+
 TEST(ReportYUp, TurnsAZUpTakeSoHeightIsTheSecondCoordinate) {
     motion::Motion m;
     m.joint_names = {"a"};

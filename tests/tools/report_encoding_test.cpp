@@ -51,6 +51,11 @@ TEST(ReportInt16, QuantisesWithinHalfAStepAndUsesTheFullRange) {
     EXPECT_NEAR(q.scale, (170.0 - 5.0) / 32767.0, 0.01 / 32767.0);
 }
 
+TEST(ReportInt16, DrawsAValueThatIsNotANumberAtTheOrigin) {
+    const auto q = quantise_int16({1.0f, NAN, -1.0f, INFINITY}, 0.0);
+    EXPECT_EQ(q.q, (std::vector<std::int16_t>{32767, 0, -32767, 0}));
+}
+
 TEST(ReportInt16, WritesLittleEndianTwosComplement) {
     EXPECT_EQ(base64_decode(int16_base64({1, -1, 256})), std::string("\x01\x00\xff\xff\x00\x01", 6));
 }

@@ -22,6 +22,13 @@ double number(const json& j, const char* key, const std::string& source) {
     return j[key].get<double>();
 }
 
+std::size_t index(const json& j, const char* key, const std::string& source) {
+    const double v = number(j, key, source);
+    if (!(v >= 0.0) || v != std::floor(v))
+        throw cli::InputError(source + ": \"" + key + "\" must be a whole number >= 0");
+    return static_cast<std::size_t>(v);
+}
+
 }  // namespace
 
 void fill_from_segmentation(ReportData& d, const json& j, const std::string& source) {
@@ -46,7 +53,7 @@ void fill_from_segmentation(ReportData& d, const json& j, const std::string& sou
     for (const auto& b : j["boundaries"]) {
         ReportBoundary rb;
         rb.time_s = number(b, "audio_time_s", source);
-        rb.frame = static_cast<std::size_t>(number(b, "frame", source));
+        rb.frame = index(b, "frame", source);
         if (b.contains("beat") && b["beat"].is_number_unsigned()) rb.beat = b["beat"].get<std::size_t>();
         for (const auto& s : b.value("sources", json::array())) rb.sources.push_back(s.get<std::string>());
         d.boundaries.push_back(std::move(rb));
@@ -56,8 +63,8 @@ void fill_from_segmentation(ReportData& d, const json& j, const std::string& sou
         ReportSegment rs;
         rs.start_s = number(s, "start_s", source) + d.offset_s;
         rs.end_s = number(s, "end_s", source) + d.offset_s;
-        rs.start_frame = static_cast<std::size_t>(number(s, "start_frame", source));
-        rs.end_frame = static_cast<std::size_t>(number(s, "end_frame", source));
+        rs.start_frame = index(s, "start_frame", source);
+        rs.end_frame = index(s, "end_frame", source);
         rs.beats = number(s, "beats", source);
         rs.label = s.value("label", std::string());
         d.segments.push_back(std::move(rs));

@@ -65,11 +65,13 @@ QuantisedInt16 quantise_int16(const std::vector<float>& values, double origin) {
     QuantisedInt16 out;
     out.origin = origin;
     double extent = 0.0;
-    for (float v : values) extent = std::max(extent, std::abs(static_cast<double>(v) - origin));
+    for (float v : values)
+        if (std::isfinite(v)) extent = std::max(extent, std::abs(static_cast<double>(v) - origin));
     out.scale = extent > 0.0 ? extent / kMaxQ : 1.0;
     out.q.reserve(values.size());
     for (float v : values) {
-        const double q = std::round((static_cast<double>(v) - origin) / out.scale);
+        // A value that is not a number (a lost marker) is drawn at the origin, not undefined.
+        const double q = std::isfinite(v) ? std::round((static_cast<double>(v) - origin) / out.scale) : 0.0;
         out.q.push_back(static_cast<std::int16_t>(std::clamp(q, -kMaxQ, kMaxQ)));
     }
     return out;
