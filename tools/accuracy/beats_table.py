@@ -7,7 +7,7 @@ all after mir_eval's default trimming (beats before 5 s ignored), and tempo Acc1
 and Acc2 (octave errors x2, x1/2, x3, x1/3 allowed).
 
 Usage: /usr/bin/python3 tools/accuracy/beats_table.py [--bin build/choreoseg]
-       [--data /work/shared/data] [--synthetic DIR] [--trackers choreoseg,aubio] [--per-file]
+       [--data DIR (default: ../shared/data beside the checkout)] [--synthetic DIR] [--trackers choreoseg,aubio] [--per-file]
 """
 import argparse
 import glob
@@ -198,7 +198,7 @@ def table(title, items, trackers, binary, per_file):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--bin', default='build/choreoseg')
-    ap.add_argument('--data', default=os.environ.get('CHOREOSEG_SHARED_DATA', '/work/shared/data'))
+    ap.add_argument('--data', default=os.environ.get('CHOREOSEG_SHARED_DATA', os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..', 'shared', 'data')))
     ap.add_argument('--synthetic', help='directory written by choreoseg-gen music-corpus')
     ap.add_argument('--trackers', default='choreoseg,aubio')
     ap.add_argument('--corpora', default='gtzan,misc,dance,synthetic')

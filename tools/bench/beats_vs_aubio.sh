@@ -17,7 +17,6 @@ wav=${1:-}
 if [ -z "$wav" ]; then
     wav="$tmp/bench60.wav"
     clip="${CHOREOSEG_SHARED_DATA:-$here/../shared/data}/gtzan_beats/audio16k/disco.00004.wav"
-    [ -f "$clip" ] || clip=/work/shared/data/gtzan_beats/audio16k/disco.00004.wav
     if [ -f "$clip" ]; then
         sox "$clip" -r 44100 -c 2 -b 16 "$tmp/half.wav"
         sox "$tmp/half.wav" "$tmp/half.wav" "$wav"
