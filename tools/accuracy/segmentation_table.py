@@ -17,7 +17,7 @@ The waltz (W_1) is 3/4 and its skeleton is subsampled (340 frames over 57.6 s of
 it runs with --fps 25*340/1439 and is reported apart from the 4/4 mean.
 
 Usage: /usr/bin/python3 tools/accuracy/segmentation_table.py [--bin build/choreoseg]
-       [--data /work/shared/data] [--markdown] [--extra "--min-segment-beats 2 ..."]
+       [--data DIR (default: ../shared/data beside the checkout)] [--markdown] [--extra "--min-segment-beats 2 ..."]
 """
 import argparse
 import json
