@@ -67,11 +67,8 @@ PoolOutcome run_pool(const std::vector<BatchItem>& items, const PoolOptions& opt
                 interrupted = true;
                 stop.store(true);
             }
-            if (on_tick) {
-                lock.unlock();
-                on_tick();
-                lock.lock();
-            }
+            // Under the lock: the tick reads what on_done updates.
+            if (on_tick) on_tick();
         }
     }
     for (auto& t : threads) t.join();

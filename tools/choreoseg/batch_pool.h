@@ -29,7 +29,8 @@ struct PoolOutcome {
 
 // Called once per finished item, serialised (never concurrently).
 using DoneCallback = std::function<void(const BatchItem&, const ItemResult&)>;
-// Called periodically from the calling thread while items run.
+// Called periodically from the calling thread while items run, never at the same time as
+// a DoneCallback.
 using TickCallback = std::function<void()>;
 
 // Runs `work` over all items. An exception from `work` fails that item only. Items in
