@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "decoder.h"
 
+#include <fcntl.h>
 #include <samplerate.h>
 #include <sndfile.h>
-
-#include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <memory>
 
 namespace choreoseg::audio {
@@ -16,11 +18,19 @@ namespace {
 // Linear interpolation after our own anti-alias filter: see StreamResampler in decoder.h.
 constexpr int kConverter = SRC_LINEAR;
 constexpr std::size_t kResampleOutFrames = 16384;
+}  // namespace
+
+// Rates a decoder may hand over: below 1 kHz there is no music to hear, and libsamplerate
+// refuses conversion ratios beyond 256 (44.1 kHz / 256 = 172 Hz, 16 kHz * 48 = 768 kHz).
+const int kMinRateHz = 1000;
+const int kMaxRateHz = 768000;
+
+namespace {
 
 // libsndfile's MP3 decoder (mpg123) prints resync notes straight to stderr; our errors
 // must stay one line, so stderr is muted while libsndfile reads and restored afterwards.
 class StderrMute {
-public:
+  public:
     StderrMute() {
         saved_ = ::dup(STDERR_FILENO);
         const int null = ::open("/dev/null", O_WRONLY);
@@ -36,7 +46,7 @@ public:
     StderrMute(const StderrMute&) = delete;
     StderrMute& operator=(const StderrMute&) = delete;
 
-private:
+  private:
     int saved_ = -1;
 };
 
@@ -83,7 +93,8 @@ StreamResampler::StreamResampler(int from_rate_hz, int to_rate_hz, const Resampl
     ratio_ = static_cast<double>(to_rate_hz) / from_rate_hz;
     if (passthrough_) return;
     if (to_rate_hz < from_rate_hz)
-        lowpass_.emplace_back(p.cutoff_fraction * to_rate_hz, static_cast<double>(from_rate_hz), p.lowpass_order);
+        lowpass_.emplace_back(p.cutoff_fraction * to_rate_hz, static_cast<double>(from_rate_hz),
+                              p.lowpass_order);
     int err = 0;
     state_ = src_new(kConverter, 1, &err);
     if (!state_) throw std::runtime_error(std::string("resampler: ") + src_strerror(err));
@@ -107,7 +118,8 @@ void StreamResampler::run(const float* in, std::size_t n, bool last, const Sampl
         const int err = src_process(static_cast<SRC_STATE*>(state_), &d);
         if (err) throw std::runtime_error(std::string("resampler: ") + src_strerror(err));
         used += static_cast<std::size_t>(d.input_frames_used);
-        if (d.output_frames_gen > 0) sink(out_.data(), static_cast<std::size_t>(d.output_frames_gen));
+        if (d.output_frames_gen > 0)
+            sink(out_.data(), static_cast<std::size_t>(d.output_frames_gen));
         if (used >= n && (!last || d.output_frames_gen == 0)) break;
     }
 }
@@ -130,11 +142,39 @@ void StreamResampler::finish(const SampleSink& sink) {
     if (!passthrough_) run(nullptr, 0, true, sink);
 }
 
-AudioInfo decode_file(const std::string& path, int target_rate_hz, const SampleSink& sink,
-                      std::vector<std::string>& warnings, const DecodeParams& params) {
-    const StderrMute mute;
-    SF_INFO sfinfo{};
-    std::unique_ptr<SNDFILE, SndfileCloser> file(sf_open(path.c_str(), SFM_READ, &sfinfo));
+namespace {
+// Bytes in memory as a libsndfile virtual file.
+struct MemoryFile {
+    const unsigned char* data;
+    sf_count_t size;
+    sf_count_t pos = 0;
+};
+
+SF_VIRTUAL_IO memory_io() {
+    SF_VIRTUAL_IO io{};
+    io.get_filelen = [](void* u) { return static_cast<MemoryFile*>(u)->size; };
+    io.seek = [](sf_count_t off, int whence, void* u) {
+        auto* m = static_cast<MemoryFile*>(u);
+        const sf_count_t base = whence == SEEK_SET ? 0 : whence == SEEK_CUR ? m->pos : m->size;
+        m->pos = std::clamp<sf_count_t>(base + off, 0, m->size);
+        return m->pos;
+    };
+    io.read = [](void* dst, sf_count_t n, void* u) {
+        auto* m = static_cast<MemoryFile*>(u);
+        const sf_count_t k = std::max<sf_count_t>(0, std::min(n, m->size - m->pos));
+        if (k > 0) std::memcpy(dst, m->data + m->pos, static_cast<std::size_t>(k));
+        m->pos += k;
+        return k;
+    };
+    io.write = [](const void*, sf_count_t, void*) { return sf_count_t{0}; };
+    io.tell = [](void* u) { return static_cast<MemoryFile*>(u)->pos; };
+    return io;
+}
+
+AudioInfo decode_open(SNDFILE* opened, SF_INFO sfinfo, const std::string& path, int target_rate_hz,
+                      const SampleSink& sink, std::vector<std::string>& warnings,
+                      const DecodeParams& params) {
+    std::unique_ptr<SNDFILE, SndfileCloser> file(opened);
     if (!file) {
         const int err = sf_error(nullptr);
         // libsndfile reports an undecodable MP3 as a "system" error; say what it means.
@@ -150,6 +190,10 @@ AudioInfo decode_file(const std::string& path, int target_rate_hz, const SampleS
     if (sfinfo.channels < 1 || sfinfo.samplerate < 1)
         throw DecodeError(path + ": invalid header (channels or sample rate is zero)");
     if (sfinfo.frames == 0) throw DecodeError(path + ": no audio samples (zero-length audio)");
+    if (sfinfo.samplerate < kMinRateHz || sfinfo.samplerate > kMaxRateHz)
+        throw DecodeError(path + ": unsupported sample rate " + std::to_string(sfinfo.samplerate) +
+                          " Hz (" + std::to_string(kMinRateHz) + " to " +
+                          std::to_string(kMaxRateHz) + " Hz)");
 
     StreamResampler resampler(sfinfo.samplerate, target_rate_hz);
     const auto ch = static_cast<std::size_t>(sfinfo.channels);
@@ -166,7 +210,8 @@ AudioInfo decode_file(const std::string& path, int target_rate_hz, const SampleS
             float s = 0;
             for (std::size_t c = 0; c < ch; ++c) s += interleaved[i * ch + c];
             if (!std::isfinite(s))
-                throw DecodeError(path + ": sample " + std::to_string(total + static_cast<sf_count_t>(i)) +
+                throw DecodeError(path + ": sample " +
+                                  std::to_string(total + static_cast<sf_count_t>(i)) +
                                   " is NaN or infinite");
             mono[i] = s * scale;
         }
@@ -177,11 +222,33 @@ AudioInfo decode_file(const std::string& path, int target_rate_hz, const SampleS
         throw DecodeError(path + ": cannot decode: " + sf_strerror(file.get()));
     if (total == 0) throw DecodeError(path + ": no audio samples could be decoded");
     if (sfinfo.frames > 0 && sfinfo.frames != SF_COUNT_MAX && total < sfinfo.frames)
-        warnings.push_back(path + ": file is truncated: header declares " + std::to_string(sfinfo.frames) +
-                           " frames, decoded " + std::to_string(total));
+        warnings.push_back(path + ": file is truncated: header declares " +
+                           std::to_string(sfinfo.frames) + " frames, decoded " +
+                           std::to_string(total));
     resampler.finish(sink);
     info.duration_s = static_cast<double>(total) / sfinfo.samplerate;
     return info;
+}
+}  // namespace
+
+AudioInfo decode_file(const std::string& path, int target_rate_hz, const SampleSink& sink,
+                      std::vector<std::string>& warnings, const DecodeParams& params) {
+    const StderrMute mute;
+    SF_INFO sfinfo{};
+    SNDFILE* f = sf_open(path.c_str(), SFM_READ, &sfinfo);
+    return decode_open(f, sfinfo, path, target_rate_hz, sink, warnings, params);
+}
+
+AudioInfo decode_memory(const void* data, std::size_t size, const std::string& name,
+                        int target_rate_hz, const SampleSink& sink,
+                        std::vector<std::string>& warnings, const DecodeParams& params) {
+    const StderrMute mute;
+    MemoryFile mem{static_cast<const unsigned char*>(data), static_cast<sf_count_t>(size)};
+    SF_VIRTUAL_IO io = memory_io();
+    SF_INFO sfinfo{};
+    SNDFILE* f = size ? sf_open_virtual(&io, SFM_READ, &sfinfo, &mem) : nullptr;
+    if (!size) throw DecodeError(name + ": cannot decode: empty input");
+    return decode_open(f, sfinfo, name, target_rate_hz, sink, warnings, params);
 }
 
 }  // namespace choreoseg::audio
