@@ -56,7 +56,7 @@ std::vector<bool> widen_asymmetry(const std::vector<SymmetryRun>& runs, std::siz
 }  // namespace
 
 SymmetryAnalysis detect_symmetry(const Eigen::VectorXd& theta_dif_deg, double threshold_deg, std::size_t min_run_frames,
-                                 std::size_t half_window) {
+                                 std::size_t half_window, std::size_t backtrack_max) {
     SymmetryAnalysis out;
     const auto n = static_cast<std::size_t>(theta_dif_deg.size());
     if (n == 0) return out;
@@ -66,6 +66,7 @@ SymmetryAnalysis detect_symmetry(const Eigen::VectorXd& theta_dif_deg, double th
 
     // The paper's rule first (untrusted short runs go), then the agreement window on what is
     // left, so a brief asymmetric blip is not widened into a trusted run.
+    const auto& d = theta_dif_deg;
     std::vector<SymmetryRun> runs = runs_of(symmetric);
     absorb_short_runs(runs, min_run_frames);
     if (half_window > 0) {
@@ -82,6 +83,27 @@ SymmetryAnalysis detect_symmetry(const Eigen::VectorXd& theta_dif_deg, double th
             runs[i - 1].end_frame = frame - 1;
         }
     }
+    // Move each switch to where the change begins: becoming asymmetric, back down theta_dif
+    // to its preceding minimum; becoming symmetric, forward down to the following minimum.
+    // Never past the neighbouring switches, so runs keep their order and stay non-empty.
+    for (std::size_t i = 1; i < runs.size() && backtrack_max > 0; ++i) {
+        std::size_t f = runs[i].start_frame;
+        auto at = [&](std::size_t k) { return d[static_cast<Eigen::Index>(k)]; };
+        if (!runs[i].symmetric) {
+            // Back to the frame just after the preceding minimum (the first frame of the rise).
+            const std::size_t limit = std::max(runs[i - 1].start_frame + 1, f > backtrack_max ? f - backtrack_max : 0);
+            while (f > limit && f >= 2 && at(f - 2) < at(f - 1)) --f;
+        } else {
+            // Forward to the following minimum (the first frame the descent has ended).
+            const std::size_t limit = std::min(runs[i].end_frame, f + backtrack_max);
+            while (f < limit && at(f + 1) < at(f)) ++f;
+        }
+        runs[i].start_frame = f;
+        runs[i - 1].end_frame = f - 1;
+    }
+    // Backtracking can squeeze a symmetric gap between two asymmetric phrases (both arms pass
+    // a rest pose at the seam) to a frame or two: such runs are untrusted like any other.
+    absorb_short_runs(runs, min_run_frames);
     out.runs = runs;
     for (std::size_t i = 1; i < runs.size(); ++i)
         out.candidates.push_back({runs[i].start_frame, runs[i].symmetric,

@@ -35,6 +35,16 @@ struct SegmentParams {
     // start on bar lines (Dance-with-Melody units all do; chosen on that data and the sample
     // together, see docs/segmentation-accuracy.md). 0 = off.
     double downbeat_window_beats = 1.0;
+
+    // Our addition: after the rules, footstep boundaries that found no beat (nor a downbeat
+    // within downbeat_window_beats) are dropped, so every segment is a whole number of beats.
+    // The paper keeps them ("we use the frame as it is"); dropping them scored better on the
+    // sample and Dance with Melody together. They still shape the footstep stretches.
+    bool drop_unsnapped_footsteps = true;
+
+    // Our addition: a boundary that is not an 8-count needs this many distinct cues (symmetry,
+    // footstep) agreeing on its beat. 1 = any cue (the paper).
+    int min_cues = 1;
 };
 
 // The paper's rules exactly, without our additions (`--method okada-paper`).
