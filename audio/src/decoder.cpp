@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <mutex>
 
 namespace choreoseg::audio {
 
@@ -31,23 +32,43 @@ namespace {
 // must stay one line, so stderr is muted while libsndfile reads and restored afterwards.
 class StderrMute {
   public:
+    // Reference-counted across threads: fd 2 is process-wide, so with concurrent decodes
+    // (batch --jobs N) only the first entrant may save the real stderr and only the last
+    // leaver may restore it; otherwise a thread could save the muted handle and restore
+    // /dev/null for good.
     StderrMute() {
-        saved_ = ::dup(STDERR_FILENO);
+        const std::lock_guard<std::mutex> lock(mutex());
+        if (depth()++ > 0) return;
+        saved() = ::dup(STDERR_FILENO);
         const int null = ::open("/dev/null", O_WRONLY);
-        if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+        if (saved() >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
         if (null >= 0) ::close(null);
     }
     ~StderrMute() {
-        if (saved_ >= 0) {
-            ::dup2(saved_, STDERR_FILENO);
-            ::close(saved_);
+        const std::lock_guard<std::mutex> lock(mutex());
+        if (--depth() > 0) return;
+        if (saved() >= 0) {
+            ::dup2(saved(), STDERR_FILENO);
+            ::close(saved());
+            saved() = -1;
         }
     }
     StderrMute(const StderrMute&) = delete;
     StderrMute& operator=(const StderrMute&) = delete;
 
   private:
-    int saved_ = -1;
+    static std::mutex& mutex() {
+        static std::mutex m;
+        return m;
+    }
+    static int& depth() {
+        static int d = 0;
+        return d;
+    }
+    static int& saved() {
+        static int fd = -1;
+        return fd;
+    }
 };
 
 struct SndfileCloser {
