@@ -120,3 +120,11 @@ TEST(LoadMocap, PicksTheFormatByExtensionThenContentAndHonoursFps) {
     }
     EXPECT_THROW(load_mocap(json_path, MocapFormat::DwmJson, -1.0), ParseError);
 }
+
+// Found by fuzzing (tests/fuzz/regressions/dwm_json/number_overflow): nlohmann reports a
+// number beyond double's range as out_of_range, not parse_error; it must still name the file.
+TEST(DwmJsonReader, NumberBeyondDoubleRangeIsAParseErrorNamingTheFile) {
+    const std::string msg = error_of("7e777");
+    EXPECT_EQ(msg.rfind("s.json: invalid JSON: number overflow", 0), 0u) << msg;
+    EXPECT_EQ(msg.find("[json.exception"), std::string::npos) << msg;
+}
