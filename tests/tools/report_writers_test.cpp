@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "choreoseg/report_data.h"
 #include "choreoseg/report_encoding.h"
@@ -69,10 +68,16 @@ TEST(ReportHtml, IsOnePageThatLoadsNothingFromTheNetwork) {
     EXPECT_EQ(count(html, "<script src"), 0u);
     EXPECT_EQ(count(html, "<link"), 0u);
     EXPECT_EQ(count(html, "@import"), 0u);
-    // The only URL-looking text is the SVG namespace the script names its elements with.
-    const std::regex url(R"((https?:)?//[a-zA-Z0-9.-]+\.[a-z]{2,})");
-    for (auto it = std::sregex_iterator(html.begin(), html.end(), url); it != std::sregex_iterator(); ++it)
-        EXPECT_EQ(it->str(), "http://www.w3.org") << "at " << it->position();
+    // The only URL in it is the SVG namespace the script names its elements with. (No
+    // std::regex: GCC 12 warns inside <regex> under the sanitizer build, and warnings fail it.)
+    const std::string svg_ns = "http://www.w3.org/2000/svg";
+    std::size_t urls = 0;
+    for (auto p = html.find("://"); p != std::string::npos; p = html.find("://", p + 3)) {
+        ++urls;
+        const auto start = html.rfind("http", p);
+        EXPECT_EQ(html.substr(start, svg_ns.size()), svg_ns) << "at " << p;
+    }
+    EXPECT_GE(urls, 1u);
     EXPECT_NE(html.find("default-src 'none'"), std::string::npos);
 }
 
