@@ -39,3 +39,6 @@ choreoseg_test_suite(cli choreoseg_cli nlohmann_json::nlohmann_json)
 if(TARGET choreoseg_cli_tests)
   add_dependencies(choreoseg_cli_tests choreoseg)
 endif()
+
+# End-to-end tests of the HTML report in headless Chromium (skip themselves when it is absent).
+add_subdirectory(browser)
