@@ -4,9 +4,7 @@
 // test can signal while they run.
 #pragma once
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,13 +12,13 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
-extern char** environ;
+#include "support/test_support.h"
+
 
 namespace choreoseg::test {
 
@@ -31,7 +29,7 @@ inline void write_click_wav(const std::filesystem::path& path, double bpm, doubl
     constexpr double kClickS = 0.03;       // long enough to carry low-band energy
     constexpr double kClickHz = 1000.0;
     const std::size_t n = static_cast<std::size_t>(duration_s * kRate);
-    std::vector<std::int16_t> pcm(n, 0);
+    std::vector<float> pcm(n, 0.0f);
     const double period = 60.0 / bpm;
     int beat = 0;
     for (double t = 0.25; t < duration_s - kClickS; t += period, ++beat) {
@@ -40,48 +38,17 @@ inline void write_click_wav(const std::filesystem::path& path, double bpm, doubl
         for (std::size_t i = 0; i < static_cast<std::size_t>(kClickS * kRate) && start + i < n; ++i) {
             const double x = static_cast<double>(i) / kRate;
             const double v = gain * std::exp(-x / 0.006) * std::sin(2 * M_PI * kClickHz * x);
-            pcm[start + i] = static_cast<std::int16_t>(v * 32767.0);
+            pcm[start + i] = static_cast<float>(v);
         }
     }
-    std::ofstream out(path, std::ios::binary);
-    auto u32 = [&](std::uint32_t v) { out.write(reinterpret_cast<const char*>(&v), 4); };
-    auto u16 = [&](std::uint16_t v) { out.write(reinterpret_cast<const char*>(&v), 2); };
-    const std::uint32_t data_bytes = static_cast<std::uint32_t>(n * 2);
-    out.write("RIFF", 4);
-    u32(36 + data_bytes);
-    out.write("WAVEfmt ", 8);
-    u32(16);
-    u16(1);
-    u16(1);
-    u32(kRate);
-    u32(kRate * 2);
-    u16(2);
-    u16(16);
-    out.write("data", 4);
-    u32(data_bytes);
-    out.write(reinterpret_cast<const char*>(pcm.data()), static_cast<std::streamsize>(data_bytes));
-    if (!out) throw std::runtime_error("cannot write " + path.string());
+    write_wav_pcm16(path, pcm, kRate);
 }
 
 // A process started in the background, stdout/stderr to files, stdin /dev/null.
 class Process {
 public:
-    Process(const std::vector<std::string>& argv, const std::filesystem::path& log_dir) {
-        const std::string out = (log_dir / "stdout").string();
-        const std::string err = (log_dir / "stderr").string();
-        posix_spawn_file_actions_t actions;
-        posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-        posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        std::vector<std::string> args = argv;
-        std::vector<char*> cargs;
-        for (auto& a : args) cargs.push_back(a.data());
-        cargs.push_back(nullptr);
-        const int rc = posix_spawnp(&pid_, args[0].c_str(), &actions, nullptr, cargs.data(), environ);
-        posix_spawn_file_actions_destroy(&actions);
-        if (rc != 0) throw std::runtime_error("cannot start " + args[0]);
-    }
+    Process(const std::vector<std::string>& argv, const std::filesystem::path& log_dir)
+        : pid_(spawn_process(argv, (log_dir / "stdout").string(), (log_dir / "stderr").string())) {}
     ~Process() {
         if (pid_ > 0) {
             ::kill(pid_, SIGKILL);
@@ -95,10 +62,9 @@ public:
 
     // The exit status as a shell reports it (128 + signal when killed).
     int wait() {
-        int status = 0;
-        ::waitpid(pid_, &status, 0);
+        const int code = wait_process(pid_);
         pid_ = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        return code;
     }
 
 private:

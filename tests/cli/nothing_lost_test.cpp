@@ -3,7 +3,6 @@
 // either the previous complete file or the new complete one, never a torn mixture.
 #include <fcntl.h>
 #include <sndfile.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,8 +15,6 @@
 #include <vector>
 
 #include "support/test_support.h"
-
-extern char** environ;
 
 namespace fs = std::filesystem;
 using choreoseg::test::read_file;
@@ -49,29 +46,6 @@ void write_click_track(const fs::path& path) {
     sf_close(f);
 }
 
-pid_t spawn_quiet(const std::vector<std::string>& args) {
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-    std::vector<std::string> argv_s{CHOREOSEG_BINARY};
-    argv_s.insert(argv_s.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : argv_s) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    const int rc = posix_spawn(&pid, CHOREOSEG_BINARY, &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    return rc == 0 ? pid : -1;
-}
-
-int wait_exit(pid_t pid) {
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
 }  // namespace
 
 TEST(NothingLost, BeatsKilledAtRandomPointsLeavesOldOrNewOutput) {
@@ -83,7 +57,7 @@ TEST(NothingLost, BeatsKilledAtRandomPointsLeavesOldOrNewOutput) {
 
     // One uninterrupted run: the new content, and how long a run takes.
     const auto t0 = std::chrono::steady_clock::now();
-    ASSERT_EQ(wait_exit(spawn_quiet(args)), 0);
+    ASSERT_EQ(choreoseg::test::wait_process(choreoseg::test::spawn_cli(args)), 0);
     const auto full_us =
         std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - t0).count();
     const std::string fresh = read_file(out);
@@ -95,11 +69,11 @@ TEST(NothingLost, BeatsKilledAtRandomPointsLeavesOldOrNewOutput) {
     int killed_mid_run = 0;
     for (int trial = 0; trial < 16; ++trial) {
         write_file(out, old);
-        const pid_t pid = spawn_quiet(args);
+        const int pid = choreoseg::test::spawn_cli(args);
         ASSERT_GT(pid, 0);
         std::this_thread::sleep_for(std::chrono::microseconds(delay_us(rng)));
         ::kill(pid, SIGKILL);
-        if (wait_exit(pid) == 128 + SIGKILL) ++killed_mid_run;
+        if (choreoseg::test::wait_process(pid) == 128 + SIGKILL) ++killed_mid_run;
         const std::string now = read_file(out);
         EXPECT_TRUE(now == old || now == fresh) << "trial " << trial << ": torn output of "
                                                 << now.size() << " bytes";

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "choreoseg/motion/bvh_writer.h"
+#include "support/test_support.h"
 
 namespace choreoseg::test {
 
@@ -92,7 +93,7 @@ inline void write_bvh_file(const std::filesystem::path& p, const motion::BvhDocu
 inline void write_click_wav(const std::filesystem::path& p, double seconds, double clicks_bpm,
                             double first_beat_s = 0.0, int rate = 22050) {
     const auto n = static_cast<std::size_t>(seconds * rate);
-    std::vector<std::int16_t> pcm(n, 0);
+    std::vector<float> pcm(n, 0.0f);
     std::uint32_t seed = 12345;
     if (clicks_bpm > 0) {
         const double period = 60.0 / clicks_bpm;
@@ -105,28 +106,12 @@ inline void write_click_wav(const std::filesystem::path& p, double seconds, doub
                 seed = seed * 1664525u + 1013904223u;
                 const double noise = static_cast<double>(seed >> 8) / 8388608.0 - 1.0;
                 const double env = std::exp(-static_cast<double>(i) / (0.012 * rate));
-                pcm[s0 + i] = static_cast<std::int16_t>(
-                    amp * env * (0.6 * noise + 0.4 * std::sin(2 * M_PI * 180.0 * i / rate)));
+                pcm[s0 + i] = static_cast<float>(
+                    amp / 32767.0 * env * (0.6 * noise + 0.4 * std::sin(2 * M_PI * 180.0 * i / rate)));
             }
         }
     }
-    std::ofstream out(p, std::ios::binary);
-    auto u32 = [&](std::uint32_t v) { out.write(reinterpret_cast<const char*>(&v), 4); };
-    auto u16 = [&](std::uint16_t v) { out.write(reinterpret_cast<const char*>(&v), 2); };
-    const auto bytes = static_cast<std::uint32_t>(n * 2);
-    out.write("RIFF", 4);
-    u32(36 + bytes);
-    out.write("WAVEfmt ", 8);
-    u32(16);
-    u16(1);
-    u16(1);
-    u32(static_cast<std::uint32_t>(rate));
-    u32(static_cast<std::uint32_t>(rate * 2));
-    u16(2);
-    u16(16);
-    out.write("data", 4);
-    u32(bytes);
-    out.write(reinterpret_cast<const char*>(pcm.data()), static_cast<std::streamsize>(bytes));
+    write_wav_pcm16(p, pcm, rate);
 }
 
 }  // namespace choreoseg::test

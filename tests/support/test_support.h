@@ -41,6 +41,19 @@ struct CliResult {
 // capturing stdout and stderr; stdin is /dev/null.
 CliResult run_cli(const std::vector<std::string>& args);
 
+// Starts argv[0] (looked up on PATH) with stdin /dev/null and stdout/stderr to the given
+// files (or /dev/null when empty); returns its pid. wait_process() returns its exit code,
+// or 128 + signal when it was killed, as a shell reports it.
+int spawn_process(const std::vector<std::string>& argv, const std::string& out_path = "",
+                  const std::string& err_path = "");
+int wait_process(int pid);
+// spawn_process for the built `choreoseg` binary with these arguments.
+int spawn_cli(const std::vector<std::string>& args, const std::string& out_path = "",
+              const std::string& err_path = "");
+
+// A 16-bit PCM WAV of mono samples in [-1, 1] (clipped), for tests that need audio on disk.
+void write_wav_pcm16(const std::filesystem::path& p, const std::vector<float>& samples, int rate);
+
 std::string read_file(const std::filesystem::path& p);
 void write_file(const std::filesystem::path& p, const std::string& content);
 
