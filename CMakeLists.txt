@@ -17,6 +17,9 @@ option(CHOREOSEG_BUILD_BENCHMARKS "Build the benchmark tools (needs libbenchmark
 
 if(CHOREOSEG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12 reports false maybe-uninitialized warnings inside libstdc++'s <regex> and
+  # <functional> once ASan instruments them; keep them visible but not fatal here.
+  add_compile_options(-Wno-error=maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
