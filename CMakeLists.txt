@@ -14,6 +14,16 @@ option(CHOREOSEG_WERROR "Treat warnings in choreoseg's own targets as errors" ON
 option(CHOREOSEG_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(CHOREOSEG_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CHOREOSEG_BUILD_BENCHMARKS "Build the benchmark tools (needs libbenchmark-dev)" OFF)
+option(CHOREOSEG_USE_CCACHE "Compile through ccache when it is installed" ON)
+
+# Rebuilds (CI's second, sanitizer build; several checkouts of one tree) reuse objects.
+if(CHOREOSEG_USE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(CHOREOSEG_CCACHE ccache)
+  if(CHOREOSEG_CCACHE)
+    set(CMAKE_C_COMPILER_LAUNCHER ${CHOREOSEG_CCACHE})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CHOREOSEG_CCACHE})
+  endif()
+endif()
 
 if(CHOREOSEG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 # Build and runtime: the libraries choreoseg links, and the toolchain.
 BUILD_PACKAGES=(g++ cmake make pkg-config
   libaubio-dev libsndfile1-dev libfftw3-dev libsamplerate0-dev libeigen3-dev
-  libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev)
+  libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev
+  ccache)  # optional: CMake compiles through it when present (repeat builds, worktrees)
 # Tests: mir_eval checks our beat metrics; sox and aubio-tools are peers and converters.
 TEST_PACKAGES=(python3 python3-mir-eval sox aubio-tools parallel)
 
