@@ -59,3 +59,50 @@ TEST(BatchSegment, SampleRowsEndWithTheRightStatuses) {
     EXPECT_EQ(resumed["run"]["resumed"], 2);
     EXPECT_EQ(comparable_items(resumed), comparable_items(summary));
 }
+
+// A take without its soundtrack (the paper's setting, e.g. the Perfume captures) is segmented
+// on a grid built from the row's bpm and first_beat_s, exactly as `segment --bpm --first-beat`.
+TEST(BatchSegment, RowWithoutAudioUsesTheHandGridOfItsBpmAndFirstBeat) {
+    const fs::path sample = source_dir() / "data" / "sample";
+    TempDir tmp;
+    const std::string s = sample.string();
+    const auto truth = load_json(sample / "truth.json");
+    const double tempo = truth["tempo"]["bpm"].get<double>();
+    const std::string bpm = std::to_string(tempo);
+    const std::string first = std::to_string(truth["first_beat_s"].get<double>());
+    write_file(tmp / "m.csv", "id,mocap,audio,bpm,first_beat_s\nhand," + s + "/dance.bvh,," + bpm + "," + first + "\n");
+    const auto r = run_cli({"batch", (tmp / "m.csv").string(), "--out", (tmp / "out").string(), "-q"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto mine = load_json(tmp / "out" / "hand.segments.json");
+    EXPECT_TRUE(mine["audio"].is_null());
+    const auto seg = run_cli({"segment", s + "/dance.bvh", "--bpm", bpm, "--first-beat", first});
+    ASSERT_EQ(seg.exit_code, 0) << seg.err;
+    const auto theirs = nlohmann::json::parse(seg.out);
+    EXPECT_EQ(mine["boundaries"], theirs["boundaries"]);
+    EXPECT_EQ(mine["grid"]["beats"], theirs["grid"]["beats"]);
+    const auto summary = load_json(tmp / "out" / "summary.json");
+    EXPECT_NEAR(summary["items"][0]["tempo_bpm"].get<double>(), tempo, 1e-6);
+}
+
+// --auto-offset and the segment tunables reach every item: the offset is found near the
+// sample's true one, and a tunable changes the result exactly as it does for `segment`.
+TEST(BatchSegment, AutoOffsetAndTunablesApplyToEveryItem) {
+    const fs::path sample = source_dir() / "data" / "sample";
+    TempDir tmp;
+    const std::string s = sample.string();
+    const auto truth = load_json(sample / "truth.json");
+    const double offset = truth["offset_s"].get<double>();
+    const double beat_s = 60.0 / truth["tempo"]["bpm"].get<double>();
+    write_file(tmp / "m.csv", "id,mocap,audio\nauto," + s + "/dance.bvh," + s + "/song.wav\n");
+    const auto r = run_cli({"batch", (tmp / "m.csv").string(), "--out", (tmp / "out").string(), "-q",
+                            "--auto-offset", "--offset-range", "2", "--min-segment-beats", "0"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto mine = load_json(tmp / "out" / "auto.segments.json");
+    EXPECT_NEAR(mine["offset_s"].get<double>(), offset, beat_s / 2) << mine["offset_estimate"];
+    EXPECT_EQ(mine["parameters"]["min_segment_beats"], 0.0);
+    EXPECT_EQ(mine["parameters"]["auto_offset"], true);
+    const auto seg = run_cli({"segment", s + "/dance.bvh", "--audio", s + "/song.wav", "--auto-offset",
+                              "--offset-range", "2", "--min-segment-beats", "0"});
+    ASSERT_EQ(seg.exit_code, 0) << seg.err;
+    EXPECT_EQ(mine["boundaries"], nlohmann::json::parse(seg.out)["boundaries"]);
+}

@@ -104,8 +104,23 @@ TEST(BatchManifest, DuplicateIdNamesBothLines) {
 }
 
 TEST(BatchManifest, EmptyRequiredPathsAreErrors) {
-    EXPECT_EQ(error_of("id,mocap,audio\na,a.bvh,\n"), kManifest + ":2: empty audio path");
+    EXPECT_EQ(error_of("id,mocap,audio\na,a.bvh,\n"),
+              kManifest + ":2: empty audio path (a take without its soundtrack needs bpm and first_beat_s)");
+    EXPECT_EQ(error_of("id,mocap,audio,bpm\na,a.bvh,,120\n"),
+              kManifest + ":2: empty audio path (a take without its soundtrack needs bpm and first_beat_s)");
     EXPECT_EQ(error_of("id,mocap,audio\na,,a.wav\n"), kManifest + ":2: empty mocap path");
+}
+
+TEST(BatchManifest, ATakeWithoutAudioGetsAHandGridFromBpmAndFirstBeat) {
+    const auto items = parse_manifest("id,mocap,audio,bpm,first_beat_s\na,a.bvh,,130,0.42\n", kManifest,
+                                      BatchMode::Segment);
+    ASSERT_EQ(items.size(), 1u);
+    EXPECT_TRUE(items[0].audio.empty());
+    EXPECT_DOUBLE_EQ(*items[0].bpm, 130.0);
+    EXPECT_DOUBLE_EQ(*items[0].first_beat_s, 0.42);
+    // With audio the grid is heard: a first beat there would be silently ignored, so it is refused.
+    EXPECT_EQ(error_of("id,mocap,audio,bpm,first_beat_s\na,a.bvh,a.wav,130,0.42\n"),
+              kManifest + ":2: first_beat_s builds the grid of a take without audio; this row has audio");
 }
 
 TEST(BatchManifest, NumbersMustParseWhole) {

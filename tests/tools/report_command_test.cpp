@@ -124,6 +124,25 @@ TEST_F(ReportCommand, ThePageShowsTheBoundariesSegmentGivesForTheSameFlags) {
     EXPECT_EQ(got["audio"], "");  // no soundtrack given
 }
 
+// report registers segment's own options, so every tunable reaches it (these three were
+// once missing from the list report passed on).
+TEST_F(ReportCommand, EveryTunableOfSegmentIsHonoured) {
+    const std::vector<std::string> flags = {"--bpm", "120", "--first-beat", "0.5", "--min-segment-beats", "0",
+                                            "--downbeat-window-beats", "0", "--drop-unsnapped-footsteps", "0"};
+    std::vector<std::string> seg = {"segment", bvh(), "-o", (dir / "seg.json").string()};
+    seg.insert(seg.end(), flags.begin(), flags.end());
+    ASSERT_EQ(run_command(seg), 0);
+    std::vector<std::string> rep = {"report", bvh(), "-o", (dir / "page.html").string()};
+    rep.insert(rep.end(), flags.begin(), flags.end());
+    ASSERT_EQ(run_command(rep), 0);
+    const auto want = nlohmann::json::parse(test::read_file(dir / "seg.json"));
+    EXPECT_EQ(want["parameters"]["downbeat_window_beats"], 0.0);
+    const auto got = page_data(dir / "page.html");
+    ASSERT_EQ(got["boundaries"].size(), want["boundaries"].size());
+    for (std::size_t i = 0; i < got["boundaries"].size(); ++i)
+        EXPECT_NEAR(got["boundaries"][i]["t"].get<double>(), want["boundaries"][i]["audio_time_s"].get<double>(), 1e-4);
+}
+
 TEST_F(ReportCommand, AnOffsetMovesEverythingOnTheAudioClock) {
     ASSERT_EQ(run_command({"report", bvh(), "--bpm", "120", "--first-beat", "2.5", "--offset", "2", "-o",
                            (dir / "page.html").string()}), 0);

@@ -20,7 +20,8 @@ struct BatchItem {
     std::string mocap;      // empty in --beats-only runs
     std::string audio;
     std::optional<double> offset_s;   // audio time of mocap frame 0
-    std::optional<double> bpm;        // tempo to hold while tracking
+    std::optional<double> bpm;        // tempo to hold while tracking; without audio, the hand grid's
+    std::optional<double> first_beat_s;  // without audio: a beat that starts an 8-count
     std::optional<double> check_bpm;  // manual BPM to check the estimate against
     std::optional<int> meter;
     std::string truth;  // boundary truth file; empty when none

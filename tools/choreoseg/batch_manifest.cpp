@@ -22,8 +22,8 @@ constexpr int kMinMeter = 2;
 constexpr int kMaxMeter = 12;
 
 const std::vector<std::string>& known_columns() {
-    static const std::vector<std::string> cols{"id",  "mocap",     "audio", "offset_s",
-                                               "bpm", "check_bpm", "meter", "truth"};
+    static const std::vector<std::string> cols{"id",           "mocap",     "audio", "offset_s", "bpm",
+                                               "first_beat_s", "check_bpm", "meter", "truth"};
     return cols;
 }
 
@@ -137,13 +137,20 @@ std::vector<BatchItem> parse_manifest(const std::string& text, const std::string
         if (const auto [it, fresh] = id_line.emplace(item.id, rec.line); !fresh)
             row.fail("duplicate id \"" + item.id + "\" (first on line " + std::to_string(it->second) + ")");
         item.audio = resolve(base, *row.cell("audio"));
-        if (item.audio.empty()) row.fail("empty audio path");
         if (mode == BatchMode::Segment) {
             item.mocap = resolve(base, *row.cell("mocap"));
             if (item.mocap.empty()) row.fail("empty mocap path");
         }
         item.offset_s = row.number("offset_s");
         item.bpm = row.positive("bpm");
+        item.first_beat_s = row.number("first_beat_s");
+        // A take without its soundtrack is segmented on a grid built from the tempo by hand.
+        if (item.audio.empty() && (mode == BatchMode::BeatsOnly || !item.bpm || !item.first_beat_s))
+            row.fail(mode == BatchMode::BeatsOnly ? "empty audio path"
+                                                  : "empty audio path (a take without its soundtrack needs bpm "
+                                                    "and first_beat_s)");
+        if (!item.audio.empty() && item.first_beat_s)
+            row.fail("first_beat_s builds the grid of a take without audio; this row has audio");
         item.check_bpm = row.positive("check_bpm");
         item.meter = row.meter();
         if (const std::string* t = row.cell("truth")) item.truth = resolve(base, *t);

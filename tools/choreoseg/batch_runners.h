@@ -6,6 +6,7 @@
 
 #include "choreoseg/batch_item.h"
 #include "choreoseg/batch_manifest.h"
+#include "choreoseg/fusion/segment_params.h"
 
 namespace choreoseg::cli::batch {
 
@@ -13,6 +14,9 @@ struct KindOptions {
     std::string method = "okada";       // segment mode: as `segment --method`
     double bpm_tolerance_pct = 2.0;     // as `beats --bpm-tolerance`: a manual BPM within 2% agrees
     double truth_tolerance_beats = 0.5; // as `eval boundaries`: one count off is wrong, a frame off is not
+    bool auto_offset = false;           // as `segment --auto-offset`, around each item's offset_s
+    double offset_range_s = 30.0;       // as `segment --offset-range`
+    fusion::SegmentParams params;       // as `segment`'s tunables
 };
 
 // <id>.beats.json: the `choreoseg beats` JSON (with "check_bpm" when the item has one).

@@ -6,6 +6,7 @@
 #include "choreoseg/batch_runners.h"
 #include "choreoseg/batch_stderr.h"
 #include "choreoseg/commands.h"
+#include "segment_params_cli.h"
 
 namespace choreoseg::cli {
 
@@ -14,7 +15,7 @@ void add_batch_command(CLI::App& app, CommandRunner& selected) {
     auto* cmd = app.add_subcommand("batch", "Segment or tempo-check a directory or manifest of items");
     cmd->add_option("input", opts->input,
                     "Directory of mocap+audio pairs (matched by stem) or a manifest CSV with columns "
-                    "id,mocap,audio[,offset_s,bpm,check_bpm,meter,truth]");
+                    "id,mocap,audio[,offset_s,bpm,first_beat_s,check_bpm,meter,truth]");
     cmd->add_option("--out", opts->out_dir, "Output directory for <id>.segments.json|.beats.json and summary.*")
         ->required();
     cmd->add_flag("--beats-only", opts->beats_only, "Audio only: beat grids and --check-bpm per item");
@@ -28,8 +29,15 @@ void add_batch_command(CLI::App& app, CommandRunner& selected) {
         ->expected(1, -1);
     cmd->add_flag("-q,--quiet", opts->quiet, "No progress, warnings or final line on stderr");
     auto kind = std::make_shared<batch::KindOptions>();
-    cmd->add_option("--method", kind->method, "Segmentation method, as for `segment` (default okada)")
-        ->check(CLI::IsMember({"okada", "okada-paper", "beats8", "beats4", "symmetry", "footsteps", "shiratori"}));
+    cmd->add_option("--method", kind->method, "Segmentation method, as for `segment`")
+        ->check(CLI::IsMember({"okada", "okada-paper", "beats8", "beats4", "symmetry", "footsteps", "shiratori"}))
+        ->capture_default_str();
+    cmd->add_flag("--auto-offset", kind->auto_offset,
+                  "Estimate each item's offset (searching around its offset_s), as `segment --auto-offset`");
+    cmd->add_option("--offset-range", kind->offset_range_s, "With --auto-offset: search within +-this many seconds")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    add_segment_param_options(cmd, kind->params);
     cmd->add_option("--bpm-tolerance", kind->bpm_tolerance_pct,
                     "Tolerance of the check_bpm column in percent (default 2)")
         ->check(CLI::PositiveNumber);

@@ -27,8 +27,8 @@ std::string audio_src_for(const std::string& audio, const std::string& output) {
 
 int run(const ReportOptions& o) {
     auto data = report::gather_report_data(o.in);
-    if (!o.in.audio.empty())
-        data.audio_src = o.embed_audio ? report::audio_data_uri(o.in.audio) : audio_src_for(o.in.audio, o.in.output);
+    if (!o.in.audio().empty())
+        data.audio_src = o.embed_audio ? report::audio_data_uri(o.in.audio()) : audio_src_for(o.in.audio(), o.in.output);
     write_output(o.in.output, report::render_report_html(data));
     return kExitOk;
 }

@@ -42,17 +42,21 @@ SampledSeries peak_envelope(const std::string& path, double& duration_s) {
 }
 }  // namespace
 
-AudioTrack read_audio_track(const std::string& path) {
+AudioTrack read_audio_track(const std::string& path, const std::vector<float>& novelty, double rate_hz) {
     AudioTrack t;
     t.envelope = peak_envelope(path, t.duration_s);
-    // The novelty is the beat tracker's own input, so the page shows what it heard.
-    const auto a = audio::analyze_file(path);
-    if (!a.novelty.empty() && a.frame_rate_hz > 0.0) {
-        t.novelty.step_s = 1.0 / a.frame_rate_hz;
-        const float hi = *std::max_element(a.novelty.begin(), a.novelty.end());
-        for (float v : a.novelty) t.novelty.values.push_back(hi > 0.0f ? v / hi : 0.0);
+    if (!novelty.empty() && rate_hz > 0.0) {
+        t.novelty.step_s = 1.0 / rate_hz;
+        const float hi = *std::max_element(novelty.begin(), novelty.end());
+        for (float v : novelty) t.novelty.values.push_back(hi > 0.0f ? v / hi : 0.0);
     }
     return t;
+}
+
+AudioTrack read_audio_track(const std::string& path) {
+    // The novelty is the beat tracker's own input, so the page shows what it heard.
+    const auto a = audio::analyze_file(path);
+    return read_audio_track(path, a.novelty, a.frame_rate_hz);
 }
 
 std::string audio_data_uri(const std::string& path) {

@@ -21,6 +21,9 @@ struct AudioTrack {
 
 // Throws InputError naming the file when it cannot be decoded.
 AudioTrack read_audio_track(const std::string& path);
+// The same, with the novelty the beat tracker already computed for this file (rate_hz
+// frames per second), so the soundtrack is analysed once.
+AudioTrack read_audio_track(const std::string& path, const std::vector<float>& novelty, double rate_hz);
 
 // The file as a data: URI (for --embed-audio), its MIME type from the extension.
 std::string audio_data_uri(const std::string& path);

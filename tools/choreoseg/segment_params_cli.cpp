@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "segment_params_cli.h"
+
+namespace choreoseg::cli {
+
+void add_segment_param_options(CLI::App* cmd, fusion::SegmentParams& p) {
+    cmd->add_option("--snap-window-beats", p.snap_window_beats,
+                    "A beat within +-this many beats pulls a candidate in")
+        ->check(CLI::Range(0.0, 0.5))
+        ->capture_default_str();
+    cmd->add_option("--footstep-interval-tolerance-beats", p.footstep_interval_tolerance_beats,
+                    "Footstep intervals this close (beats) count as equal")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    cmd->add_option("--footstep-min-equal-intervals", p.footstep_min_equal_intervals,
+                    "Equal intervals that make one primitive")
+        ->check(CLI::Range(2, 64))
+        ->capture_default_str();
+    cmd->add_option("--footstep-stretch-includes-first-step", p.footstep_stretch_includes_first_step,
+                    "A stretch of equal steps starts one interval before its first landing")
+        ->capture_default_str();
+    cmd->add_option("--min-segment-beats", p.min_segment_beats,
+                    "okada: of two boundaries closer than this, keep the better supported (0 = off)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    cmd->add_option("--merge-window-beats", p.merge_window_beats,
+                    "okada: cues this close to an 8-count merge into it (0 = off)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    cmd->add_option("--downbeat-window-beats", p.downbeat_window_beats,
+                    "okada: cues this close to a downbeat move onto it (0 = off)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    cmd->add_option("--drop-unsnapped-footsteps", p.drop_unsnapped_footsteps,
+                    "okada: drop footstep boundaries that found no beat, for whole-beat segments")
+        ->capture_default_str();
+    cmd->add_option("--min-cues", p.min_cues,
+                    "okada: cues (symmetry, footstep) a boundary off the 8-counts needs")
+        ->check(CLI::Range(1, 2))
+        ->capture_default_str();
+}
+
+nlohmann::json segment_params_json(const fusion::SegmentParams& p) {
+    return {{"snap_window_beats", p.snap_window_beats},
+            {"footstep_interval_tolerance_beats", p.footstep_interval_tolerance_beats},
+            {"footstep_min_equal_intervals", p.footstep_min_equal_intervals},
+            {"footstep_stretch_includes_first_step", p.footstep_stretch_includes_first_step},
+            {"min_segment_beats", p.min_segment_beats},
+            {"merge_window_beats", p.merge_window_beats},
+            {"downbeat_window_beats", p.downbeat_window_beats},
+            {"drop_unsnapped_footsteps", p.drop_unsnapped_footsteps},
+            {"min_cues", p.min_cues}};
+}
+
+}  // namespace choreoseg::cli

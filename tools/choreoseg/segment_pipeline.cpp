@@ -1,0 +1,283 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "segment_pipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+#include "choreoseg/audio/analyze.h"
+#include "choreoseg/cli_common.h"
+#include "choreoseg/fusion/offset_estimation.h"
+#include "choreoseg/fusion/segmenter.h"
+#include "grid_json.h"
+#include "segment_params_cli.h"
+
+namespace choreoseg::cli {
+
+namespace {
+
+// The take sticks out of the music by more than this before we say so: a frame or two of
+// rounding at the end is not worth a warning.
+constexpr double kOverhangWarnS = 0.1;
+
+// A hand-built grid without --meter counts in 4: the paper's dances and most dance music.
+constexpr int kDefaultMeter = 4;
+
+std::string fmt(double v, int digits = 3) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+    return buf;
+}
+
+// Drops the beats before t_s (the backward extension only had to keep the 8-count phase).
+void trim_before(audio::BeatGrid& g, double t_s) {
+    const auto first = static_cast<std::size_t>(
+        std::lower_bound(g.beats.begin(), g.beats.end(), t_s - 1e-9) - g.beats.begin());
+    if (first == 0) return;
+    g.beats.erase(g.beats.begin(), g.beats.begin() + static_cast<long>(first));
+    for (auto* idx : {&g.downbeat_indices, &g.eight_count_indices}) {
+        std::vector<std::size_t> kept;
+        for (std::size_t i : *idx)
+            if (i >= first) kept.push_back(i - first);
+        *idx = std::move(kept);
+    }
+}
+
+// A beats JSON written earlier by `choreoseg beats` (or any tool writing that shape).
+HeardMusic read_grid(const std::string& path) {
+    HeardMusic m;
+    std::ifstream in(path, std::ios::binary);
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(path + ": not a beats JSON (" + std::string(e.what()).substr(0, 80) + ")");
+    }
+    auto grid = grid_from_json(j);
+    if (!grid)
+        throw InputError(path + ": not a beats JSON: needs increasing \"beats\" (and downbeats, eight_counts)");
+    if (grid->beats.size() < 2) throw InputError(path + ": no beats in the grid");
+    m.grid = std::move(*grid);
+    m.grid_json = j;
+    m.audio = j.contains("audio") ? j["audio"] : nlohmann::json(nullptr);
+    if (m.audio.is_object() && m.audio.contains("duration_s") && m.audio["duration_s"].is_number())
+        m.duration_s = m.audio["duration_s"].get<double>();
+    return m;
+}
+
+HeardMusic hear_audio(const SegmentRequest& r) {
+    audio::AnalysisOptions ao;
+    ao.bpm = r.bpm;
+    ao.meter = r.meter;
+    ao.tracker = r.tracker == "aubio" ? audio::Tracker::Aubio : audio::Tracker::Choreoseg;
+    auto a = audio::analyze_file(r.audio, ao);
+    if (a.grid.beats.size() < 2)
+        throw InputError(r.audio +
+                         ": no beats found in the music; build the grid by hand from the tempo "
+                         "(segment --bpm N --first-beat S; batch columns bpm, first_beat_s)");
+    for (const auto& w : a.warnings) std::cerr << r.warning_prefix << ": " << w << "\n";
+    HeardMusic m;
+    m.grid_json = grid_to_json(a, r.tracker.c_str());
+    m.audio = m.grid_json.contains("audio") ? m.grid_json["audio"] : nlohmann::json(nullptr);
+    m.duration_s = a.info.duration_s;
+    m.grid = std::move(a.grid);
+    m.novelty = std::move(a.novelty);
+    m.novelty_rate_hz = a.frame_rate_hz;
+    return m;
+}
+
+// --first-beat fixes the phase; the grid extends both ways, by whole 8-counts backwards so the
+// phase holds, over every place the offset (or its search) may put the take.
+HeardMusic build_hand_grid(const SegmentRequest& r, double take_s) {
+    const int meter = r.meter.value_or(kDefaultMeter);
+    const double period = 60.0 / *r.bpm;
+    const double search = r.auto_offset ? r.offset_range_s : 0.0;
+    const double lo = std::min(r.first_beat_s, r.offset_s - search) - period;
+    const double hi = std::max(r.first_beat_s, r.offset_s + search + take_s) + period;
+    const double eight_count_s = 2.0 * meter * period;
+    const double back = std::ceil(std::max(0.0, r.first_beat_s - lo) / eight_count_s) * eight_count_s;
+    audio::ManualGridSpec spec;
+    spec.bpm = *r.bpm;
+    spec.meter = meter;
+    spec.first_beat_s = r.first_beat_s - back;
+    spec.first_downbeat_s = r.first_downbeat_s.value_or(r.first_beat_s);
+    spec.end_s = hi;
+    HeardMusic m;
+    m.grid = audio::make_manual_grid(spec);
+    trim_before(m.grid, lo);
+    m.grid_json = manual_grid_json(m.grid);
+    return m;
+}
+
+HeardMusic hear(const SegmentRequest& r, double take_s) {
+    if (!r.grid_file.empty()) return read_grid(r.grid_file);
+    if (!r.audio.empty()) return hear_audio(r);
+    return build_hand_grid(r, take_s);
+}
+
+// Motion events that should fall on beats: weight-effort minima and footfalls (mocap time).
+std::vector<double> motion_events_s(const motion::MotionCandidates& mc) {
+    std::vector<double> t;
+    for (const auto& b : mc.motion_beats) t.push_back(static_cast<double>(b.frame) / mc.fps);
+    for (const auto& f : mc.footsteps) t.push_back(static_cast<double>(f.frame) / mc.fps);
+    return t;
+}
+
+// The offset that best puts the dancer's beats on the music's, with how sure that is.
+nlohmann::json estimate_offset(const SegmentRequest& r, const SegmentRun& run, double& offset_s) {
+    fusion::OffsetSearch search;
+    search.center_s = r.offset_s;
+    search.range_s = r.offset_range_s;
+    const auto events = motion_events_s(run.candidates);
+    if (events.empty()) throw InputError(r.mocap.path + ": no motion beats or footsteps to align with the music");
+    // The music's onset novelty and the dancer's weight effort: activity on both clocks.
+    const auto& novelty = run.music.novelty;
+    const auto& effort = run.features.weight_effort;
+    fusion::ActivityEnvelope audio_env{{novelty.begin(), novelty.end()}, run.music.novelty_rate_hz, 0.0};
+    fusion::ActivityEnvelope motion_env{
+        {effort.data(), effort.data() + effort.size()}, run.mocap.motion.fps, 0.0};
+    const bool envelopes = !audio_env.values.empty() && audio_env.rate_hz > 0.0;
+    const auto e = fusion::estimate_offset(run.music.grid.beats, events, search, envelopes ? &audio_env : nullptr,
+                                           envelopes ? &motion_env : nullptr);
+    offset_s = e.offset_s;
+    return {{"offset_s", e.offset_s},
+            {"confidence", e.confidence},
+            {"score", e.score},
+            {"runner_up_offset_s", e.runner_up_offset_s},
+            {"runner_up_score", e.runner_up_score},
+            {"used_envelopes", envelopes}};
+}
+
+// Fails when the offset leaves no overlap between the take and the music; warns when part of
+// the take lies outside it (those parts get no music boundaries: documented behaviour).
+void check_overlap(const SegmentRequest& r, const HeardMusic& m, double offset, double take_s) {
+    if (!m.duration_s) return;
+    const double audio_s = *m.duration_s;
+    const std::string& src = r.audio.empty() ? r.grid_file : r.audio;
+    if (offset >= audio_s || offset + take_s <= 0.0)
+        throw InputError(src + ": offset " + fmt(offset) + " s puts the take (" + fmt(take_s) +
+                         " s) outside the audio (" + fmt(audio_s) + " s long)");
+    if (offset + take_s > audio_s + kOverhangWarnS)
+        std::cerr << r.warning_prefix << ": " << src << ": the audio (" << fmt(audio_s)
+                  << " s) ends before the take does (offset " << fmt(offset) << " s + " << fmt(take_s)
+                  << " s); its last " << fmt(offset + take_s - audio_s)
+                  << " s get no beat boundaries, only unsnapped footsteps\n";
+    if (offset < -kOverhangWarnS)
+        std::cerr << r.warning_prefix << ": " << src << ": the take starts " << fmt(-offset)
+                  << " s before the audio; that part gets no beat boundaries\n";
+}
+
+void validate(const SegmentRequest& r) {
+    require_readable_file(r.mocap.path);
+    if (!r.audio.empty()) require_readable_file(r.audio);
+    if (!r.grid_file.empty()) require_readable_file(r.grid_file);
+    if (!r.audio.empty() && !r.grid_file.empty())
+        throw CLI::ValidationError("--grid", "give either --audio or --grid, not both");
+    if (r.audio.empty() && r.grid_file.empty() && !(r.bpm && *r.bpm > 0.0))
+        throw CLI::ValidationError("segment",
+                                   "no beat grid: give the soundtrack (--audio SONG) or the tempo by hand "
+                                   "(--bpm N --first-beat S [--meter 4])");
+}
+
+}  // namespace
+
+motion::LoadedMocap load_take(const MocapSource& s) {
+    const auto format = motion::parse_mocap_format(s.format);
+    if (!format) throw CLI::ValidationError("--mocap-format", "unknown format " + s.format);
+    auto m = motion::load_mocap(s.path, *format, s.fps);
+    if (m.motion.frame_count() < 2)
+        throw InputError(s.path + ": the take has " + std::to_string(m.motion.frame_count()) +
+                         " frame(s); segmentation needs at least 2");
+    return m;
+}
+
+motion::BodyMap resolve_take_body_map(const MocapSource& s, const motion::Motion& m) {
+    motion::BodyMapOverrides overrides;
+    if (!s.body_profile.empty()) overrides = motion::read_body_profile(s.body_profile);
+    overrides.source = "--joint";
+    for (const auto& spec : s.joints) {
+        try {
+            motion::add_joint_override(overrides, spec);
+        } catch (const std::invalid_argument& e) {
+            throw CLI::ValidationError("--joint", e.what());
+        }
+    }
+    try {
+        return motion::resolve_body_map(m, overrides);
+    } catch (const motion::BodyMapError& e) {
+        throw InputError(s.path + ": " + e.what());
+    }
+}
+
+SegmentRun run_segment_pipeline(const SegmentRequest& r) {
+    validate(r);
+    const auto method = fusion::parse_method(r.method);
+    if (!method) throw CLI::ValidationError("--method", "unknown method " + r.method);
+
+    SegmentRun run;
+    run.mocap = load_take(r.mocap);
+    run.body_map = resolve_take_body_map(r.mocap, run.mocap.motion);
+    const double take_s = run.mocap.motion.duration_s();
+    run.music = hear(r, take_s);
+    run.features = motion::compute_features(run.mocap.motion, run.body_map);
+    run.candidates = motion::detect_candidates(run.features, run.body_map);
+
+    SegmentReport& rep = run.report;
+    rep.offset_s = r.offset_s;
+    if (r.auto_offset) rep.offset_estimate = estimate_offset(r, run, rep.offset_s);
+    check_overlap(r, run.music, rep.offset_s, take_s);
+
+    const fusion::Timeline tl{run.mocap.motion.fps, run.mocap.motion.frame_count(), rep.offset_s};
+    const auto params = *method == fusion::Method::OkadaPaper ? fusion::paper_params(r.params) : r.params;
+    try {
+        rep.segmentation = fusion::segment(run.music.grid, run.candidates, tl, *method, params);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(r.mocap.path + ": " + e.what());
+    }
+    rep.mocap = {r.mocap.path, run.mocap.format, run.mocap.motion.frame_count(), run.mocap.motion.fps};
+    rep.audio = run.music.audio;
+    rep.grid = run.music.grid_json;
+    rep.method = fusion::method_name(*method);
+    rep.parameters = segment_params_json(params);
+    rep.parameters["auto_offset"] = r.auto_offset;
+    rep.parameters["offset_range_s"] = r.offset_range_s;
+    return run;
+}
+
+void add_segment_request_options(CLI::App* cmd, SegmentRequest& r) {
+    cmd->add_option("--audio", r.audio, "The dance's soundtrack (WAV, FLAC, OGG, MP3)");
+    cmd->add_option("--grid", r.grid_file, "A beats JSON from `choreoseg beats` instead of hearing --audio");
+    cmd->add_option("--method", r.method, "Segmentation method")
+        ->check(CLI::IsMember({"okada", "okada-paper", "beats8", "beats4", "symmetry", "footsteps", "shiratori"}))
+        ->capture_default_str();
+    cmd->add_option("--offset", r.offset_s, "Audio time (s) of mocap frame 0")->capture_default_str();
+    cmd->add_flag("--auto-offset", r.auto_offset, "Estimate the offset by aligning motion beats with the beats");
+    cmd->add_option("--offset-range", r.offset_range_s, "With --auto-offset: search within +-this many seconds")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    cmd->add_option("--bpm", r.bpm, "Tempo: without --audio builds the grid by hand; with it, holds the tracker there")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--first-beat", r.first_beat_s,
+                    "Hand-built grid: audio time (s) of a beat that starts an 8-count; the grid extends both ways")
+        ->capture_default_str();
+    cmd->add_option("--first-downbeat", r.first_downbeat_s,
+                    "Hand-built grid: time of the first 8-count start (default: the first beat)");
+    cmd->add_option("--meter", r.meter, "Beats per bar (hand-built grid default 4; with --audio, heard)")
+        ->check(CLI::Range(1, 16));
+    cmd->add_option("--tracker", r.tracker, "Beat tracker for --audio")
+        ->check(CLI::IsMember({"choreoseg", "aubio"}))
+        ->capture_default_str();
+    cmd->add_option("--mocap-format", r.mocap.format, "Mocap format")
+        ->check(CLI::IsMember({"auto", "bvh", "dwm-json"}))
+        ->capture_default_str();
+    cmd->add_option("--fps", r.mocap.fps, "Override the mocap frame rate")->check(CLI::PositiveNumber);
+    cmd->add_option("--joint", r.mocap.joints, "Name a body role's joint: ROLE=NAME (e.g. left_elbow=LArm2); repeatable");
+    cmd->add_option("--profile,--body-profile", r.mocap.body_profile,
+                    "Body map profile: JSON {\"left_elbow\": \"NAME\", ...} or the built-in dance-with-melody-23");
+    add_segment_param_options(cmd, r.params);
+}
+
+}  // namespace choreoseg::cli

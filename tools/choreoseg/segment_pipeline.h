@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The one segmentation pipeline behind `segment`, `batch` and `report`: load the take, map
+// its body, hear (or build) the beat grid, align the clocks, detect, fuse. Each command only
+// fills a SegmentRequest and formats the SegmentRun it gets back.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/fusion/method.h"
+#include "choreoseg/fusion/segment_params.h"
+#include "choreoseg/motion/body_map.h"
+#include "choreoseg/motion/detectors.h"
+#include "choreoseg/motion/features.h"
+#include "choreoseg/motion/load.h"
+#include "segment_json.h"
+
+namespace choreoseg::cli {
+
+// Where the take comes from and how to read its body.
+struct MocapSource {
+    std::string path;
+    std::string format = "auto";  // auto, bvh, dwm-json
+    std::optional<double> fps;    // overrides the file's frame rate
+    std::vector<std::string> joints;  // ROLE=NAME overrides
+    std::string body_profile;         // JSON file or a built-in profile name
+};
+
+struct SegmentRequest {
+    MocapSource mocap;
+    // The beat grid: heard from `audio`, read from `grid_file` (a beats JSON), or built by
+    // hand from `bpm` and `first_beat_s` when neither is given.
+    std::string audio;
+    std::string grid_file;
+    std::string tracker = "choreoseg";  // choreoseg or aubio, for `audio`
+    std::optional<double> bpm;          // with audio: the tempo to hold; without: the hand grid's
+    double first_beat_s = 0.0;          // hand grid: a beat that starts an 8-count
+    std::optional<double> first_downbeat_s;
+    std::optional<int> meter;  // beats per bar; the hand grid takes 4 when absent
+    // Clocks: the audio time of mocap frame 0, or the centre of its search.
+    double offset_s = 0.0;
+    bool auto_offset = false;
+    double offset_range_s = 30.0;  // issue 5 default: a take rarely starts later than that
+    std::string method = "okada";
+    fusion::SegmentParams params;
+    // Prefixes the warnings written to stderr (the audio ends early, ...).
+    std::string warning_prefix = "choreoseg segment";
+};
+
+// The grid the take is segmented on, and what was heard to make it.
+struct HeardMusic {
+    audio::BeatGrid grid;
+    nlohmann::json audio = nullptr;  // the beats JSON's "audio" object; null for a hand grid
+    nlohmann::json grid_json;        // the beats JSON
+    std::optional<double> duration_s;
+    std::vector<float> novelty;  // the tracker's onset novelty (empty for a hand grid, --grid)
+    double novelty_rate_hz = 0.0;
+};
+
+// Everything the pipeline computed, for commands that show more than the result.
+struct SegmentRun {
+    motion::LoadedMocap mocap;
+    motion::BodyMap body_map;
+    motion::MotionFeatures features;
+    motion::MotionCandidates candidates;
+    HeardMusic music;
+    SegmentReport report;
+};
+
+// Registers the request's options (grid, clocks, mocap reading, method and every tunable) on
+// a subcommand, so `segment` and `report` accept exactly the same spellings. `mocap.path`
+// (the positional) and the output options stay with each command.
+void add_segment_request_options(CLI::App* cmd, SegmentRequest& request);
+
+// Throws CLI::ValidationError for contradictory or missing choices (no grid at all, both
+// --audio and --grid, an unknown method) and InputError, naming the file, for inputs that
+// cannot be processed.
+SegmentRun run_segment_pipeline(const SegmentRequest& request);
+
+// The take and its body map alone, read the way the pipeline reads them.
+motion::LoadedMocap load_take(const MocapSource& source);
+motion::BodyMap resolve_take_body_map(const MocapSource& source, const motion::Motion& motion);
+
+}  // namespace choreoseg::cli
