@@ -65,15 +65,20 @@ public:
     void add(double t, const std::string& where, std::vector<double>& into) const {
         if (std::isnan(t)) throw TimeListError(where + ": NaN is not a time");
         if (!std::isfinite(t)) throw TimeListError(where + ": infinite time");
-        if (t < 0.0) throw TimeListError(where + ": negative time " + show(t));
+        if (t < options_.min_time_s)
+            throw TimeListError(where + (options_.min_time_s == 0.0 ? ": negative time " + show(t)
+                                                                    : ": time " + show(t) + " is before " +
+                                                                          show(options_.min_time_s) + " s"));
         if (t > options_.max_time_s)
             throw TimeListError(where + ": time " + show(t) + " s is beyond the limit of " +
                                 show(options_.max_time_s) + " s (milliseconds given as seconds?)");
-        if (!into.empty() && !(t > into.back()))
+        if (!options_.sort_times && !into.empty() && !(t > into.back()))
             throw TimeListError(where + ": time " + show(t) + " is not after the previous time " +
                                 show(into.back()) + " (times must increase)");
         into.push_back(t);
     }
+
+    const TimeListOptions& options() const { return options_; }
 
 private:
     const TimeListOptions& options_;
@@ -213,10 +218,14 @@ TimeList parse_csv(const std::vector<Line>& lines, const std::string& name,
             if (header[i] == want) return i;
         return std::nullopt;
     };
-    const auto time_col = column("time_s");
+    // A table of segments gives its starts, and its last end closes the last segment.
+    const bool segments = !column("time_s") && column("start_time_s");
+    const auto time_col = segments ? column("start_time_s") : column("time_s");
+    const auto end_col = segments ? column("end_time_s") : std::nullopt;
     if (!time_col)
         throw TimeListError(located(name, lines.front().number,
-                                    "CSV header has no 'time_s' column"));
+                                    "CSV header has no 'time_s' (or 'start_time_s') column"));
+    std::optional<double> last_end;
     const auto position_col = column("position");
     if (position_col) out.downbeats.emplace();
     for (std::size_t i = 1; i < lines.size(); ++i) {
@@ -229,7 +238,10 @@ TimeList parse_csv(const std::vector<Line>& lines, const std::string& name,
         collect.add(t, where, out.times);
         if (position_col && is_downbeat_position(cells[*position_col], where))
             out.downbeats->push_back(t);
+        if (end_col) last_end = number_field(cells[*end_col], where, "end_time_s");
     }
+    if (last_end && (out.times.empty() || *last_end > out.times.back()))
+        collect.add(*last_end, name + ":" + std::to_string(lines.back().number), out.times);
     return out;
 }
 
@@ -271,13 +283,14 @@ std::vector<double> json_times(const json& array, const std::string& where,
         const json& item = array[i];
         const std::string at = where + "[" + std::to_string(i) + "]";
         const json* value = &item;
+        const std::string& field = collect.options().json_time_field;
         if (item.is_object()) {
-            const auto it = item.find("time_s");
-            if (it == item.end()) throw TimeListError(at + ": object has no \"time_s\"");
+            const auto it = item.find(field);
+            if (it == item.end()) throw TimeListError(at + ": object has no \"" + field + "\"");
             value = &*it;
         }
         if (!value->is_number())
-            throw TimeListError(at + ": expected a number or an object with \"time_s\"");
+            throw TimeListError(at + ": expected a number or an object with \"" + field + "\"");
         collect.add(value->get<double>(), at, times);
     }
     return times;
@@ -377,8 +390,8 @@ const char* format_name(TimeListFormat f) {
     return "unknown";
 }
 
-TimeList parse_time_list(std::string_view text, const std::string& name,
-                         const TimeListOptions& options) {
+namespace {
+TimeList parse_any(std::string_view text, const std::string& name, const TimeListOptions& options) {
     text = without_bom(text);
     if (text.find('\0') != std::string_view::npos)
         throw TimeListError(located(name, line_of_byte(text, text.find('\0')),
@@ -390,6 +403,21 @@ TimeList parse_time_list(std::string_view text, const std::string& name,
     if (lines.empty()) return {};
     if (lines.front().text.find(',') != std::string_view::npos) return parse_csv(lines, name, options);
     return parse_whitespace_lines(lines, name, options);
+}
+
+void sort_unique(std::vector<double>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+}  // namespace
+
+TimeList parse_time_list(std::string_view text, const std::string& name, const TimeListOptions& options) {
+    TimeList out = parse_any(text, name, options);
+    if (options.sort_times) {
+        sort_unique(out.times);
+        if (out.downbeats) sort_unique(*out.downbeats);
+    }
+    return out;
 }
 
 TimeList read_time_list(const std::string& path, const TimeListOptions& options) {

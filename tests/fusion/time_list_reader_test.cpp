@@ -81,6 +81,35 @@ TEST(TimeListReader, JsonArraysOfNumbersOrObjectsAndAnotherKey) {
     EXPECT_EQ(l.times, (Times{1.25, 2.5}));
 }
 
+// A segment JSON holds both clocks; which one is read is the caller's choice.
+TEST(TimeListReader, ObjectsMayHoldTheirTimeUnderAnotherField) {
+    fu::TimeListOptions audio;
+    audio.json_key = "boundaries";
+    audio.json_time_field = "audio_time_s";
+    audio.min_time_s = -10.0;
+    const std::string seg = R"({"boundaries": [{"time_s": 0.5, "audio_time_s": -0.25}, {"time_s": 2, "audio_time_s": 1.25}]})";
+    EXPECT_EQ(parse(seg, audio).times, (Times{-0.25, 1.25}));
+    EXPECT_EQ(error_of(R"({"boundaries": [{"time_s": 1}]})", audio), "t.txt: boundaries[0]: object has no \"audio_time_s\"");
+    audio.min_time_s = 0.0;
+    EXPECT_EQ(error_of(seg, audio), "t.txt: boundaries[0]: negative time -0.25");
+}
+
+TEST(TimeListReader, SortedOnRequestWithRepeatsDropped) {
+    fu::TimeListOptions sorted;
+    sorted.sort_times = true;
+    EXPECT_EQ(parse("2\n1\n2\n0.5\n", sorted).times, (Times{0.5, 1, 2}));
+    EXPECT_EQ(error_of("2\n-1\n", sorted), "t.txt:2: negative time -1");
+}
+
+// The Dance-with-Melody truth tables list segments: their starts and the last one's end.
+TEST(TimeListReader, CsvOfSegmentsGivesTheStartsAndTheLastEnd) {
+    const auto l = parse("# derived\nindex,start_time_s,end_time_s\n0,6.24,11.94\n1,11.94,13.84\n");
+    EXPECT_EQ(l.times, (Times{6.24, 11.94, 13.84}));
+    // time_s wins when both are there: it is the event list itself.
+    EXPECT_EQ(parse("time_s,start_time_s,end_time_s\n1,0,5\n").times, (Times{1}));
+    EXPECT_EQ(error_of("start_time_s,end_time_s\n1,x\n"), "t.txt:2: end_time_s 'x' is not a number");
+}
+
 TEST(TimeListReader, EmptyOrCommentOnlyFilesHoldNoTimes) {
     EXPECT_TRUE(parse("").times.empty());
     EXPECT_TRUE(parse("# nothing here\n\n").times.empty());
@@ -104,7 +133,7 @@ TEST(TimeListReader, ErrorsNameTheFileAndLine) {
 }
 
 TEST(TimeListReader, CsvErrors) {
-    EXPECT_EQ(error_of("# made by hand\ntime,label\n1,a\n"), "t.txt:2: CSV header has no 'time_s' column");
+    EXPECT_EQ(error_of("# made by hand\ntime,label\n1,a\n"), "t.txt:2: CSV header has no 'time_s' (or 'start_time_s') column");
     EXPECT_EQ(error_of("time_s,label\n1,a\n2\n"), "t.txt:3: 1 cells, the header has 2");
     EXPECT_EQ(error_of("time_s,label\n1,a\nx,b\n"), "t.txt:3: time_s 'x' is not a number");
 }

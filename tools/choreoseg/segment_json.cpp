@@ -8,6 +8,7 @@
 
 #include "choreoseg/cli_common.h"
 #include "choreoseg/fusion/boundary.h"
+#include "choreoseg/fusion/time_list_reader.h"
 
 namespace choreoseg::cli {
 
@@ -151,127 +152,28 @@ std::optional<audio::BeatGrid> grid_from_json(const json& j) {
     return g;
 }
 
-namespace {
-std::string trim(const std::string& s) {
-    const auto a = s.find_first_not_of(" \t\r");
-    if (a == std::string::npos) return "";
-    const auto b = s.find_last_not_of(" \t\r");
-    return s.substr(a, b - a + 1);
-}
-
-std::vector<std::string> split(const std::string& s, char sep) {
-    std::vector<std::string> out;
-    std::string cur;
-    std::istringstream ss(s);
-    while (std::getline(ss, cur, sep)) out.push_back(trim(cur));
-    if (!s.empty() && s.back() == sep) out.push_back("");
-    return out;
-}
-
-bool parse_number(const std::string& s, double& v) {
-    if (s.empty()) return false;
-    std::size_t used = 0;
-    try {
-        v = std::stod(s, &used);
-    } catch (const std::exception&) {
-        return false;
-    }
-    return used == s.size() && std::isfinite(v);
-}
-
-BoundaryFile from_json(const std::string& path, const json& j, const std::string& timeline) {
-    BoundaryFile f;
-    if (j.is_array()) {
-        f.times_s = numbers(j);
-        if (f.times_s.size() != j.size())
-            throw InputError(path + ": expected an array of times in seconds");
-        return f;
-    }
-    if (!j.is_object() || !j.contains("boundaries") || !j["boundaries"].is_array())
-        throw InputError(path + ": JSON without a \"boundaries\" array");
-    const char* key = timeline == "mocap" ? "time_s" : "audio_time_s";
-    for (const auto& b : j["boundaries"]) {
-        if (b.is_number())
-            f.times_s.push_back(b.get<double>());
-        else if (b.is_object() && b.contains(key) && b[key].is_number())
-            f.times_s.push_back(b[key].get<double>());
-        else
-            throw InputError(path + ": a boundary without a numeric \"" + key + "\"");
-    }
-    if (j.contains("grid")) f.grid = grid_from_json(j["grid"]);
-    return f;
-}
-
-BoundaryFile from_text(const std::string& path, std::istream& in) {
-    BoundaryFile f;
-    std::string line;
-    std::size_t line_no = 0;
-    long time_col = -1, end_col = -1;
-    char sep = ',';
-    double last_end = NAN;
-    while (std::getline(in, line)) {
-        ++line_no;
-        line = trim(line);
-        if (line.empty() || line[0] == '#') continue;
-        if (time_col < 0 && end_col < 0) {
-            sep = line.find(',') != std::string::npos ? ',' : '\t';
-            const auto cols = split(line, sep);
-            double v;
-            if (!parse_number(cols[0], v)) {  // a header line
-                for (std::size_t c = 0; c < cols.size(); ++c) {
-                    if (cols[c] == "time_s" || (cols[c] == "start_time_s" && time_col < 0))
-                        time_col = static_cast<long>(c);
-                    if (cols[c] == "end_time_s") end_col = static_cast<long>(c);
-                }
-                if (time_col < 0)
-                    throw InputError(path + ":" + std::to_string(line_no) +
-                                     ": no time_s column in the header");
-                if (cols[static_cast<std::size_t>(time_col)] == "time_s") end_col = -1;
-                continue;
-            }
-            time_col = 0;  // a bare list: the first column is the time
-        }
-        const auto cols = split(line, sep);
-        double v;
-        if (static_cast<std::size_t>(time_col) >= cols.size() ||
-            !parse_number(cols[static_cast<std::size_t>(time_col)], v))
-            throw InputError(path + ":" + std::to_string(line_no) +
-                             ": not a time in seconds: " + line);
-        f.times_s.push_back(v);
-        if (end_col >= 0 && static_cast<std::size_t>(end_col) < cols.size())
-            parse_number(cols[static_cast<std::size_t>(end_col)], last_end);
-    }
-    // Segment tables (start_time_s, end_time_s): the end of the last segment is a boundary too.
-    if (end_col >= 0 && std::isfinite(last_end) &&
-        (f.times_s.empty() || last_end > f.times_s.back()))
-        f.times_s.push_back(last_end);
-    return f;
-}
-}  // namespace
-
 BoundaryFile read_boundary_file(const std::string& path, const std::string& timeline) {
     require_readable_file(path);
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    const std::string text = ss.str();
-    const auto first = text.find_first_not_of(" \t\r\n");
-    if (first == std::string::npos) throw InputError(path + ": empty file");
+    fusion::TimeListOptions options;
+    options.json_key = "boundaries";
+    // On the audio clock a take that starts before its music has boundaries before 0.
+    options.json_time_field = timeline == "mocap" ? "time_s" : "audio_time_s";
+    options.min_time_s = timeline == "mocap" ? 0.0 : -options.max_time_s;
+    options.sort_times = true;
     BoundaryFile f;
-    if (text[first] == '{' || text[first] == '[') {
-        json j;
-        try {
-            j = json::parse(text);
-        } catch (const json::parse_error& e) {
-            throw InputError(path + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
-        }
-        f = from_json(path, j, timeline);
-    } else {
-        std::istringstream lines(text);
-        f = from_text(path, lines);
+    fusion::TimeList list;
+    try {
+        list = fusion::read_time_list(path, options);
+    } catch (const fusion::TimeListError& e) {
+        throw InputError(e.what());
     }
-    std::sort(f.times_s.begin(), f.times_s.end());
+    f.times_s = std::move(list.times);
+    if (list.format == fusion::TimeListFormat::Json) {
+        // A segment JSON carries the grid its boundaries were snapped to (for beat tolerances).
+        std::ifstream in(path, std::ios::binary);
+        const json j = json::parse(in, nullptr, false);
+        if (j.is_object() && j.contains("grid")) f.grid = grid_from_json(j["grid"]);
+    }
     return f;
 }
 

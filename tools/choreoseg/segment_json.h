@@ -42,10 +42,12 @@ nlohmann::json manual_grid_json(const audio::BeatGrid& grid);
 // Reads the beats JSON back into a grid (what `eval boundaries` needs for beat tolerances).
 std::optional<audio::BeatGrid> grid_from_json(const nlohmann::json& grid_json);
 
-// Boundary times from a file: our segment JSON (`audio_time_s`, or `time_s` with
-// timeline "mocap"), a JSON array of numbers, a list of times (one per line, '#' comments),
-// or a CSV whose header has `time_s` (or `start_time_s`: segment starts, plus the last
-// `end_time_s`). Throws InputError naming the file (and line).
+// Boundary times from a file, read by fusion's time-list reader (so its size, line and
+// nesting limits apply): our segment JSON (`audio_time_s`, or `time_s` with timeline
+// "mocap"), a JSON array of numbers, a list of times (one per line, '#' comments), an
+// Audacity label track, or a CSV whose header has `time_s` (or `start_time_s`: segment
+// starts, plus the last `end_time_s`). Times come back sorted. Throws InputError naming the
+// file (and line).
 struct BoundaryFile {
     std::vector<double> times_s;
     std::optional<audio::BeatGrid> grid;  // when the file carries one

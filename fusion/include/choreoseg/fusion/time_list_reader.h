@@ -4,7 +4,8 @@
 //   - one time per line                                  (mir_eval / MIREX event files)
 //   - `time<TAB or spaces>position`, position 1 = downbeat (GTZAN / Ballroom .beats)
 //   - `start<TAB>end<TAB>label`                           (Audacity label track; start is used)
-//   - CSV whose header has a `time_s` column, optionally `position`
+//   - CSV whose header has a `time_s` column, optionally `position`; or a table of segments
+//     with `start_time_s` (and `end_time_s`): the starts, then the last segment's end
 //   - JSON: an array of numbers or of objects with "time_s", or an object holding such an
 //     array under a key (default "beats"), e.g. `choreoseg beats` output; its "downbeats"
 //     array and "tempo": {"bpm"} are read too.
@@ -34,6 +35,16 @@ const char* format_name(TimeListFormat f);
 struct TimeListOptions {
     // JSON objects hold their event list under this key ("beats"; "boundaries" for eval boundaries).
     std::string json_key = "beats";
+    // Objects in a JSON list hold their time under this key; "audio_time_s" reads a segment
+    // JSON's boundaries on the audio clock instead of the mocap clock.
+    std::string json_time_field = "time_s";
+    // Times before this are refused. Events of a recording start at 0; boundaries on the audio
+    // clock of a take that starts before its music may lie before it.
+    double min_time_s = 0.0;
+    // Beat lists must increase (a step back is a typo that would corrupt every metric); a set
+    // of boundaries written by hand may come in any order, so it can be sorted instead, exact
+    // repeats dropped.
+    bool sort_times = false;
     // Files beyond this size are refused before reading: an annotation is kilobytes, and a
     // mistaken argument (an audio file, a disk image) must not be slurped into memory.
     std::size_t max_file_bytes = std::size_t{64} << 20;
@@ -47,7 +58,7 @@ struct TimeListOptions {
 
 struct TimeList {
     TimeListFormat format = TimeListFormat::Lines;
-    std::vector<double> times;  // seconds, finite, non-negative, strictly increasing
+    std::vector<double> times;  // seconds, finite, >= min_time_s, strictly increasing
     // Present when the file marks downbeats (positions, a CSV `position` column, JSON
     // "downbeats"); always a subset of `times` for the positional formats.
     std::optional<std::vector<double>> downbeats;
