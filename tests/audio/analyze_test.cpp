@@ -237,3 +237,35 @@ TEST(AnalyzeSamples, InconsistentOptionsAreRejected) {
     o.max_bpm = 100;
     EXPECT_THROW(run(x, 8000, o), std::invalid_argument);
 }
+
+TEST(AnalyzeSamples, SyncopatedAccentsDoNotPullTheLocalTempoToFourThirds) {
+    // A rumba-like bar for the first 20 s: a faint pulse on every beat, loud hits at 0, 1.5 and
+    // 2.5 beats (intervals 1.5, 1, 1.5), whose mean interval is 4/3 of the beat. Then 12 s of
+    // plain beats. The local tempo must stay at the beat's metrical level (DANCE_R_2's rumba was
+    // tracked at 1.5, 1, 1.5 beat intervals when it could wander half an octave).
+    const int rate = 44100;
+    const double T = 60.0 / 87;
+    const auto beats = steady_beats(87, 0.5, 31.5);
+    std::vector<float> x(static_cast<std::size_t>(32 * rate), 0.0f);
+    std::mt19937 rng(3);
+    for (double t : beats) {
+        add_kick(x, rate, t, t < 20.0 ? 0.08f : 0.6f);
+        add_hat(x, rate, t, 0.05f, rng);
+    }
+    for (double bar = 0.5; bar < 20.0; bar += 4 * T)
+        for (double pos : {0.0, 1.5, 2.5}) {
+            add_kick(x, rate, bar + pos * T, 1.0f);
+            add_hat(x, rate, bar + pos * T, 0.6f, rng);
+        }
+    const auto a = run(x, rate);
+    // Which of the two phases the pulse is heard on is the anti-phase check's business; what
+    // must hold is the metrical level: beat intervals of one period, not 1.5, 1, 1.5.
+    std::size_t regular = 0, all = 0;
+    for (std::size_t i = 1; i < a.grid.beats.size(); ++i) {
+        if (a.grid.beats[i - 1] < 2.0 || a.grid.beats[i] > 19.0) continue;
+        ++all;
+        if (std::abs((a.grid.beats[i] - a.grid.beats[i - 1]) / T - 1.0) < 0.15) ++regular;
+    }
+    ASSERT_GT(all, 15u);
+    EXPECT_GE(static_cast<double>(regular) / static_cast<double>(all), 0.9);
+}
