@@ -4,8 +4,12 @@
 
 Truth: the ChoreoNet choreographic-unit (CAU) boundaries laid on the music timeline
 (../shared/data/dance_with_melody/derived_cau_boundaries/*.cau.csv: every unit start plus the
-last unit's end), restricted to the part of the music the take covers. Clock sync as the data's
-SOURCES.md gives it: mocap frame k <-> audio (start_position + k)/25 s, so offset = start/25.
+last unit's end), restricted to the part of the music the take covers. Clocks: the skeleton's
+frames span the choreography, frame k <-> audio start/25 + k * (end - start) / (25 * frames) s,
+so offset = start/25 and fps = frames * 25 / (end - start) (26.3 fps for C_2, 18.3 for R_2,
+5.9 for W_1; `--diagnose` shows why: the mocap's foot rhythm is exactly 4 beats = 50 frames on
+both 4/4 dances under this clock). `--sync 25fps` keeps the third-party loader's
+(start + k)/25 s instead (the waltz spans its choreography either way).
 
 Two beat grids, reported separately:
   audio       the grid `choreoseg beats` hears in the dance's mp3 (what a user gets);
@@ -13,11 +17,11 @@ Two beat grids, reported separately:
               8-counts from the first unit's start): a perfect grid, as the paper had.
 Precision / recall / F1 with one-to-one matching at +-0.5 beat (of the annotation period).
 
-The waltz (W_1) is 3/4 and its skeleton is subsampled (340 frames over 57.6 s of choreography):
-it runs with --fps 25*340/1439 and is reported apart from the 4/4 mean.
+The waltz (W_1) is 3/4 and is reported apart from the 4/4 mean.
 
 Usage: /usr/bin/python3 tools/accuracy/segmentation_table.py [--bin build/choreoseg]
        [--data DIR (default: ../shared/data beside the checkout)] [--markdown] [--extra "--min-segment-beats 2 ..."]
+       [--sync span|25fps] [--diagnose]
 """
 import argparse
 import json
@@ -28,7 +32,7 @@ import sys
 import tempfile
 
 METHODS = ["okada", "okada-paper", "beats8", "beats4", "symmetry", "footsteps", "shiratori"]
-DANCES = [  # name, meter, fps override (None = the file's 25 fps)
+DANCES = [  # name, meter, fps with --sync 25fps (None = the file's 25 fps)
     ("DANCE_C_2", 4, None),
     ("DANCE_R_2", 4, None),
     ("DANCE_W_1", 3, 25.0 * 340 / 1439),
@@ -36,15 +40,16 @@ DANCES = [  # name, meter, fps override (None = the file's 25 fps)
 
 
 def read_cau(path):
-    """(start_pos, beat_period_s, truth times) from a derived .cau.csv."""
+    """(start_pos, end_pos, beat_period_s, truth times) from a derived .cau.csv."""
     text = open(path).read()
     start = int(re.search(r"start_pos=(\d+)", text).group(1))
+    end = int(re.search(r"end_pos=(\d+)", text).group(1))
     period = float(re.search(r"beat_period_s=([0-9.]+)", text).group(1))
     rows = [l.split(",") for l in text.splitlines() if l and not l.startswith("#")]
     header, rows = rows[0], rows[1:]
     s, e = header.index("start_time_s"), header.index("end_time_s")
     times = [float(r[s]) for r in rows] + [float(rows[-1][e])]
-    return start, period, times
+    return start, end, period, times
 
 
 def annotation_grid(start_s, period, meter, until_s):
@@ -80,6 +85,83 @@ def score(truth, pred, tol):
     return p, r, (2 * p * r / (p + r) if p + r else 0.0)
 
 
+def diagnose(args, dwm, tmp):
+    """The clocks behind the table, in numbers: how the mocap, the truth's constant-tempo grid
+    and the heard beats line up on each dance (docs/segmentation-accuracy.md, "Diagnosis")."""
+    import numpy as np
+
+    def vector_strength(times, grid_start, period):
+        z = np.exp(2j * np.pi * (np.asarray(times) - grid_start) / period)
+        return abs(z.mean()), np.angle(z.mean()) / (2 * np.pi)
+
+    for dance, meter, _ in DANCES:
+        start, end, period, truth_all = read_cau(os.path.join(dwm, "derived_cau_boundaries", dance + ".cau.csv"))
+        skel = os.path.join(dwm, dance, "skeletons.json")
+        j = json.load(open(skel))
+        frames = j["length"]
+        s0, span_s = start / 25.0, (end - start) / 25.0
+        print(f"== {dance} ({meter}/4): {frames} frames; choreography {s0:.2f}-{end / 25:.2f} s, "
+              f"{span_s / period:.1f} annotated beats of {period:.4f} s")
+        # 1. The mocap's own clock: the period of foot speed, in frames.
+        pos = np.array(j["skeletons"]) + np.array(j["center"])[:, None, :]
+        feet = np.linalg.norm(np.diff(pos, axis=0), axis=2)[:, [9, 10, 11, 18, 19, 20]].sum(1)
+        x = feet - np.convolve(feet, np.ones(51) / 51, "same")
+        x -= x.mean()
+        ac = np.correlate(x, x, "full")[len(x) - 1:]
+        ac /= ac[0]
+        lag = max(range(6, min(120, len(ac) - 1)), key=lambda l: ac[l] if ac[l] >= ac[l - 1] and ac[l] >= ac[l + 1] else -9)
+        fpb_span = frames / (span_s / period)
+        print(f"   mocap: foot-speed period {lag} frames = {lag / fpb_span:.2f} beats if the frames span the "
+              f"choreography ({fpb_span:.2f} frames/beat, {frames / span_s:.2f} fps), "
+              f"{lag / (25 * period):.2f} beats at 25 fps")
+        # 2. Motion cues against the truth's grid under both clocks.
+        for sync, fps in (("25fps", 25.0), ("span", frames / span_s)):
+            if dance == "DANCE_W_1" and sync == "25fps":
+                continue
+            out = os.path.join(tmp, f"{dance}.{sync}.inspect.json")
+            run([args.bin, "inspect", skel, "--fps", str(fps), "-o", out])
+            det = json.load(open(out))["detectors"]
+            cells = []
+            for key in ("footsteps", "motion_beats"):
+                t = [c["time_s"] + s0 for c in det[key]["candidates"]]
+                r, ph = vector_strength(t, s0, period)
+                cells.append(f"{key} {r:.2f} (phase {ph:+.2f})")
+            print(f"   vector strength vs the truth's grid, sync {sync}: " + ", ".join(cells))
+        # 3. The heard beats against the truth's constant-tempo grid, over the choreography.
+        g = os.path.join(tmp, dance + ".audio.json")
+        if not os.path.exists(g):
+            run([args.bin, "beats", os.path.join(dwm, dance, "audio.mp3"), "-o", g])
+        grid = json.load(open(g))
+        beats = np.array(grid["beats"])
+        n_ann = int(round(span_s / period))
+        ann = s0 + period * np.arange(n_ann + 1)
+        near = np.array([beats[np.argmin(abs(beats - a))] for a in ann])
+        dev = (near - ann) / period
+        inside = beats[(beats >= s0 - period / 2) & (beats <= s0 + span_s + period / 2)]
+        ibi = np.diff(inside)
+        print(f"   tracker {grid['tempo']['bpm']:.2f} bpm vs truth {60 / period:.2f} bpm; {len(inside)} heard beats "
+              f"for {n_ann + 1} annotated; IBIs >15% off their median: {np.mean(abs(ibi / np.median(ibi) - 1) > 0.15):.0%}; "
+              f"annotated beats with a heard beat within 0.25 beat: {np.mean(abs(dev) <= 0.25):.0%}")
+        blocks = [f"{np.median(dev[k:k + 16]):+.2f}" for k in range(0, len(dev), 16)]
+        print("   heard - truth grid, median per 16 beats (beats): " + " ".join(blocks))
+        # 4. Where the tracker's 8-counts fall on the truth's grid, and the truth on the tracker's.
+        ec = np.array([t for t in grid["eight_counts"] if s0 - period / 2 <= t <= s0 + span_s + period / 2])
+        ph8 = np.round(((ec - s0) / period) % (2 * meter), 1)
+        print(f"   tracker 8-count starts, in truth beats mod {2 * meter}: " + " ".join(f"{v:g}" for v in ph8))
+        truth = [t for t in truth_all if t <= s0 + span_s + 1e-6]
+        idx = np.interp(truth, beats, np.arange(len(beats)))
+        e8 = np.array([i for i, t in enumerate(beats) if t in set(grid["eight_counts"])])
+        rel = []
+        for i in idx:
+            prev = e8[e8 <= i + 0.5]
+            rel.append((i - prev[-1]) if len(prev) else float("nan"))
+        rel = np.array(rel)
+        hist8 = np.bincount(np.round(rel[~np.isnan(rel)]).astype(int) % (2 * meter), minlength=2 * meter)
+        frac = np.abs(rel - np.round(rel))
+        print(f"   truth boundaries on the tracker's grid: beats after its 8-count start (mod {2 * meter}) "
+              f"histogram {hist8.tolist()}; {np.mean(frac <= 0.25):.0%} within 0.25 beat of a heard beat")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     here = os.path.dirname(os.path.abspath(__file__))
@@ -89,19 +171,28 @@ def main():
     ap.add_argument("--extra", default="", help="extra flags for every segment run")
     ap.add_argument("--grids", default="annotation,audio")
     ap.add_argument("--no-auto-offset", action="store_true")
+    ap.add_argument("--diagnose", action="store_true",
+                    help="print how mocap, truth grid and heard beats line up, instead of the table")
+    ap.add_argument("--sync", choices=["span", "25fps"], default="span",
+                    help="span: the skeleton's frames span the choreography [start, end] (default); "
+                         "25fps: the third-party loader's (start + k)/25 s (waltz still spans)")
     args = ap.parse_args()
     dwm = os.path.join(args.data, "dance_with_melody")
     if not os.path.isdir(dwm):
         sys.exit("no Dance-with-Melody data at " + dwm)
     tmp = tempfile.mkdtemp(prefix="choreoseg-segacc-")
+    if args.diagnose:
+        return diagnose(args, dwm, tmp)
     results = {}  # (grid, dance, method) -> (P, R, F)
     offsets = {}
     for dance, meter, fps in DANCES:
-        start, period, truth_all = read_cau(os.path.join(dwm, "derived_cau_boundaries", dance + ".cau.csv"))
+        start, end, period, truth_all = read_cau(os.path.join(dwm, "derived_cau_boundaries", dance + ".cau.csv"))
         offset = start / 25.0
         skel = os.path.join(dwm, dance, "skeletons.json")
         mp3 = os.path.join(dwm, dance, "audio.mp3")
         frames = json.load(open(skel))["length"]
+        if args.sync == "span":
+            fps = frames * 25.0 / (end - start)
         take_s = (frames - 1) / (fps or 25.0)
         lo, hi = offset, offset + take_s
         truth = [t for t in truth_all if lo - 1e-6 <= t <= hi + 1e-6]
