@@ -9,6 +9,7 @@ SegmentParams paper_params(SegmentParams p) {
     p.downbeat_window_beats = 0.0;
     p.drop_unsnapped_footsteps = false;
     p.min_cues = 1;
+    p.off_bar_min_cues = 1;
     return p;
 }
 

@@ -219,3 +219,17 @@ TEST(Segment, MinCuesTwoKeepsOnlyBoundariesWhereCuesAgree) {
     EXPECT_EQ(test::beat_indices(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, p).boundaries),
               (std::vector<std::size_t>{0, 8, 10, 16, 24, 32}));
 }
+
+TEST(Segment, OffBarMinCuesTwoDropsLoneCuesOffTheBarLinesOnly) {
+    Dance d;
+    d.mc.symmetry.push_back({frame_at_beat(10.0), true, 2.0});
+    d.mc.footsteps.push_back({frame_at_beat(10.0), motion::Side::Left});  // off the bar, agreeing
+    d.mc.symmetry.push_back({frame_at_beat(20.0), true, 2.0});            // on a bar line, alone
+    d.mc.symmetry.push_back({frame_at_beat(26.0), true, 2.0});            // off the bar, alone
+    fusion::SegmentParams p;
+    EXPECT_EQ(test::beat_indices(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, p).boundaries),
+              (std::vector<std::size_t>{0, 8, 10, 16, 20, 24, 26, 32}));
+    p.off_bar_min_cues = 2;
+    EXPECT_EQ(test::beat_indices(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, p).boundaries),
+              (std::vector<std::size_t>{0, 8, 10, 16, 20, 24, 32}));
+}

@@ -187,6 +187,7 @@ nlohmann::json params_json(const SegmentOptions& o, const fusion::SegmentParams&
             {"downbeat_window_beats", p.downbeat_window_beats},
             {"drop_unsnapped_footsteps", p.drop_unsnapped_footsteps},
             {"min_cues", p.min_cues},
+            {"off_bar_min_cues", p.off_bar_min_cues},
             {"auto_offset", o.auto_offset},
             {"offset_range_s", o.offset_range_s}};
 }
@@ -390,6 +391,9 @@ void add_segment_command(CLI::App& app, CommandRunner& selected) {
     cmd->add_option(
            "--min-cues", p.min_cues,
            "okada: cues (symmetry, footstep) a boundary off the 8-counts needs (default 1)")
+        ->check(CLI::Range(1, 2));
+    cmd->add_option("--off-bar-min-cues", p.off_bar_min_cues,
+                    "okada: cues a boundary off the bar lines needs (default 1)")
         ->check(CLI::Range(1, 2));
     cmd->callback([o, &selected] { selected = [o] { return run(*o); }; });
 }

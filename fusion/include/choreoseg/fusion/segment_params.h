@@ -45,6 +45,10 @@ struct SegmentParams {
     // Our addition: a boundary that is not an 8-count needs this many distinct cues (symmetry,
     // footstep) agreeing on its beat. 1 = any cue (the paper).
     int min_cues = 1;
+
+    // Our addition: a boundary off the bar lines (neither an 8-count nor a downbeat) needs
+    // this many distinct cues agreeing on its beat. 1 = any cue (the paper).
+    int off_bar_min_cues = 1;
 };
 
 // The paper's rules exactly, without our additions (`--method okada-paper`).
