@@ -158,6 +158,42 @@ def diagnose(args, dwm, tmp):
         rel = np.array(rel)
         hist8 = np.bincount(np.round(rel[~np.isnan(rel)]).astype(int) % (2 * meter), minlength=2 * meter)
         frac = np.abs(rel - np.round(rel))
+        # 5. How much is the bar phase: bar lines of the heard grid started on each of its beats,
+        # and the heard beat nearest each of the truth grid's bar lines (a phase oracle).
+        tr = [t for t in truth_all if t <= s0 + span_s + 1e-6]
+        lo, hi = s0 - 1e-6, s0 + span_s + period / 2
+        first = e8[0] if len(e8) else 0
+        cells = []
+        for k in range(meter):
+            bars = [t for t in beats[(first + k) % meter::meter] if lo <= t <= hi]
+            cells.append(f"+{k}: {score(tr, bars, 0.5 * period)[2]:.2f}")
+        ann_bars = ann[::meter]
+        nearest_bars = [beats[np.argmin(abs(beats - a))] for a in ann_bars]
+        print(f"   beats4 F1 on the heard grid, bar lines shifted by k beats: {', '.join(cells)}; "
+              f"truth-grid bars {score(tr, list(ann_bars), 0.5 * period)[2]:.2f}; "
+              f"heard beat nearest each truth bar line {score(tr, nearest_bars, 0.5 * period)[2]:.2f}")
+        # 6. Can the motion tell unit-start bar lines from the others? Pose change across each
+        # mid-8-count bar line (mean per-beat pose features of the 2 beats after minus the 2 before).
+        fpb = frames / (span_s / period)
+        rel_pos = np.array(j["skeletons"])
+        pick = [2, 3, 12, 5, 14, 9, 18, 0]  # pelvis, shoulders, wrists, ankles, head
+        speed = np.linalg.norm(np.diff(pos, axis=0), axis=2)
+        feats = []
+        for b in range(int(frames / fpb)):
+            a, z = int(round(b * fpb)), int(round((b + 1) * fpb))
+            P = rel_pos[a:z]
+            d = [np.linalg.norm(P[:, p] - P[:, q], axis=1).mean() for i, p in enumerate(pick) for q in pick[i + 1:]]
+            feats.append(np.concatenate([d, speed[a:min(z, len(speed))].mean(0)]))
+        F = np.array(feats)
+        F = (F - F.mean(0)) / (F.std(0) + 1e-9)
+        starts = {int(round((t - s0) / period)) for t in truth_all}
+        mid = [b for b in range(meter, len(F) - 2) if b % (2 * meter) == meter]
+        nov = {b: np.linalg.norm(F[b:b + 2].mean(0) - F[b - 2:b].mean(0)) for b in mid}
+        pos_n = [nov[b] for b in mid if b in starts]
+        neg_n = [nov[b] for b in mid if b not in starts]
+        if pos_n and neg_n:
+            auc = np.mean([1.0 if p > q else 0.5 if p == q else 0.0 for p in pos_n for q in neg_n])
+            print(f"   mid-8-count bar lines: {len(pos_n)} unit starts, {len(neg_n)} not; pose-change AUC {auc:.2f} (0.5 = no information)")
         print(f"   truth boundaries on the tracker's grid: beats after its 8-count start (mod {2 * meter}) "
               f"histogram {hist8.tolist()}; {np.mean(frac <= 0.25):.0%} within 0.25 beat of a heard beat")
 
