@@ -192,6 +192,9 @@ OffsetEstimate estimate_offset(const std::vector<double>& beats,
             any = true;
         }
     }
+    out.whole_beat_margin =
+        out.score > 0.0 ? std::clamp((out.score - out.runner_up_score) / out.score, 0.0, 1.0)
+                        : 0.0;
     // Chance: the mean kernel value for a uniformly random beat phase in [-0.5, 0.5] beats.
     const double chance = s.kernel_beats * std::sqrt(2.0 * std::numbers::pi) *
                           std::erf(0.5 / (s.kernel_beats * std::numbers::sqrt2));

@@ -31,6 +31,9 @@ TEST(OffsetEstimation, RecoversTheOffsetOfEventsOnBeats) {
     EXPECT_NEAR(e.offset_s, true_offset, 0.02);
     EXPECT_GT(e.confidence, 0.8);
     EXPECT_LT(e.runner_up_score, e.score);
+    // The drift leaves only this offset with every event on a beat: a clear margin.
+    EXPECT_GT(e.whole_beat_margin, 0.3);
+    EXPECT_NEAR(e.whole_beat_margin, (e.score - e.runner_up_score) / e.score, 1e-12);
 }
 
 TEST(OffsetEstimation, RandomPhaseGivesLowConfidence) {
@@ -54,6 +57,7 @@ TEST(OffsetEstimation, ConstantTempoIsAmbiguousByWholeBeatsAndSaysSo) {
     const auto e = fusion::estimate_offset(beats, events, s);
     EXPECT_NEAR(e.offset_s, 2.1, 0.01);  // the whole-beat shift nearest the centre
     EXPECT_NEAR(e.runner_up_score, e.score, 1e-6);
+    EXPECT_LT(e.whole_beat_margin, 1e-6);  // ... and the margin says the whole beat is a guess
 }
 
 TEST(OffsetEstimation, RejectsUnusableInput) {

@@ -253,7 +253,9 @@ def main():
                 src = ["--audio", mp3] if gname == "audio" else ["--grid", g]
                 run(base + src + ["--auto-offset", "-o", out])
                 j = json.load(open(out))
-                offsets[(gname, dance)] = (offset, j["offset_s"], j["offset_estimate"]["confidence"], period)
+                est = j["offset_estimate"]
+                offsets[(gname, dance)] = (offset, j["offset_s"], est["confidence"],
+                                           est.get("whole_beat_margin", float("nan")), period)
         print(f"# {dance}: {len(truth)} truth boundaries in the take (audio {lo:.2f}-{hi:.2f} s), "
               f"beat {period:.3f} s", file=sys.stderr)
 
@@ -298,11 +300,11 @@ def main():
     if offsets:
         print(f"\n{'### ' if args.markdown else ''}--auto-offset (search +-30 s around 0)\n")
         if args.markdown:
-            print("| grid | dance | given offset s | estimated s | error (beats) | confidence |")
-            print("|---|---|---|---|---|---|")
-        for (gname, dance), (given, est, conf, period) in offsets.items():
+            print("| grid | dance | given offset s | estimated s | error (beats) | confidence | whole-beat margin |")
+            print("|---|---|---|---|---|---|---|")
+        for (gname, dance), (given, est, conf, margin, period) in offsets.items():
             err = (est - given) / period
-            row = [gname, dance, f"{given:.3f}", f"{est:.3f}", f"{err:+.2f}", f"{conf:.2f}"]
+            row = [gname, dance, f"{given:.3f}", f"{est:.3f}", f"{err:+.2f}", f"{conf:.2f}", f"{margin:.2f}"]
             print("| " + " | ".join(row) + " |" if args.markdown else sep.join(f"{c:>12}" for c in row))
 
 

@@ -290,6 +290,7 @@ int run(const SegmentOptions& o) {
                                            {"score", e.score},
                                            {"runner_up_offset_s", e.runner_up_offset_s},
                                            {"runner_up_score", e.runner_up_score},
+                                           {"whole_beat_margin", e.whole_beat_margin},
                                            {"used_envelopes", envelopes}};
     }
     check_overlap(o, music, r.offset_s, take_s);

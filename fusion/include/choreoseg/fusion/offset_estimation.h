@@ -41,6 +41,12 @@ struct OffsetEstimate {
     // score close to `score` there means the whole-beat phase is ambiguous.
     double runner_up_offset_s = 0.0;
     double runner_up_score = 0.0;
+    // (score - runner_up_score) / score, in [0, 1]: how clearly the best alignment beats every
+    // other one at least half a beat away. Near 0 the whole-beat shift is a guess even when
+    // `confidence` (beat phase only) is high: motion events repeat with the beat, so only the
+    // activity envelopes can tell whole beats apart, and on time-normalised takes (Dance with
+    // Melody) they cannot.
+    double whole_beat_margin = 0.0;
 };
 
 // motion_events_s are mocap times (weight-effort minima, footfalls); audio_beats_s audio time,
