@@ -188,6 +188,9 @@ std::vector<double> TempoEstimator::local_period(const std::vector<float>& novel
             e[i] = std::max(0.0, comb(acf, 60.0 * fps_ / grid[i], 2));
             mx = std::max(mx, e[i]);
         }
+        const double held = std::clamp(comb(acf, T0, 2) / mx, 0.0, 1.0);
+        for (std::size_t i = 0; i < grid.size(); ++i)
+            if (std::abs(std::log2(grid[i] / bpm)) > p_.local_free_octaves) e[i] *= 1.0 - held;
         for (auto& v : e) v = std::log(0.05 + v / mx);  // floor: a weak window cannot veto
         emis.push_back(std::move(e));
         centres.push_back(a + win / 2);

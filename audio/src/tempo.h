@@ -20,10 +20,13 @@ struct TempoParams {
     double min_periodicity = 0.12;
     double local_window_s = 8.0;              // local tempo window: two bars at 60 BPM
     double local_hop_s = 1.0;                 // local tempo resolution in time
-    // Local tempo stays within +-19% of the global one: drift and modest changes, never
-    // another metrical level (4:3 and 3:2 lie beyond; at +-half an octave the rumba DANCE_R_2
-    // was tracked at 1.5, 1, 1.5 beat intervals). The global estimate chooses the level.
-    double local_range_octaves = 0.25;
+    double local_range_octaves = 0.5;         // local tempo stays within +-half an octave of global
+    // Beyond +-19% of the global tempo (where 4:3 and 3:2, the other metrical levels, lie) a
+    // window may only go while the global period has lost its own support there: its comb
+    // emission is scaled by (1 - the window's comb at the global period / the window's best).
+    // A real tempo step leaves the old period unsupported; syncopated accents over a steady
+    // pulse do not (on the rumba DANCE_R_2 the path moved to 4:3 of the beat without this).
+    double local_free_octaves = 0.25;
     double local_change_cost_per_pct = 0.02;  // Viterbi cost per 1% tempo change between windows
     double local_jump_cost = 1.5;   // fixed cost of a tempo change larger than smooth drift
     double local_smooth_pct = 3.0;  // changes up to this are drift, beyond it a jump

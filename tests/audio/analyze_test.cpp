@@ -241,8 +241,9 @@ TEST(AnalyzeSamples, InconsistentOptionsAreRejected) {
 TEST(AnalyzeSamples, SyncopatedAccentsDoNotPullTheLocalTempoToFourThirds) {
     // A rumba-like bar for the first 20 s: a faint pulse on every beat, loud hits at 0, 1.5 and
     // 2.5 beats (intervals 1.5, 1, 1.5), whose mean interval is 4/3 of the beat. Then 12 s of
-    // plain beats. The local tempo must stay at the beat's metrical level (DANCE_R_2's rumba was
-    // tracked at 1.5, 1, 1.5 beat intervals when it could wander half an octave).
+    // plain beats. The local tempo must stay at the beat's metrical level while the pulse is
+    // still there (DANCE_R_2's rumba was tracked at 1.5, 1, 1.5 beat intervals), and
+    // TempoStepIsFollowed shows it still moves when the old pulse is gone.
     const int rate = 44100;
     const double T = 60.0 / 87;
     const auto beats = steady_beats(87, 0.5, 31.5);
