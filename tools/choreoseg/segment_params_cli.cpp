@@ -38,6 +38,10 @@ void add_segment_param_options(CLI::App* cmd, fusion::SegmentParams& p) {
                     "okada: cues (symmetry, footstep) a boundary off the 8-counts needs")
         ->check(CLI::Range(1, 2))
         ->capture_default_str();
+    cmd->add_option("--off-bar-min-cues", p.off_bar_min_cues,
+                    "okada: cues a boundary off the bar lines (neither 8-count nor downbeat) needs")
+        ->check(CLI::Range(1, 2))
+        ->capture_default_str();
 }
 
 nlohmann::json segment_params_json(const fusion::SegmentParams& p) {
@@ -49,7 +53,8 @@ nlohmann::json segment_params_json(const fusion::SegmentParams& p) {
             {"merge_window_beats", p.merge_window_beats},
             {"downbeat_window_beats", p.downbeat_window_beats},
             {"drop_unsnapped_footsteps", p.drop_unsnapped_footsteps},
-            {"min_cues", p.min_cues}};
+            {"min_cues", p.min_cues},
+            {"off_bar_min_cues", p.off_bar_min_cues}};
 }
 
 }  // namespace choreoseg::cli

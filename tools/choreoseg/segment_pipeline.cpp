@@ -148,6 +148,7 @@ nlohmann::json estimate_offset(const SegmentRequest& r, const SegmentRun& run, d
             {"score", e.score},
             {"runner_up_offset_s", e.runner_up_offset_s},
             {"runner_up_score", e.runner_up_score},
+            {"whole_beat_margin", e.whole_beat_margin},
             {"used_envelopes", envelopes}};
 }
 
