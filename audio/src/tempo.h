@@ -18,9 +18,9 @@ struct TempoParams {
     // Below this normalised autocorrelation at the chosen period there is no beat: pink noise
     // stays near 0, a synthetic held chord reaches 0.08, the weakest GTZAN clip 0.16.
     double min_periodicity = 0.12;
-    double local_window_s = 8.0;              // local tempo window: two bars at 60 BPM
-    double local_hop_s = 1.0;                 // local tempo resolution in time
-    double local_range_octaves = 0.5;         // local tempo stays within +-half an octave of global
+    double local_window_s = 8.0;       // local tempo window: two bars at 60 BPM
+    double local_hop_s = 1.0;          // local tempo resolution in time
+    double local_range_octaves = 0.5;  // local tempo stays within +-half an octave of global
     // Beyond +-19% of the global tempo (where 4:3 and 3:2, the other metrical levels, lie) a
     // window may only go while the global period has lost its own support there: its comb
     // emission is scaled by (1 - the window's comb at the global period / the window's best).

@@ -94,8 +94,9 @@ std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCa
         std::erase_if(c, [&](const Candidate& x) {
             const bool eight = std::find(x.sources.begin(), x.sources.end(),
                                          BoundarySource::EightCount) != x.sources.end();
-            const bool bar_line = x.beat && std::binary_search(grid.downbeat_indices.begin(),
-                                                               grid.downbeat_indices.end(), *x.beat);
+            const bool bar_line =
+                x.beat && std::binary_search(grid.downbeat_indices.begin(),
+                                             grid.downbeat_indices.end(), *x.beat);
             return !eight && !bar_line && static_cast<int>(x.sources.size()) < p.off_bar_min_cues;
         });
     merge_into_eight_counts(c, grid, p.merge_window_beats);
