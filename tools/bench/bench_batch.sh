@@ -8,7 +8,9 @@
 #  2. peak resident memory of `batch --beats-only` over 10 and over 1000 items
 #     (target: 1000 items <= 1.2x 10 items);
 #  3. killing the set's run halfway (SIGKILL) and --resume: same summary as uninterrupted.
-# Usage: tools/bench/bench_batch.sh [BUILD_DIR]   (env: COUNT=200, WORK=tmp dir, KEEP=1)
+# Usage: tools/bench/bench_batch.sh [BUILD_DIR]   (env: COUNT=200, REPEAT=3, WORK=tmp dir, KEEP=1)
+# Each --jobs setting runs REPEAT times and keeps its fastest run; the table also shows how
+# much CPU the rest of the machine took meanwhile.
 # The speed-up needs two idle cores: run it on a quiet machine (the load average is printed).
 set -eu
 
@@ -26,7 +28,7 @@ work=${WORK:-$(mktemp -d "${TMPDIR:-/tmp}/choreoseg-bench-batch.XXXXXX")}
 [ "${KEEP:-0}" = 1 ] || trap 'rm -rf "$work"' EXIT
 mkdir -p "$work"
 
-now() { python3 -c 'import time; print(time.monotonic())'; }
+now() { date +%s.%N; }  # not python: its start-up under load would sit inside the timed span
 peak_rss_kb() { /usr/bin/time -f %M "$@" 2>&1 >/dev/null | tail -n 1; }
 
 echo "# generating $count samples in $work/set" >&2
@@ -58,11 +60,34 @@ open(os.path.join(work, "manifest.csv"), "w").write("\n".join(rows) + "\n")
 json.dump(expected, open(os.path.join(work, "expected.json"), "w"))
 PY
 
-run_set() {  # jobs out_dir -> prints "wall_seconds cpu_seconds"
+busy_ticks() {  # CPU time all processes have used since boot, in clock ticks (user+nice+system+irq+softirq+steal)
+    awk '/^cpu /{printf "%d\n", $2+$3+$4+$7+$8+$9}' /proc/stat
+}
+hz=$(getconf CLK_TCK)
+
+run_once() {  # jobs out_dir -> "wall_seconds cpu_seconds other_cores"
+    rm -rf "$2"
     t0=$(now)
+    b0=$(busy_ticks)
     cpu=$(/usr/bin/time -f '%U %S' "$bin" batch "$work/manifest.csv" --out "$2" --jobs "$1" --quiet 2>&1 |
           tail -n 1)
-    python3 -c "u, s = '$cpu'.split(); print($(now) - $t0, float(u) + float(s))"
+    b1=$(busy_ticks)
+    t1=$(now)
+    python3 -c "
+u, s = '$cpu'.split(); wall = $t1 - $t0; mine = float(u) + float(s)
+# What the rest of the machine used meanwhile, in cores: the speed-up is only meaningful near 0.
+print(wall, mine, max(0.0, (($b1 - $b0) / $hz - mine) / wall))"
+}
+
+run_set() {  # jobs out_dir -> the fastest of REPEAT runs: a busy neighbour only ever slows a run
+    best=""
+    for _ in $(seq "${REPEAT:-3}"); do
+        r=$(run_once "$1" "$2")
+        best=$(python3 -c "
+a = '$best'.split(); b = '$r'.split()
+print(' '.join(b if not a or float(b[0]) < float(a[0]) else a))")
+    done
+    echo "$best"
 }
 
 check_statuses() {  # out_dir -> "N wrong" and the mean F1
@@ -80,10 +105,10 @@ PY
 }
 
 echo "# load average before: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
-read -r s1 c1 <<EOF2
+read -r s1 c1 o1 <<EOF2
 $(run_set 1 "$work/j1")
 EOF2
-read -r s2 c2 <<EOF2
+read -r s2 c2 o2 <<EOF2
 $(run_set 2 "$work/j2")
 EOF2
 read -r wrong1 ok1 failed1 mism1 f1_1 <<EOF2
@@ -129,10 +154,11 @@ done
 rss10=$(peak_rss_kb "$bin" batch "$work/mem/m10.csv" --beats-only --out "$work/mem/o10" --jobs 2 --quiet)
 rss1000=$(peak_rss_kb "$bin" batch "$work/mem/m1000.csv" --beats-only --out "$work/mem/o1000" --jobs 2 --quiet)
 
-BENCH_WORK=$work python3 - "$count" "$s1" "$s2" "$c1" "$c2" "$wrong1" "$wrong2" "$ok2" "$failed2" "$mism2" "$f1_2" $same "$rss10" "$rss1000" <<'PY'
+BENCH_WORK=$work python3 - "$count" "$s1" "$s2" "$c1" "$c2" "$o1" "$o2" "$wrong1" "$wrong2" "$ok2" "$failed2" "$mism2" "$f1_2" $same "$rss10" "$rss1000" <<'PY'
 import sys
-count, s1, s2, c1, c2, w1, w2, ok, failed, mism, f1, same, resumed, r10, r1000 = sys.argv[1:]
+count, s1, s2, c1, c2, o1, o2, w1, w2, ok, failed, mism, f1, same, resumed, r10, r1000 = sys.argv[1:]
 count, s1, s2, c1, c2, r10, r1000 = int(count), float(s1), float(s2), float(c1), float(c2), int(r10), int(r1000)
+o1, o2 = float(o1), float(o2)
 print(f"| measurement | value | target |")
 print(f"|---|---|---|")
 print(f"| items | {count} ({ok} ok, {failed} failed, {mism} bpm_mismatch; mean F1 {f1 if f1 == 'None' else format(float(f1), '.3f')}) | |")
@@ -141,6 +167,7 @@ print(f"| --jobs 1 | {s1:.1f} s wall, {c1:.1f} s CPU, {count / s1:.2f} items/s |
 print(f"| --jobs 2 | {s2:.1f} s wall, {c2:.1f} s CPU, {count / s2:.2f} items/s | |")
 print(f"| speed-up (items/s) | {s1 / s2:.2f}x | >= 1.8x |")
 print(f"| CPU per item, --jobs 2 / --jobs 1 | {c2 / c1:.2f} | ~1 (no serialisation) |")
+print(f"| other processes' CPU during the runs (cores), --jobs 1 / 2 | {o1:.2f} / {o2:.2f} | ~0 (else the speed-up is the neighbours') |")
 import json, os
 def in_flight(d):
     run = json.load(open(os.path.join(os.environ["BENCH_WORK"], d, "summary.json")))["run"]
