@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Choosing which primitive fills which beats of a new song: the paper's random order
+// (section 5.2, reproducible from a seed), or a dynamic programme that fills every slot
+// exactly with primitives by beat length and minimises what the joins cost.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "choreoseg/fusion/primitive_library.h"
+#include "choreoseg/fusion/synth_slots.h"
+
+namespace choreoseg::fusion {
+
+struct PlannerParams {
+    // A velocity mismatch (body heights per beat) costs as much as a pose distance (body
+    // heights) this many beats times it: how far the bodies drift apart in the quarter beat a
+    // join takes to blend (the default blend is half a beat, centred on the join).
+    double velocity_weight_beats = 0.25;
+    // Cost (body heights) of using a primitive again within repeat_window_beats: about the
+    // pose distance of an unrelated pair of primitives, so a repeat wins only over a clearly
+    // worse join (0.15 h = 25 cm at the sample's 166 cm dancer).
+    double repeat_penalty_h = 0.15;
+    // "Too soon" for a repeat: four 8-counts, a verse's worth of beats.
+    double repeat_window_beats = 32.0;
+    // Cost per beat of a primitive's motion stopping off its beats: weight x beats x
+    // (1 - its own beat alignment). Retiming keeps a primitive's accents where they were
+    // relative to its beats, so choosing on-beat primitives is how a plan moves on the beat.
+    // 0.01 h per beat: a wholly off-beat 8-count costs 0.08 h, about half the pose distance of
+    // a random join on Perfume (0.16 h), so the beat decides only between comparable joins.
+    double off_beat_cost_h_per_beat = 0.01;
+};
+
+// What one join costs: cost = pose_h + velocity_weight_beats * velocity_h_per_beat, plus
+// repeat_h when the next primitive was used within the repeat window.
+struct JoinCost {
+    double pose_h = 0.0;
+    double velocity_h_per_beat = 0.0;
+    double transition = 0.0;  // pose_h + velocity_weight_beats * velocity_h_per_beat
+    double repeat_h = 0.0;
+    double cost() const { return transition + repeat_h; }
+};
+
+JoinCost transition_cost(const Primitive& from, const Primitive& to, const PlannerParams& params);
+
+struct PlacedPrimitive {
+    std::size_t slot = 0;
+    std::size_t primitive = 0;
+    std::size_t first_beat = 0;  // target grid beat index it starts on
+    std::size_t beats = 0;
+};
+
+struct SynthPlan {
+    std::vector<PlacedPrimitive> pieces;  // in time order
+    std::vector<JoinCost> joins;          // joins[i] is between pieces[i] and pieces[i + 1]
+    std::vector<std::size_t> held_slots;  // slots no combination of lengths fills: the dancer holds
+};
+
+// No slot can be filled by any combination of the library's primitive lengths.
+class PlanError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// The unary part of the plan's cost: what placing `p` costs whatever it joins.
+double off_beat_cost(const Primitive& p, const PlannerParams& params);
+
+// Minimum total join cost (plus off-beat cost) over every way of filling each fillable slot exactly. The repeat
+// penalty is judged on each state's best path, so the programme is exact for the transition
+// costs and greedy for the repeat rule. Throws PlanError when no slot is fillable.
+SynthPlan plan_match(const std::vector<Primitive>& primitives, const std::vector<Slot>& slots,
+                     const PlannerParams& params = {});
+
+// Each slot filled left to right by primitives drawn uniformly among those that still let
+// the slot be filled exactly; the same seed gives the same plan on every platform.
+SynthPlan plan_random(const std::vector<Primitive>& primitives, const std::vector<Slot>& slots, std::uint64_t seed,
+                      const PlannerParams& params = {});
+
+}  // namespace choreoseg::fusion
