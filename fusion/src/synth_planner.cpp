@@ -8,8 +8,14 @@
 
 namespace choreoseg::fusion {
 
+bool continues_take(const Primitive& from, const Primitive& to) {
+    return from.dance == to.dance && to.start_beat == from.start_beat + from.beats;
+}
+
 JoinCost transition_cost(const Primitive& from, const Primitive& to, const PlannerParams& p) {
     JoinCost c;
+    c.continues_take = continues_take(from, to);
+    if (c.continues_take) c.continuation_h = p.continuation_penalty_h;
     c.pose_h = motion::pose_distance_h(from.end, to.start);
     c.velocity_h_per_beat = motion::velocity_mismatch_h_per_beat(from.end, to.start);
     c.transition = c.pose_h + p.velocity_weight_beats * c.velocity_h_per_beat;
@@ -104,7 +110,10 @@ SynthPlan plan_match(const std::vector<Primitive>& prims, const std::vector<Slot
     const std::size_t np = prims.size();
     std::vector<double> trans(np * np);
     for (std::size_t a = 0; a < np; ++a)
-        for (std::size_t b = 0; b < np; ++b) trans[a * np + b] = transition_cost(prims[a], prims[b], params).transition;
+        for (std::size_t b = 0; b < np; ++b) {
+            const JoinCost c = transition_cost(prims[a], prims[b], params);
+            trans[a * np + b] = c.transition + c.continuation_h;
+        }
 
     std::vector<double> unary(np);
     for (std::size_t q = 0; q < np; ++q) unary[q] = off_beat_cost(prims[q], params);

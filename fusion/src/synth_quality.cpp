@@ -66,6 +66,7 @@ SynthQuality measure_synth(const PrimitiveLibrary& lib, const SynthPlan& plan, c
         q.mean_join_cost += j.transition;
         q.mean_join_pose_h += j.pose_h;
         if (j.repeat_h > 0.0) ++q.repeats;
+        if (j.continues_take) ++q.continuations;
     }
     if (!plan.joins.empty()) {
         q.mean_join_cost /= static_cast<double>(plan.joins.size());

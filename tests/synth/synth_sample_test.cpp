@@ -85,7 +85,9 @@ TEST_F(SynthSample, ThePlanFillsEveryEightCountAndNamesEachJoinsCost) {
     ASSERT_EQ(plan["joins"].size() + 1, plan["pieces"].size());
     for (const auto& j : plan["joins"]) {
         EXPECT_GE(j["cost_h"].get<double>(), 0.0);
-        EXPECT_NEAR(j["cost_h"].get<double>(), j["transition_h"].get<double>() + j["repeat_h"].get<double>(), 1e-12);
+        EXPECT_NEAR(j["cost_h"].get<double>(),
+                    j["transition_h"].get<double>() + j["repeat_h"].get<double>() + j["continuation_h"].get<double>(),
+                    1e-12);
     }
     // A piece's start is its first target beat: 0.6 s + 0.6 s per beat.
     for (const auto& p : plan["pieces"])

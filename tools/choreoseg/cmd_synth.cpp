@@ -77,6 +77,7 @@ nlohmann::json params_json(const SynthOptions& o) {
             {"repeat_penalty_h", o.planner.repeat_penalty_h},
             {"repeat_window_beats", o.planner.repeat_window_beats},
             {"off_beat_cost_h_per_beat", o.planner.off_beat_cost_h_per_beat},
+            {"continuation_penalty_h", o.planner.continuation_penalty_h},
             {"offset_s", o.offset_s}};
 }
 
@@ -161,6 +162,10 @@ void add_synth_command(CLI::App& app, CommandRunner& selected) {
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--off-beat-cost-h-per-beat", o->planner.off_beat_cost_h_per_beat,
                     "match: cost per beat of a primitive whose motion stops off its beats, body heights (default 0.01)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--continuation-penalty-h", o->planner.continuation_penalty_h,
+                    "match: cost of a join that replays a take's own order, body heights (default 0.05; 0 = "
+                    "free, 1 = new transitions only)")
         ->check(CLI::NonNegativeNumber);
     cmd->callback([o, &selected] { selected = [o] { return run(*o); }; });
 }

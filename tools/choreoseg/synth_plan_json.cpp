@@ -20,7 +20,8 @@ json quality_to_json(const fusion::SynthQuality& q) {
             {"library_foot_sliding_h_per_s", q.library_foot_sliding_h_per_s},
             {"mean_join_cost_h", q.mean_join_cost},
             {"mean_join_pose_h", q.mean_join_pose_h},
-            {"repeats", q.repeats}};
+            {"repeats", q.repeats},
+            {"continuations", q.continuations}};
 }
 
 json synth_report_to_json(const SynthReport& r) {
@@ -94,6 +95,8 @@ json synth_report_to_json(const SynthReport& r) {
                          {"velocity_h_per_beat", c.velocity_h_per_beat},
                          {"transition_h", c.transition},
                          {"repeat_h", c.repeat_h},
+                         {"continues_take", c.continues_take},
+                         {"continuation_h", c.continuation_h},
                          {"cost_h", c.cost()},
                          {"blend_s", r.dance->join_blend_s[i]},
                          {"joint_jump", jump},
@@ -110,11 +113,11 @@ std::string quality_summary(const fusion::SynthQuality& q, const fusion::SynthPl
     std::snprintf(buf, sizeof buf,
                   "pieces: %zu in %zu slots (%zu held), %zu joins\n"
                   "beat alignment: %.3f (%zu motion beats, %zu music beats)\n"
-                  "mean join cost: %.4f body heights (pose %.4f), %zu repeats\n"
+                  "mean join cost: %.4f body heights (pose %.4f), %zu repeats, %zu replay the take\n"
                   "max join jump: %.3f x median frame motion (%.4g vs %.4g)\n"
                   "foot sliding: %.4f body heights/s (the takes themselves: %.4f)\n",
                   plan.pieces.size(), slots, plan.held_slots.size(), plan.joins.size(), q.beat_alignment,
-                  q.motion_beats, q.music_beats, q.mean_join_cost, q.mean_join_pose_h, q.repeats,
+                  q.motion_beats, q.music_beats, q.mean_join_cost, q.mean_join_pose_h, q.repeats, q.continuations,
                   q.max_join_jump_ratio, q.max_join_jump, q.median_frame_motion, q.foot_sliding_h_per_s,
                   q.library_foot_sliding_h_per_s);
     return buf;

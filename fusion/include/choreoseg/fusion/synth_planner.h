@@ -33,7 +33,16 @@ struct PlannerParams {
     // 0.01 h per beat: a wholly off-beat 8-count costs 0.08 h, about half the pose distance of
     // a random join on Perfume (0.16 h), so the beat decides only between comparable joins.
     double off_beat_cost_h_per_beat = 0.01;
+    // Cost of a join that replays the take: the next primitive is the one that followed the
+    // previous in its own take. Free, the cheapest plan on a library of one choreography is
+    // that choreography replayed (Perfume: 38 of 38 joins); at 0.05 h (8 cm of pose
+    // difference) the planner takes a new transition whenever one is nearly as smooth.
+    // 1 h forbids replays in practice.
+    double continuation_penalty_h = 0.05;
 };
+
+// True when `to` followed `from` in the same take.
+bool continues_take(const Primitive& from, const Primitive& to);
 
 // What one join costs: cost = pose_h + velocity_weight_beats * velocity_h_per_beat, plus
 // repeat_h when the next primitive was used within the repeat window.
@@ -42,7 +51,9 @@ struct JoinCost {
     double velocity_h_per_beat = 0.0;
     double transition = 0.0;  // pose_h + velocity_weight_beats * velocity_h_per_beat
     double repeat_h = 0.0;
-    double cost() const { return transition + repeat_h; }
+    double continuation_h = 0.0;  // the continuation penalty, when the join replays the take
+    bool continues_take = false;
+    double cost() const { return transition + repeat_h + continuation_h; }
 };
 
 JoinCost transition_cost(const Primitive& from, const Primitive& to, const PlannerParams& params);

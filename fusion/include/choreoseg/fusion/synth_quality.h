@@ -35,7 +35,8 @@ struct SynthQuality {
     double library_foot_sliding_h_per_s = 0.0;  // the takes' own, over the contacts the pieces use
     double mean_join_cost = 0.0;        // transition cost (no repeat penalty), body heights
     double mean_join_pose_h = 0.0;
-    std::size_t repeats = 0;  // joins into a primitive used within the repeat window
+    std::size_t repeats = 0;
+    std::size_t continuations = 0;  // joins that replay a take's own order  // joins into a primitive used within the repeat window
 };
 
 SynthQuality measure_synth(const PrimitiveLibrary& lib, const SynthPlan& plan, const RenderedDance& dance,
