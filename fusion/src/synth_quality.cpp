@@ -32,11 +32,17 @@ SynthQuality measure_synth(const PrimitiveLibrary& lib, const SynthPlan& plan, c
     }
     q.median_frame_motion = motion::median(danced);
     for (double j : dance.join_times_s) {
-        const double jump = motion::joint_jump_at(steps, m.fps, j - dance.start_s, params.join_half_window_frames);
+        const double step = motion::joint_jump_at(steps, m.fps, j - dance.start_s, params.join_half_window_frames);
+        const double jump = motion::joint_discontinuity_at(m, j - dance.start_s, params.join_half_window_frames);
+        q.join_steps.push_back(step);
         q.join_jumps.push_back(jump);
+        q.max_join_step = std::max(q.max_join_step, step);
         q.max_join_jump = std::max(q.max_join_jump, jump);
     }
-    q.max_join_jump_ratio = q.median_frame_motion > 0.0 ? q.max_join_jump / q.median_frame_motion : 0.0;
+    if (q.median_frame_motion > 0.0) {
+        q.max_join_step_ratio = q.max_join_step / q.median_frame_motion;
+        q.max_join_jump_ratio = q.max_join_jump / q.median_frame_motion;
+    }
 
     const motion::BodyMap& map = lib.dances.front().map;
     q.foot_sliding_per_s = motion::foot_sliding_per_s(m, map, dance.contacts);

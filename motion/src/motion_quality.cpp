@@ -70,6 +70,24 @@ double joint_jump_at(const Eigen::VectorXd& steps, double fps, double time_s, st
     return best;
 }
 
+double joint_discontinuity_at(const Motion& m, double time_s, std::size_t half_window) {
+    const long n = static_cast<long>(m.frame_count());
+    if (n < 4) return 0.0;
+    const long centre = std::lround(time_s * m.fps);
+    const long lo = std::max(1L, centre - static_cast<long>(half_window) - 1);
+    const long hi = std::min(n - 3, centre + static_cast<long>(half_window));
+    double best = 0.0;
+    for (long s = lo; s <= hi; ++s)
+        for (std::size_t j = 0; j < m.joint_count(); ++j) {
+            const auto f = static_cast<std::size_t>(s);
+            const Eigen::Vector3d before = m.position(f, j) - m.position(f - 1, j);
+            const Eigen::Vector3d step = m.position(f + 1, j) - m.position(f, j);
+            const Eigen::Vector3d after = m.position(f + 2, j) - m.position(f + 1, j);
+            best = std::max(best, (step - 0.5 * (before + after)).norm());
+        }
+    return best;
+}
+
 double foot_sliding_per_s(const Motion& m, const BodyMap& map, const std::vector<ContactInterval>& contacts) {
     const Eigen::Vector3d up = up_vector(map.up_axis, map.up_sign);
     double path = 0.0, time = 0.0;

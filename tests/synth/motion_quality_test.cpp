@@ -59,6 +59,9 @@ TEST(JointJump, FindsTheTeleportAndNotTheOrdinarySteps) {
     EXPECT_NEAR(median(std::vector<double>(steps.data(), steps.data() + steps.size())), 0.2, 1e-12);
     EXPECT_NEAR(joint_jump_at(steps, m.fps, 1.0, 1), 3.2, 1e-12);
     EXPECT_NEAR(joint_jump_at(steps, m.fps, 0.5, 1), 0.2, 1e-12);
+    // Of the 3.2 step, 3.0 is not motion; steady motion elsewhere leaves nothing.
+    EXPECT_NEAR(joint_discontinuity_at(m, 1.0, 1), 3.0, 1e-9);
+    EXPECT_NEAR(joint_discontinuity_at(m, 0.5, 1), 0.0, 1e-9);
 }
 
 TEST(FootSliding, IsTheSpeedAlongTheFloorOfAPlantedFoot) {

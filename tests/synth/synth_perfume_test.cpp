@@ -31,7 +31,8 @@ TEST(SynthPerfume, MatchJoinsSmoothlyAndBeatsRandomOnJoinCostAndBeatAlignment) {
     // 0.5 s + 64 beats at 110 BPM, from audio time 0, at 40 fps.
     EXPECT_EQ(doc.frames.rows(), std::lround((0.5 + 64 * 60.0 / 110.0) * 40.0) + 1);
     const auto& q = match.plan["quality"];
-    EXPECT_LE(q["max_join_jump_ratio"].get<double>(), 3.0);
+    EXPECT_LE(q["max_join_step_ratio"].get<double>(), 3.0);
+    EXPECT_LE(q["max_join_jump_ratio"].get<double>(), q["max_join_step_ratio"].get<double>());
     EXPECT_EQ(match.plan["library"]["dances"].size(), 3u);
 
     double cost = 0.0, align = 0.0;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "choreoseg/motion/body_map.h"
 #include "choreoseg/motion/bvh_reader.h"
@@ -215,6 +216,37 @@ TEST_F(SynthSample, OffsetStartsTheOutputLater) {
     // From 5.4 s (beat 8, an 8-count start) to 39 s: seven 8-counts.
     EXPECT_EQ(r.plan["slots"].size(), 7u);
     EXPECT_EQ(motion::read_bvh(out("offset.bvh").string()).frames.rows(), std::lround((39.0 - 5.4) * 60.0) + 1);
+}
+
+}  // namespace
+}  // namespace choreoseg::test
+
+namespace choreoseg::test {
+namespace {
+
+TEST(SynthAudio, SlotsAreTheEightCountsTheSongIsHeardToHave) {
+    SampleLibrary lib;
+    const auto song = source_dir() / "data/sample/song.wav";
+    const auto r = run_synth(lib.dir(), lib.tmp() / "heard.bvh", {"--audio", song.string()});
+    ASSERT_EQ(r.cli.exit_code, 0) << r.cli.err;
+    // The song's true beats: time TAB position in bar.
+    std::vector<double> truth;
+    std::istringstream in(read_file(source_dir() / "data/sample/song.beats"));
+    double t;
+    int pos;
+    while (in >> t >> pos) truth.push_back(t);
+    ASSERT_EQ(truth.size(), 65u);
+    std::size_t eight_counts = 0;
+    for (const auto& s : r.plan["slots"]) eight_counts += s["eight_count"].get<bool>() ? 1 : 0;
+    EXPECT_EQ(eight_counts, 8u);  // 64 beats of dance: eight 8-counts
+    for (const auto& p : r.plan["pieces"]) {
+        const double start = p["start_s"].get<double>();
+        const double nearest = *std::min_element(truth.begin(), truth.end(), [&](double a, double b) {
+            return std::fabs(a - start) < std::fabs(b - start);
+        });
+        EXPECT_NEAR(start, nearest, 0.03) << "a piece starts off the song's beats";
+    }
+    EXPECT_EQ(r.plan["target"]["audio"], song.string());
 }
 
 }  // namespace

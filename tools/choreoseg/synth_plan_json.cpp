@@ -13,6 +13,8 @@ json quality_to_json(const fusion::SynthQuality& q) {
             {"motion_beats", q.motion_beats},
             {"music_beats", q.music_beats},
             {"median_frame_motion", q.median_frame_motion},
+            {"max_join_step", q.max_join_step},
+            {"max_join_step_ratio", q.max_join_step_ratio},
             {"max_join_jump", q.max_join_jump},
             {"max_join_jump_ratio", q.max_join_jump_ratio},
             {"foot_sliding_per_s", q.foot_sliding_per_s},
@@ -87,6 +89,7 @@ json synth_report_to_json(const SynthReport& r) {
     for (std::size_t i = 0; i < plan.joins.size(); ++i) {
         const auto& c = plan.joins[i];
         const double jump = i < r.quality->join_jumps.size() ? r.quality->join_jumps[i] : 0.0;
+        const double step = i < r.quality->join_steps.size() ? r.quality->join_steps[i] : 0.0;
         const double med = r.quality->median_frame_motion;
         joins.push_back({{"time_s", r.dance->join_times_s[i]},
                          {"from_piece", i},
@@ -99,6 +102,8 @@ json synth_report_to_json(const SynthReport& r) {
                          {"continuation_h", c.continuation_h},
                          {"cost_h", c.cost()},
                          {"blend_s", r.dance->join_blend_s[i]},
+                         {"joint_step", step},
+                         {"joint_step_ratio", med > 0 ? step / med : 0.0},
                          {"joint_jump", jump},
                          {"joint_jump_ratio", med > 0 ? jump / med : 0.0}});
     }
@@ -114,11 +119,12 @@ std::string quality_summary(const fusion::SynthQuality& q, const fusion::SynthPl
                   "pieces: %zu in %zu slots (%zu held), %zu joins\n"
                   "beat alignment: %.3f (%zu motion beats, %zu music beats)\n"
                   "mean join cost: %.4f body heights (pose %.4f), %zu repeats, %zu replay the take\n"
-                  "max join jump: %.3f x median frame motion (%.4g vs %.4g)\n"
+                  "max joint step at a join: %.3f x median frame motion (%.4g vs %.4g); of it not motion: %.3f x\n"
                   "foot sliding: %.4f body heights/s (the takes themselves: %.4f)\n",
                   plan.pieces.size(), slots, plan.held_slots.size(), plan.joins.size(), q.beat_alignment,
                   q.motion_beats, q.music_beats, q.mean_join_cost, q.mean_join_pose_h, q.repeats, q.continuations,
-                  q.max_join_jump_ratio, q.max_join_jump, q.median_frame_motion, q.foot_sliding_h_per_s,
+                  q.max_join_step_ratio, q.max_join_step, q.median_frame_motion, q.max_join_jump_ratio,
+                  q.foot_sliding_h_per_s,
                   q.library_foot_sliding_h_per_s);
     return buf;
 }

@@ -27,8 +27,11 @@ struct SynthQuality {
     std::vector<double> motion_beats_s;  // audio time of the output's kinematic beats
     std::size_t music_beats = 0;
     double median_frame_motion = 0.0;  // source units per frame (the largest joint step, median over steps)
-    std::vector<double> join_jumps;    // source units, per join
-    double max_join_jump = 0.0;
+    // At each join, the largest joint step (motion included) and the largest joint jump (the
+    // step's excess over its neighbours' trend: what is not motion), source units.
+    std::vector<double> join_steps, join_jumps;
+    double max_join_step = 0.0, max_join_jump = 0.0;
+    double max_join_step_ratio = 0.0;  // max_join_step / median_frame_motion
     double max_join_jump_ratio = 0.0;  // max_join_jump / median_frame_motion
     double foot_sliding_per_s = 0.0;   // source units per second, planted feet along the floor
     double foot_sliding_h_per_s = 0.0;  // the same in body heights per second

@@ -39,6 +39,12 @@ double median(std::vector<double> v);
 // nearest `time_s` (a teleport at a join shows up there), source units.
 double joint_jump_at(const Eigen::VectorXd& steps, double fps, double time_s, std::size_t half_window_frames);
 
+// The largest displacement of any joint, over the steps within `half_window_frames` of the
+// frame nearest `time_s`, that is not motion: a step's excess over the mean of the steps either
+// side of it (|d(s) - (d(s-1) + d(s+1)) / 2|). Smooth motion, however fast, leaves ~0; a
+// teleport leaves the whole jump. Source units.
+double joint_discontinuity_at(const Motion& m, double time_s, std::size_t half_window_frames);
+
 // Mean speed along the floor of planted feet: for each contact, the foot's slowest point
 // (ankle, toe, heel) moved along the floor frame to frame, source units per second. 0 without contacts.
 double foot_sliding_per_s(const Motion& m, const BodyMap& map, const std::vector<ContactInterval>& contacts);
