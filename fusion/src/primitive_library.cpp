@@ -18,6 +18,16 @@ std::string channel_list(const motion::BvhJoint& j) {
     for (auto c : j.channels) s += std::string(s.empty() ? "" : " ") + motion::channel_name(c);
     return s;
 }
+// Mean over frames in [t0, t1] and over joints of the joint speed, source units per second.
+double mean_joint_speed(const motion::Motion& m, double t0, double t1) {
+    const auto f0 = static_cast<std::size_t>(std::ceil(t0 * m.fps));
+    const auto f1 = std::min(static_cast<std::size_t>(std::floor(t1 * m.fps)), m.frame_count() - 1);
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t f = f0; f < f1; ++f, ++n)
+        for (std::size_t j = 0; j < m.joint_count(); ++j) sum += (m.position(f + 1, j) - m.position(f, j)).norm();
+    return n > 0 && m.joint_count() > 0 ? sum * m.fps / static_cast<double>(n * m.joint_count()) : 0.0;
+}
 }  // namespace
 
 std::string skeleton_difference(const motion::BvhDocument& a, const motion::BvhDocument& b) {
@@ -123,6 +133,9 @@ PrimitiveLibrary build_library(std::vector<LibraryDance> dances, const std::stri
                 prim.beat_times_s.push_back(std::clamp(t, 0.0, take_s));
             }
             if (!inside) continue;
+            prim.mean_joint_speed_h_per_s = mean_joint_speed(d.motion, prim.beat_times_s.front(), prim.beat_times_s.back()) /
+                                           (d.map.height > 0.0 ? d.map.height : 1.0);
+            if (prim.mean_joint_speed_h_per_s < p.min_joint_speed_h_per_s) continue;
             motion::PoseFeatureSpec spec;
             spec.root = lib.root;
             spec.up = lib.up;
@@ -144,7 +157,7 @@ PrimitiveLibrary build_library(std::vector<LibraryDance> dances, const std::stri
         std::string files;
         for (const auto& d : lib.dances) files += (files.empty() ? "" : ", ") + d.source.segments_path;
         throw LibraryError(name + ": empty library: no segment of " + files +
-                           " starts on a beat and lasts whole beats");
+                           " starts on a beat, lasts whole beats and moves");
     }
     return lib;
 }

@@ -35,12 +35,13 @@ TEST(SynthBadInput, AnEmptyManifest) {
 }
 
 TEST(SynthBadInput, PrimitivesTooLongForEverySlot) {
-    SampleLibrary lib("beats8");  // 8-beat primitives, and the 2 beats the dancer stands at the end
+    // 8-beat primitives (the 2 beats the dancer stands after the dance are no primitive).
+    SampleLibrary lib("beats8");
     const auto out = lib.tmp() / "out.bvh";
-    // A one-beat song: its only slot is shorter than every primitive.
-    const auto r = run_cli({"synth", "--library", lib.dir().string(), "--bpm", "120", "--beats", "1", "-o", out.string()});
-    expect_refused(r, lib.dir().string() + ": primitives too long", out);
-    EXPECT_NE(r.err.find("shortest primitive lasts 2 beats"), std::string::npos) << r.err;
+    // A 6-beat song: its only slot is shorter than every primitive.
+    const auto r = run_cli({"synth", "--library", lib.dir().string(), "--bpm", "120", "--beats", "6", "-o", out.string()});
+    expect_refused(r, lib.dir().string() + ": primitives too long for --bpm 120 --beats 6", out);
+    EXPECT_NE(r.err.find("shortest primitive lasts 8 beats"), std::string::npos) << r.err;
 }
 
 TEST(SynthBadInput, ASongWithNoBeats) {

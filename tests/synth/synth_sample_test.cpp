@@ -202,6 +202,23 @@ TEST_F(SynthSample, MatchBeatsRandomOnJoinCostAndBeatAlignment) {
     EXPECT_GT(q["beat_alignment"].get<double>(), 0.5);
 }
 
+TEST_F(SynthSample, StandingStillIsNoPrimitive) {
+    ASSERT_EQ(match_->cli.exit_code, 0) << match_->cli.err;
+    // The sample's last segment is the 2 beats the dancer stands after the dance (beat 66 of
+    // the hand grid): whole beats on the grid, but no motion to compose with.
+    const auto seg = read_json_file(lib_->dir() / "dance.json");
+    bool standing_segment = false;
+    for (const auto& s : seg["segments"])
+        if (s["start_beat"] == 66 && s["beats"] == 2.0) standing_segment = true;
+    ASSERT_TRUE(standing_segment);
+    const auto& prims = match_->plan["library"]["primitive_list"];
+    EXPECT_EQ(prims.size(), seg["segments"].size() - 2);  // neither the lead-in before beat 0 nor the stand
+    for (const auto& p : prims) {
+        EXPECT_NE(p["start_beat"], 66);
+        EXPECT_GE(p["mean_joint_speed_h_per_s"].get<double>(), 0.05);
+    }
+}
+
 TEST_F(SynthSample, TheSameSeedGivesTheSameDance) {
     const auto again = run_synth(lib_->dir(), out("again.bvh"),
                                  {"--bpm", "100", "--beats", "64", "--first-beat", "0.6", "--order", "random", "--seed", "1"});

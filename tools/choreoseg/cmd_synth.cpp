@@ -2,6 +2,7 @@
 // `choreoseg synth --library LIB (--audio SONG | --bpm N --beats K) -o OUT.bvh`: a new dance
 // for a new song, composed from segmented primitives (issue 8; Okada et al. section 5.2).
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -34,6 +35,7 @@ struct SynthOptions {
     double offset_s = 0.0;
     std::string output;
     std::string plan;
+    fusion::LibraryParams library_params;
     fusion::PlannerParams planner;
     fusion::RenderParams render;
 };
@@ -63,7 +65,9 @@ Target hear(const SynthOptions& o) {
         spec.first_beat_s = o.first_beat_s;
         spec.end_s = o.first_beat_s + (static_cast<double>(o.beats) + 0.5) * period;
         t.grid = audio::make_manual_grid(spec);
-        t.name = "--bpm " + std::to_string(o.bpm) + " --beats " + std::to_string(o.beats);
+        char bpm[32];
+        std::snprintf(bpm, sizeof bpm, "%g", o.bpm);
+        t.name = std::string("--bpm ") + bpm + " --beats " + std::to_string(o.beats);
         t.json = {{"audio", nullptr}, {"bpm", o.bpm}, {"beats", o.beats}, {"first_beat_s", o.first_beat_s}};
     }
     t.json["grid"] = manual_grid_json(t.grid);
@@ -78,6 +82,8 @@ nlohmann::json params_json(const SynthOptions& o) {
             {"repeat_window_beats", o.planner.repeat_window_beats},
             {"off_beat_cost_h_per_beat", o.planner.off_beat_cost_h_per_beat},
             {"continuation_penalty_h", o.planner.continuation_penalty_h},
+            {"min_joint_speed_h_per_s", o.library_params.min_joint_speed_h_per_s},
+            {"whole_beat_tolerance_beats", o.library_params.whole_beat_tolerance_beats},
             {"offset_s", o.offset_s}};
 }
 
@@ -86,7 +92,7 @@ int run(const SynthOptions& o) {
         throw CLI::ValidationError("synth", "give the new song (--audio SONG) or a silent grid (--bpm N --beats K), one of them");
     if (o.bpm > 0.0 && o.beats == 0) throw CLI::ValidationError("--beats", "--bpm needs --beats K (K >= 1)");
 
-    auto library = fusion::build_library(read_library(o.library), o.library);
+    auto library = fusion::build_library(read_library(o.library), o.library, o.library_params);
     const Target target = hear(o);
     const auto slots = fusion::slots_from_grid(target.grid, o.offset_s);
     if (slots.empty()) throw InputError(target.name + ": no beats after --offset " + std::to_string(o.offset_s) + " s");
@@ -161,11 +167,15 @@ void add_synth_command(CLI::App& app, CommandRunner& selected) {
                     "A reuse within this many beats is too soon (default 32)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--off-beat-cost-h-per-beat", o->planner.off_beat_cost_h_per_beat,
-                    "match: cost per beat of a primitive whose motion stops off its beats, body heights (default 0.01)")
+                    "match: cost per beat of a primitive whose motion stops off its beats, body heights (default 0.02)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--continuation-penalty-h", o->planner.continuation_penalty_h,
                     "match: cost of a join that replays a take's own order, body heights (default 0.05; 0 = "
                     "free, 1 = new transitions only)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--min-joint-speed-h-per-s", o->library_params.min_joint_speed_h_per_s,
+                    "Segments moving slower than this (joints' mean speed, body heights/s) are standing, not "
+                    "primitives (default 0.05)")
         ->check(CLI::NonNegativeNumber);
     cmd->callback([o, &selected] { selected = [o] { return run(*o); }; });
 }

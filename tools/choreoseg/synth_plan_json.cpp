@@ -39,6 +39,21 @@ json synth_report_to_json(const SynthReport& r) {
                           {"frames", d.motion.frame_count()},
                           {"fps", d.motion.fps}});
     j["library"]["dances"] = dances;
+    json prims = json::array();
+    for (const auto& p : lib.primitives) {
+        const auto& d = lib.dances[p.dance].source;
+        prims.push_back({{"id", p.id},
+                         {"dance", p.dance},
+                         {"segment", p.segment},
+                         {"label", d.segments[p.segment].label},
+                         {"start_beat", p.start_beat},
+                         {"beats", p.beats},
+                         {"start_s", p.beat_times_s.front()},
+                         {"end_s", p.beat_times_s.back()},
+                         {"beat_alignment", p.beat_alignment},
+                         {"mean_joint_speed_h_per_s", p.mean_joint_speed_h_per_s}});
+    }
+    j["library"]["primitive_list"] = prims;
     j["target"] = r.target;
     j["order"] = r.order;
     j["seed"] = r.seed;
@@ -81,6 +96,7 @@ json synth_report_to_json(const SynthReport& r) {
                             {"label", d.source.segments[prim.segment].label},
                             {"start_beat", prim.start_beat},
                             {"beat_alignment", prim.beat_alignment},
+                            {"mean_joint_speed_h_per_s", prim.mean_joint_speed_h_per_s},
                             {"start_s", prim.beat_times_s.front()},
                             {"end_s", prim.beat_times_s.back()}}}});
     }

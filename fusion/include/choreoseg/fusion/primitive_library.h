@@ -41,6 +41,11 @@ struct LibraryParams {
     // Velocities at a primitive's ends are differences over this long: two to three frames
     // at 40-60 fps, short enough to see a pose's own motion, long enough to average jitter.
     double velocity_window_s = 0.05;
+    // A segment whose joints move slower than this on average (body heights per second) is
+    // the dancer standing, not a primitive: the stand before and after a take. Planned
+    // freely, stillness joins stillness at no cost and a plan would stand through the song.
+    // 0.05 h/s (8 cm/s at 166 cm) is below any dancing we have and above capture jitter.
+    double min_joint_speed_h_per_s = 0.05;
 };
 
 struct Primitive {
@@ -54,6 +59,7 @@ struct Primitive {
     // they will be once retimed to the target tempo (rate_beat_alignment): how much of its
     // motion stops on the beat.
     double beat_alignment = 0.0;
+    double mean_joint_speed_h_per_s = 0.0;  // how much it moves: joints' mean speed, body heights/s
     motion::PoseFeature start, end;
 };
 

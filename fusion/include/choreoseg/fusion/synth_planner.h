@@ -30,9 +30,11 @@ struct PlannerParams {
     // Cost per beat of a primitive's motion stopping off its beats: weight x beats x
     // (1 - its own beat alignment). Retiming keeps a primitive's accents where they were
     // relative to its beats, so choosing on-beat primitives is how a plan moves on the beat.
-    // 0.01 h per beat: a wholly off-beat 8-count costs 0.08 h, about half the pose distance of
-    // a random join on Perfume (0.16 h), so the beat decides only between comparable joins.
-    double off_beat_cost_h_per_beat = 0.01;
+    // 0.02 h per beat: a wholly off-beat 8-count costs 0.16 h, the pose distance of a random
+    // join on Perfume. Chosen on the sample and Perfume: at 0.01 a six-take Perfume library
+    // drifted to slow, off-beat primitives (beat alignment 0.18); 0.03 nearly doubled the
+    // largest joint step at a join for +0.05 alignment.
+    double off_beat_cost_h_per_beat = 0.02;
     // Cost of a join that replays the take: the next primitive is the one that followed the
     // previous in its own take. Free, the cheapest plan on a library of one choreography is
     // that choreography replayed (Perfume: 38 of 38 joins); at 0.05 h (8 cm of pose
