@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "choreoseg/motion/body_map.h"
@@ -17,46 +18,56 @@
 namespace choreoseg::test {
 namespace {
 
+// ctest runs each test in its own process: the library and each run are made on first use,
+// so a test pays only for what it reads.
 class SynthSample : public ::testing::Test {
 protected:
-    static void SetUpTestSuite() {
-        lib_ = std::make_unique<SampleLibrary>();
-        const auto dir = lib_->tmp().path();
-        // 100 BPM, 64 beats from 0.6 s: the sample was danced at 120.
-        match_ = std::make_unique<SynthRun>(
-            run_synth(lib_->dir(), dir / "match.bvh", {"--bpm", "100", "--beats", "64", "--first-beat", "0.6"}));
-        for (int seed = 1; seed <= 3; ++seed)
-            random_.push_back(run_synth(lib_->dir(), dir / ("random" + std::to_string(seed) + ".bvh"),
-                                        {"--bpm", "100", "--beats", "64", "--first-beat", "0.6", "--order", "random",
-                                         "--seed", std::to_string(seed)}));
-    }
     static void TearDownTestSuite() {
-        random_.clear();
-        match_.reset();
+        random_runs_.clear();
+        match_run_.reset();
         lib_.reset();
     }
-    static std::filesystem::path out(const std::string& name) { return lib_->tmp().path() / name; }
+    static SampleLibrary& lib() {
+        if (!lib_) lib_ = std::make_unique<SampleLibrary>();
+        return *lib_;
+    }
+    static std::filesystem::path out(const std::string& name) { return lib().tmp().path() / name; }
+    // 100 BPM, 64 beats from 0.6 s: the sample was danced at 120.
+    static const SynthRun& match() {
+        if (!match_run_)
+            match_run_ = std::make_unique<SynthRun>(
+                run_synth(lib().dir(), out("match.bvh"), {"--bpm", "100", "--beats", "64", "--first-beat", "0.6"}));
+        return *match_run_;
+    }
+    static const SynthRun& random(int seed) {
+        auto& r = random_runs_[seed];
+        if (!r)
+            r = std::make_unique<SynthRun>(run_synth(lib().dir(), out("random" + std::to_string(seed) + ".bvh"),
+                                                     {"--bpm", "100", "--beats", "64", "--first-beat", "0.6", "--order",
+                                                      "random", "--seed", std::to_string(seed)}));
+        return *r;
+    }
 
     static std::unique_ptr<SampleLibrary> lib_;
-    static std::unique_ptr<SynthRun> match_;
-    static std::vector<SynthRun> random_;
+    static std::unique_ptr<SynthRun> match_run_;
+    static std::map<int, std::unique_ptr<SynthRun>> random_runs_;
 };
 std::unique_ptr<SampleLibrary> SynthSample::lib_;
-std::unique_ptr<SynthRun> SynthSample::match_;
-std::vector<SynthRun> SynthSample::random_;
+std::unique_ptr<SynthRun> SynthSample::match_run_;
+std::map<int, std::unique_ptr<SynthRun>> SynthSample::random_runs_;
 
 TEST_F(SynthSample, WritesABvhOurReaderLoadsWithTheExpectedFrames) {
-    ASSERT_EQ(match_->cli.exit_code, 0) << match_->cli.err;
+    ASSERT_EQ(match().cli.exit_code, 0) << match().cli.err;
     const auto doc = motion::read_bvh(out("match.bvh").string());
     EXPECT_EQ(doc.joints.size(), 21u);
     EXPECT_NEAR(doc.frame_time_s, 1.0 / 60.0, 1e-9);
     // Audio time 0 to the last beat: 0.6 s + 64 beats at 0.6 s = 39 s, at 60 fps.
     EXPECT_EQ(doc.frames.rows(), static_cast<Eigen::Index>(std::lround(39.0 * 60.0)) + 1);
-    EXPECT_NE(match_->cli.out.find("beat alignment"), std::string::npos) << match_->cli.out;
+    EXPECT_NE(match().cli.out.find("beat alignment"), std::string::npos) << match().cli.out;
 }
 
 TEST_F(SynthSample, AnIndependentParserAgreesOnHierarchyChannelsAndFrames) {
-    ASSERT_EQ(match_->cli.exit_code, 0) << match_->cli.err;
+    ASSERT_EQ(match().cli.exit_code, 0) << match().cli.err;
     const auto script = source_dir() / "tests/synth/bvh_check.py";
     const auto report = out("check.json"), err = out("check.err");
     const int rc = wait_process(spawn_process({"/usr/bin/python3", script.string(), out("match.bvh").string()},
@@ -73,8 +84,8 @@ TEST_F(SynthSample, AnIndependentParserAgreesOnHierarchyChannelsAndFrames) {
 }
 
 TEST_F(SynthSample, ThePlanFillsEveryEightCountAndNamesEachJoinsCost) {
-    ASSERT_EQ(match_->cli.exit_code, 0) << match_->cli.err;
-    const auto& plan = match_->plan;
+    ASSERT_EQ(match().cli.exit_code, 0) << match().cli.err;
+    const auto& plan = match().plan;
     ASSERT_EQ(plan["slots"].size(), 8u);
     for (const auto& s : plan["slots"]) {
         EXPECT_EQ(s["beats"], 8);
@@ -131,13 +142,13 @@ Joins measure_joins(const std::filesystem::path& bvh, const nlohmann::json& plan
 }
 
 TEST_F(SynthSample, NoJoinJumpsMoreThanThreeTimesTheMedianFrameMotion) {
-    ASSERT_EQ(match_->cli.exit_code, 0) << match_->cli.err;
-    const Joins m = measure_joins(out("match.bvh"), match_->plan);
+    ASSERT_EQ(match().cli.exit_code, 0) << match().cli.err;
+    const Joins m = measure_joins(out("match.bvh"), match().plan);
     EXPECT_GT(m.median_step, 0.0);
     EXPECT_LE(m.max_jump, 3.0 * m.median_step) << m.max_jump << " vs median " << m.median_step;
     for (int seed = 1; seed <= 3; ++seed) {
-        ASSERT_EQ(random_[seed - 1].cli.exit_code, 0) << random_[seed - 1].cli.err;
-        const Joins r = measure_joins(out("random" + std::to_string(seed) + ".bvh"), random_[seed - 1].plan);
+        ASSERT_EQ(random(seed).cli.exit_code, 0) << random(seed).cli.err;
+        const Joins r = measure_joins(out("random" + std::to_string(seed) + ".bvh"), random(seed).plan);
         EXPECT_LE(r.max_jump, 3.0 * r.median_step) << "random seed " << seed;
     }
 }
@@ -147,7 +158,7 @@ TEST_F(SynthSample, TheRootDoesNotTeleportAtJoins) {
     // the dancer in place. A teleport of even 5 cm would dwarf the sway of the hips (a few
     // millimetres a frame), so compare the joins with the 90th percentile of all root steps.
     for (int seed = 1; seed <= 3; ++seed) {
-        const auto& run = random_[static_cast<std::size_t>(seed - 1)];
+        const auto& run = random(seed);
         ASSERT_EQ(run.cli.exit_code, 0) << run.cli.err;
         const auto m = motion::forward_kinematics(motion::read_bvh(out("random" + std::to_string(seed) + ".bvh").string()));
         std::vector<double> steps;
@@ -172,7 +183,7 @@ TEST_F(SynthSample, TheRootDoesNotTeleportAtJoins) {
 }
 
 TEST_F(SynthSample, FootfallsLandOnTheNewSongsBeats) {
-    ASSERT_EQ(match_->cli.exit_code, 0) << match_->cli.err;
+    ASSERT_EQ(match().cli.exit_code, 0) << match().cli.err;
     const auto m = motion::forward_kinematics(motion::read_bvh(out("match.bvh").string()));
     const auto map = motion::resolve_body_map(m);
     const auto mc = motion::detect_candidates(motion::compute_features(m, map), map);
@@ -189,29 +200,30 @@ TEST_F(SynthSample, FootfallsLandOnTheNewSongsBeats) {
 }
 
 TEST_F(SynthSample, MatchBeatsRandomOnJoinCostAndBeatAlignment) {
-    ASSERT_EQ(match_->cli.exit_code, 0) << match_->cli.err;
+    ASSERT_EQ(match().cli.exit_code, 0) << match().cli.err;
     double random_cost = 0.0, random_align = 0.0;
-    for (const auto& r : random_) {
+    for (int seed = 1; seed <= 3; ++seed) {
+        const auto& r = random(seed);
         ASSERT_EQ(r.cli.exit_code, 0) << r.cli.err;
         random_cost += r.plan["quality"]["mean_join_cost_h"].get<double>() / 3.0;
         random_align += r.plan["quality"]["beat_alignment"].get<double>() / 3.0;
     }
-    const auto& q = match_->plan["quality"];
+    const auto& q = match().plan["quality"];
     EXPECT_LT(q["mean_join_cost_h"].get<double>(), random_cost);
     EXPECT_GT(q["beat_alignment"].get<double>(), random_align);
     EXPECT_GT(q["beat_alignment"].get<double>(), 0.5);
 }
 
 TEST_F(SynthSample, StandingStillIsNoPrimitive) {
-    ASSERT_EQ(match_->cli.exit_code, 0) << match_->cli.err;
+    ASSERT_EQ(match().cli.exit_code, 0) << match().cli.err;
     // The sample's last segment is the 2 beats the dancer stands after the dance (beat 66 of
     // the hand grid): whole beats on the grid, but no motion to compose with.
-    const auto seg = read_json_file(lib_->dir() / "dance.json");
+    const auto seg = read_json_file(lib().dir() / "dance.json");
     bool standing_segment = false;
     for (const auto& s : seg["segments"])
         if (s["start_beat"] == 66 && s["beats"] == 2.0) standing_segment = true;
     ASSERT_TRUE(standing_segment);
-    const auto& prims = match_->plan["library"]["primitive_list"];
+    const auto& prims = match().plan["library"]["primitive_list"];
     EXPECT_EQ(prims.size(), seg["segments"].size() - 2);  // neither the lead-in before beat 0 nor the stand
     for (const auto& p : prims) {
         EXPECT_NE(p["start_beat"], 66);
@@ -220,14 +232,15 @@ TEST_F(SynthSample, StandingStillIsNoPrimitive) {
 }
 
 TEST_F(SynthSample, TheSameSeedGivesTheSameDance) {
-    const auto again = run_synth(lib_->dir(), out("again.bvh"),
+    const auto again = run_synth(lib().dir(), out("again.bvh"),
                                  {"--bpm", "100", "--beats", "64", "--first-beat", "0.6", "--order", "random", "--seed", "1"});
     ASSERT_EQ(again.cli.exit_code, 0) << again.cli.err;
+    ASSERT_EQ(random(1).cli.exit_code, 0) << random(1).cli.err;
     EXPECT_EQ(read_file(out("again.bvh")), read_file(out("random1.bvh")));
 }
 
 TEST_F(SynthSample, OffsetStartsTheOutputLater) {
-    const auto r = run_synth(lib_->dir(), out("offset.bvh"),
+    const auto r = run_synth(lib().dir(), out("offset.bvh"),
                              {"--bpm", "100", "--beats", "64", "--first-beat", "0.6", "--offset", "5.4"});
     ASSERT_EQ(r.cli.exit_code, 0) << r.cli.err;
     // From 5.4 s (beat 8, an 8-count start) to 39 s: seven 8-counts.

@@ -143,7 +143,7 @@ void add_synth_command(CLI::App& app, CommandRunner& selected) {
         ->required();
     cmd->add_option("--audio", o->audio, "The new song (WAV, FLAC, OGG, MP3)");
     cmd->add_option("--bpm", o->bpm, "A silent target: tempo of a hand-built grid")->check(CLI::PositiveNumber);
-    cmd->add_option("--beats", o->beats, "A silent target: how many beats to dance")->check(CLI::Range(1, 20000));
+    cmd->add_option("--beats", o->beats, "A silent target: how many beats to dance")->check(CLI::Range(1, 4096));
     cmd->add_option("--first-beat", o->first_beat_s, "A silent target: time (s) of its first beat (default 0)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--meter", o->meter, "A silent target: beats per bar (default 4)")->check(CLI::Range(1, 16));
