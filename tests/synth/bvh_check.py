@@ -14,7 +14,8 @@ def fail(msg):
 
 
 def main(path):
-    tokens = open(path, encoding="utf-8").read().split()
+    text = open(path, encoding="utf-8").read()
+    tokens = text.split()
     pos = 0
 
     def take():
@@ -76,7 +77,7 @@ def main(path):
         if x != x or abs(x) == float("inf"):
             fail("non-finite value")
     # Every frame on its own line with exactly `channels` values.
-    lines = open(path, encoding="utf-8").read().split("MOTION", 1)[1].strip().splitlines()[2:]
+    lines = text.split("MOTION", 1)[1].strip().splitlines()[2:]
     if len(lines) != frames or any(len(l.split()) != channels for l in lines):
         fail("frame lines do not hold one frame each")
     print(json.dumps({"joints": len(joints), "end_sites": end_sites, "channels": channels, "frames": frames,

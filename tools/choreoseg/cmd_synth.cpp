@@ -130,7 +130,8 @@ int run(const SynthOptions& o) {
         write_output(o.plan, synth_report_to_json(r).dump(2) + "\n");
     }
     write_output(o.output, bvh.str());
-    std::cout << quality_summary(quality, plan, slots.size());
+    // With the dance on stdout (-o -), the figures go to stderr so the BVH stays clean.
+    (o.output == "-" ? std::cerr : std::cout) << quality_summary(quality, plan, slots.size());
     return kExitOk;
 }
 }  // namespace
