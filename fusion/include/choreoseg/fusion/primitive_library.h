@@ -96,7 +96,8 @@ struct PrimitiveLibrary {
 
 // Throws LibraryError: no takes ("NAME: empty library: ..."), a skeleton that differs from the
 // first take's (naming both BVH files), a body the map cannot resolve, or no segment that
-// starts on a beat and lasts whole beats. `name` (the library folder or manifest) is in messages.
+// starts on a beat, lasts whole beats and moves. `name` (the library folder or manifest) is in
+// messages.
 PrimitiveLibrary build_library(std::vector<LibraryDance> dances, const std::string& name,
                                const LibraryParams& params = {});
 
