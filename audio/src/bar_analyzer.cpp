@@ -12,6 +12,10 @@ namespace choreoseg::audio {
 namespace {
 using Chroma = std::array<double, 12>;
 
+// Bass chroma relative to its strongest pitch class, log(1 + gain x): the scale of the song
+// drops out and pitch classes 20 dB under the root still count a little.
+constexpr double kBassChromaGain = 100.0;
+
 double window_max(const std::vector<float>& x, double frame, int r) {
     const long c = std::lround(frame);
     float m = 0;
@@ -41,6 +45,51 @@ std::vector<Chroma> beat_chroma(const std::vector<double>& beats, const OnsetFea
         out[i] = c;
     }
     return out;
+}
+
+// Bass chroma of each beat: the long-window frame nearest the beat's middle (its window
+// spans about one beat), log-compressed and unit length; and that frame's bass energy.
+struct BeatBass {
+    std::vector<Chroma> chroma;
+    std::vector<double> energy;
+};
+
+BeatBass beat_bass(const std::vector<double>& beats, double onset_fps, const BassChroma& bass) {
+    BeatBass out{std::vector<Chroma>(beats.size()), std::vector<double>(beats.size(), 0.0)};
+    const std::size_t n = bass.frames();
+    if (n == 0) return out;
+    for (std::size_t i = 0; i < beats.size(); ++i) {
+        const double step =
+            i + 1 < beats.size() ? beats[i + 1] - beats[i] : (i > 0 ? beats[i] - beats[i - 1] : 50);
+        const double mid_s = (beats[i] + 0.5 * step) / onset_fps;
+        const auto k = static_cast<std::size_t>(
+            std::clamp<long>(std::lround(mid_s * bass.frame_rate_hz), 0, static_cast<long>(n) - 1));
+        const float* e = &bass.chroma[k * 12];
+        double peak = 0, total = 0;
+        for (std::size_t j = 0; j < 12; ++j) peak = std::max<double>(peak, e[j]), total += e[j];
+        out.energy[i] = total;
+        if (peak <= 0) continue;
+        Chroma& c = out.chroma[i];
+        double norm = 0;
+        for (std::size_t j = 0; j < 12; ++j) {
+            c[j] = std::log1p(kBassChromaGain * e[j] / peak);
+            norm += c[j] * c[j];
+        }
+        norm = std::sqrt(norm);
+        for (auto& v : c) v /= norm;
+    }
+    return out;
+}
+
+// A bass line sounds through the beats; a kick's low end dies away between kicks. So the
+// quieter beats (20th percentile of bass energy) must stay within `min_ratio` of the louder
+// ones (80th percentile) before the bass chroma is trusted as harmony.
+bool bass_line_sustained(std::vector<double> energy, double min_ratio) {
+    if (energy.size() < 5) return false;
+    std::sort(energy.begin(), energy.end());
+    const double quiet = energy[energy.size() / 5];
+    const double loud = energy[energy.size() * 4 / 5];
+    return loud > 0 && quiet >= min_ratio * loud;
 }
 
 // 1 - cosine between the mean chroma of beats [i, i+span) and [i-span, i).
@@ -112,6 +161,7 @@ BarResult analyse_bars(const std::vector<double>& beats, const OnsetFeatures& f,
         accent[i] = window_max(novelty, beats[i], p.search_frames);
     }
     const auto chroma = beat_chroma(beats, f);
+    const auto bass = beat_bass(beats, f.frame_rate_hz, f.bass);
     auto bar_score = [&](std::size_t m, std::size_t phase) {
         const auto harm = chroma_change(chroma, m);
         return p.kick_weight * contrast(kick, m, phase) +
@@ -127,6 +177,18 @@ BarResult analyse_bars(const std::vector<double>& beats, const OnsetFeatures& f,
             const double s = bar_score(um, ph) - (m == 3 ? p.triple_margin : 0.0);
             if (s > best) best = s, res.meter = m, res.first_downbeat = ph;
         }
+    }
+    // In an even meter the kicks often fall on 1 and 3 alike, so the cues above can put the
+    // bar half a bar late (the commonest GTZAN error). Between the two strong beats the bass
+    // decides: the bass line moves to the new chord's root on the bar line.
+    if (p.bass_decides_half_bar && !first_downbeat_beat && res.meter % 2 == 0 && res.meter >= 4 &&
+        bass_line_sustained(bass.energy, p.bass_sustain_min_ratio)) {
+        const auto um = static_cast<std::size_t>(res.meter);
+        const auto bass_change = chroma_change(bass.chroma, um);
+        const std::size_t alt = (res.first_downbeat + um / 2) % um;
+        if (contrast(bass_change, um, alt) >
+            contrast(bass_change, um, res.first_downbeat) + p.bass_min_gap_z)
+            res.first_downbeat = alt;
     }
 
     // 8-count phase: sections (and so phrase cues) begin on every other downbeat. Each cue

@@ -15,6 +15,13 @@ struct BarParams {
     double kick_weight = 2.0;     // kick onsets mark bar starts: the best single cue on the dev set
     double harmony_weight = 1.0;  // chords change on the bar line
     double accent_weight = 0.5;
+    // Kick onsets cannot tell beat 1 from beat 3 when kicks fall on both (their 1-vs-3 contrast
+    // was right on 6 of 11 GTZAN clips); the bass chord change (1.95 Hz bins) was right on 11.
+    bool bass_decides_half_bar = true;
+    double bass_min_gap_z = 0.0;  // the half-bar alternative must beat the bass contrast by this
+    // Quiet-beat / loud-beat bass energy (power ratio, -20 dB) below which the low band is only
+    // kick tails (drum-only test piece: 0.0000; GTZAN clips 0.0004-0.71, synthetic >= 0.07).
+    double bass_sustain_min_ratio = 0.01;
     double triple_margin = 0.3;  // 3/4 must win by this (z units): 4/4 is far more common
     double phrase_harmony_weight =
         0.5;  // two-bar harmonic change at an 8-count start (weak on the dev set)

@@ -12,12 +12,13 @@
 
 namespace choreoseg::audio {
 
-namespace {
 // FFTW's planner is not thread-safe; `batch` may analyse songs on several threads.
 std::mutex& fftw_planner_mutex() {
     static std::mutex m;
     return m;
 }
+
+namespace {
 
 // log(x) for x >= 1 to ~1e-4: the flux only compares log magnitudes, and libm's log1pf
 // was a fifth of the whole run time.
@@ -30,7 +31,8 @@ inline float fast_log(float x) {
 }
 }  // namespace
 
-OnsetAnalyzer::OnsetAnalyzer(const OnsetParams& params) : params_(params) {
+OnsetAnalyzer::OnsetAnalyzer(const OnsetParams& params)
+    : params_(params), bass_(params.sample_rate_hz) {
     const int n = params_.frame_samples;
     const int bins = n / 2 + 1;
     // Start with half a frame of silence so that frame k is centred on sample k * hop.
@@ -84,6 +86,7 @@ OnsetAnalyzer::~OnsetAnalyzer() {
 }
 
 void OnsetAnalyzer::push(const float* samples, std::size_t n) {
+    bass_.push(samples, n);
     const auto fs = static_cast<std::size_t>(params_.frame_samples);
     const auto hop = static_cast<std::size_t>(params_.hop_samples);
     for (std::size_t i = 0; i < n; ++i) {
@@ -99,6 +102,7 @@ OnsetFeatures OnsetAnalyzer::finish() {
     // Pad with zeros so the last real samples are centred in some frame.
     const std::vector<float> pad(static_cast<std::size_t>(params_.frame_samples / 2), 0.0f);
     push(pad.data(), pad.size());
+    out_.bass = bass_.finish();
     return std::move(out_);
 }
 

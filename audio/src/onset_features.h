@@ -5,7 +5,10 @@
 
 #include <array>
 #include <cstddef>
+#include <mutex>
 #include <vector>
+
+#include "bass_chroma.h"
 
 namespace choreoseg::audio {
 
@@ -35,8 +38,12 @@ struct OnsetFeatures {
     std::vector<float> low_energy;    // linear energy 20-120 Hz per frame
     std::vector<float> frame_energy;  // linear energy of the whole frame (mean square)
     std::vector<float> chroma;        // frames x 12, linear energy per pitch class
+    BassChroma bass;                  // 40-260 Hz chroma from a 512 ms window, 20 frames/s
     std::size_t frames() const { return low_energy.size(); }
 };
+
+// FFTW's planner is not thread-safe; every plan creation or destruction holds this.
+std::mutex& fftw_planner_mutex();
 
 class OnsetAnalyzer {
   public:
@@ -65,6 +72,7 @@ class OnsetAnalyzer {
     std::vector<float> logmag_, maxf_;
     std::vector<int> bin_band_, bin_chroma_;
     int low_lo_bin_ = 0, low_hi_bin_ = 0;
+    BassChromaAnalyzer bass_;
     OnsetFeatures out_;
 };
 
