@@ -16,7 +16,8 @@ struct BarParams {
     double harmony_weight = 1.0;  // chords change on the bar line
     double accent_weight = 0.5;
     // Kick onsets cannot tell beat 1 from beat 3 when kicks fall on both (their 1-vs-3 contrast
-    // was right on 6 of 11 GTZAN clips); the bass chord change (1.95 Hz bins) was right on 11.
+    // had the right sign on 6 of 11 GTZAN clips); the bass chord change (1.95 Hz bins) on 10,
+    // the 11th a tie. So the bass picks between the winning phase and the one half a bar away.
     bool bass_decides_half_bar = true;
     double bass_min_gap_z = 0.0;  // the half-bar alternative must beat the bass contrast by this
     // Quiet-beat / loud-beat bass energy (power ratio, -20 dB) below which the low band is only
