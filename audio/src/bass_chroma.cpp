@@ -3,6 +3,7 @@
 
 #include <fftw3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <numbers>
@@ -11,8 +12,27 @@
 
 namespace choreoseg::audio {
 
-BassChromaAnalyzer::BassChromaAnalyzer(int sample_rate_hz, const BassChromaParams& params)
+BassChromaAnalyzer::BassChromaAnalyzer(int input_rate_hz, const BassChromaParams& params)
     : params_(params) {
+    factor_ = static_cast<std::size_t>(std::max(1L, std::lround(input_rate_hz / params_.decimated_rate_hz)));
+    const double sample_rate_hz = static_cast<double>(input_rate_hz) / static_cast<double>(factor_);
+    if (factor_ > 1) {
+        // Hann-windowed sinc, unit DC gain. Its delay ((taps-1)/2 input samples, 4 ms at
+        // 16 kHz) is left in: it is a tenth of the 50 ms hop.
+        const int m = params_.antialias_taps;
+        const double fc = params_.antialias_cutoff_hz / input_rate_hz;
+        taps_.resize(static_cast<std::size_t>(m));
+        double sum = 0.0;
+        for (int i = 0; i < m; ++i) {
+            const double x = i - (m - 1) / 2.0;
+            const double sinc = x == 0.0 ? 2 * fc : std::sin(2 * std::numbers::pi * fc * x) / (std::numbers::pi * x);
+            const double w = 0.5 - 0.5 * std::cos(2 * std::numbers::pi * i / (m - 1));
+            taps_[static_cast<std::size_t>(i)] = static_cast<float>(sinc * w);
+            sum += sinc * w;
+        }
+        for (float& t : taps_) t = static_cast<float>(t / sum);
+        history_.assign(2 * taps_.size(), 0.0f);
+    }
     const int n = params_.frame_samples;
     const int bins = n / 2 + 1;
     ring_.assign(static_cast<std::size_t>(n), 0.0f);
@@ -28,7 +48,7 @@ BassChromaAnalyzer::BassChromaAnalyzer(int sample_rate_hz, const BassChromaParam
         const long pc = std::lround(12.0 * std::log2(f / 440.0));
         bin_pc_[static_cast<std::size_t>(k)] = static_cast<int>(((pc % 12) + 12) % 12);
     }
-    out_.frame_rate_hz = static_cast<double>(sample_rate_hz) / params_.hop_samples;
+    out_.frame_rate_hz = sample_rate_hz / params_.hop_samples;
     fft_in_ = fftwf_alloc_real(static_cast<std::size_t>(n));
     fft_out_ = fftwf_alloc_complex(static_cast<std::size_t>(bins));
     const std::lock_guard<std::mutex> lock(fftw_planner_mutex());
@@ -45,18 +65,37 @@ BassChromaAnalyzer::~BassChromaAnalyzer() {
 }
 
 void BassChromaAnalyzer::push(const float* samples, std::size_t n) {
-    const auto fs = static_cast<std::size_t>(params_.frame_samples);
-    const auto hop = static_cast<std::size_t>(params_.hop_samples);
+    if (factor_ == 1) {
+        for (std::size_t i = 0; i < n; ++i) push_decimated(samples[i]);
+        return;
+    }
+    const std::size_t m = taps_.size();
     for (std::size_t i = 0; i < n; ++i) {
-        ring_[pushed_ % fs] = samples[i];
-        ++pushed_;
-        if (pushed_ >= fs && (pushed_ - fs) % hop == 0) process_frame();
+        // Each sample is stored twice, m apart, so the newest m always lie contiguous.
+        history_[history_pos_] = history_[history_pos_ + m] = samples[i];
+        history_pos_ = (history_pos_ + 1) % m;
+        if (++phase_ < factor_) continue;
+        phase_ = 0;
+        const float* x = history_.data() + history_pos_;  // oldest first
+        float acc = 0.0f;
+        for (std::size_t k = 0; k < m; ++k) acc += taps_[k] * x[k];
+        push_decimated(acc);
     }
 }
 
+void BassChromaAnalyzer::push_decimated(float v) {
+    const auto fs = static_cast<std::size_t>(params_.frame_samples);
+    const auto hop = static_cast<std::size_t>(params_.hop_samples);
+    ring_[pushed_ % fs] = v;
+    ++pushed_;
+    if (pushed_ >= fs && (pushed_ - fs) % hop == 0) process_frame();
+}
+
 BassChroma BassChromaAnalyzer::finish() {
-    const std::vector<float> pad(static_cast<std::size_t>(params_.frame_samples / 2), 0.0f);
-    push(pad.data(), pad.size());
+    // The filter's delay plus half a frame of zeros: the last frames are centred as the first.
+    const std::size_t pad = (taps_.size() / 2) + static_cast<std::size_t>(params_.frame_samples / 2) * factor_;
+    const std::vector<float> zeros(pad, 0.0f);
+    push(zeros.data(), zeros.size());
     return std::move(out_);
 }
 

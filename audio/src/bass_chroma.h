@@ -10,10 +10,17 @@
 namespace choreoseg::audio {
 
 struct BassChromaParams {
-    int frame_samples = 8192;  // 512 ms at 16 kHz: 1.95 Hz bins resolve semitones from ~33 Hz
-    int hop_samples = 800;     // 50 ms: a beat (>= 250 ms) always has a frame near its middle
-    double lo_hz = 40.0;       // E1 region: the lowest bass notes in pop and dance music
-    double hi_hz = 260.0;      // up to C4: above this the main chroma (110-2000 Hz) covers it
+    int frame_samples = 512;  // 512 ms at 1 kHz: 1.95 Hz bins resolve semitones from ~33 Hz
+    int hop_samples = 50;     // 50 ms at 1 kHz: a beat (>= 250 ms) always has a frame near its middle
+    double lo_hz = 40.0;      // E1 region: the lowest bass notes in pop and dance music
+    double hi_hz = 260.0;     // up to C4: above this the main chroma (110-2000 Hz) covers it
+    // The bass is analysed at about this rate (the input rate divided by a whole factor):
+    // nothing above hi_hz is needed, and a 16x smaller FFT makes the cue nearly free.
+    double decimated_rate_hz = 1000.0;
+    // Anti-alias low-pass before decimating: passes the bass band, and by the frequency that
+    // would fold onto hi_hz (rate - hi_hz = 740 Hz) a 129-tap Hann sinc is down > 40 dB.
+    double antialias_cutoff_hz = 330.0;
+    int antialias_taps = 129;
 };
 
 struct BassChroma {
@@ -30,14 +37,22 @@ class BassChromaAnalyzer {
     BassChromaAnalyzer(const BassChromaAnalyzer&) = delete;
     BassChromaAnalyzer& operator=(const BassChromaAnalyzer&) = delete;
 
+    // Samples at the input rate.
     void push(const float* samples, std::size_t n);
     BassChroma finish();
 
   private:
+    void push_decimated(float v);
     void process_frame();
 
     BassChromaParams params_;
-    std::vector<float> ring_;
+    // Decimation: a polyphase-free FIR evaluated only at every factor_-th input sample.
+    std::size_t factor_ = 1;
+    std::vector<float> taps_;
+    std::vector<float> history_;  // the last taps_.size() input samples, twice (no wrap in the MAC)
+    std::size_t history_pos_ = 0;
+    std::size_t phase_ = 0;
+    std::vector<float> ring_;  // decimated samples
     std::size_t pushed_ = 0;
     std::vector<float> window_;
     std::vector<int> bin_pc_;  // pitch class per FFT bin, -1 outside [lo_hz, hi_hz]
