@@ -1,23 +1,32 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // SIGKILL at random points while a subcommand writes its result: the output file must be
-// either the previous complete file or the new complete one, never a torn mixture.
+// either the previous complete file or the new complete one, never a torn mixture. For
+// `segment --clips DIR`, every clip present after a kill is complete (byte-identical to an
+// uninterrupted run's) and the clips present are the first k of the full run's. A kill can
+// leave a hidden temporary file (".NAME.tmp.XXXXXX", never a result name) behind: a killed
+// process cannot remove it, and no reader mistakes it for output.
 #include <fcntl.h>
 #include <sndfile.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <thread>
 #include <vector>
 
+#include "choreoseg/motion/bvh_reader.h"
+
 #include "support/test_support.h"
 
 namespace fs = std::filesystem;
 using choreoseg::test::read_file;
+using choreoseg::test::source_dir;
 using choreoseg::test::TempDir;
 using choreoseg::test::write_file;
 
@@ -44,6 +53,43 @@ void write_click_track(const fs::path& path) {
         }
     sf_writef_float(f, frames.data(), kRate * kSeconds);
     sf_close(f);
+}
+
+// Runs `args` once to the end and returns its wall time in microseconds.
+long timed_run(const std::vector<std::string>& args) {
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_EQ(choreoseg::test::wait_process(choreoseg::test::spawn_cli(args)), 0);
+    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - t0)
+        .count();
+}
+
+// Starts `args`, kills it with SIGKILL after `delay_us`; true when the kill interrupted it.
+bool kill_after(const std::vector<std::string>& args, long delay_us) {
+    const int pid = choreoseg::test::spawn_cli(args);
+    EXPECT_GT(pid, 0);
+    std::this_thread::sleep_for(std::chrono::microseconds(delay_us));
+    ::kill(pid, SIGKILL);
+    return choreoseg::test::wait_process(pid) == 128 + SIGKILL;
+}
+
+// Result files of a clips directory (hidden temporaries left by a kill are not results).
+std::map<std::string, std::string> visible_files(const fs::path& dir) {
+    std::map<std::string, std::string> out;
+    if (!fs::exists(dir)) return out;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string name = e.path().filename().string();
+        if (name.front() != '.') out[name] = read_file(e.path());
+    }
+    return out;
+}
+
+const fs::path kSampleDir = source_dir() / "data/sample";
+
+std::vector<std::string> segment_args(const std::vector<std::string>& extra) {
+    std::vector<std::string> args{"segment", (kSampleDir / "dance.bvh").string(), "--audio",
+                                  (kSampleDir / "song.wav").string(), "--offset", "0.25"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
 }
 
 }  // namespace
@@ -80,4 +126,74 @@ TEST(NothingLost, BeatsKilledAtRandomPointsLeavesOldOrNewOutput) {
     }
     // The schedule must actually interrupt runs, or the test proves nothing.
     EXPECT_GE(killed_mid_run, 4);
+}
+
+TEST(NothingLost, SegmentKilledAtRandomPointsLeavesOldOrNewOutput) {
+    TempDir tmp;
+    const fs::path out = tmp / "seg.json";
+    const auto args = segment_args({"-o", out.string()});
+    const long full_us = timed_run(args);
+    const std::string fresh = read_file(out);
+    ASSERT_FALSE(nlohmann::json::parse(fresh)["segments"].empty());
+
+    const std::string old = "{\"old\": true}\n";
+    std::mt19937 rng(4321);
+    std::uniform_int_distribution<long> delay_us(0, full_us + full_us / 4);
+    int killed_mid_run = 0;
+    for (int trial = 0; trial < 12; ++trial) {
+        write_file(out, old);
+        if (kill_after(args, delay_us(rng))) ++killed_mid_run;
+        const std::string now = read_file(out);
+        EXPECT_TRUE(now == old || now == fresh) << "trial " << trial << ": torn output of "
+                                                << now.size() << " bytes";
+    }
+    EXPECT_GE(killed_mid_run, 4);
+}
+
+TEST(NothingLost, SegmentClipsKilledAtRandomPointsLeavesOnlyCompleteClips) {
+    TempDir tmp;
+    const fs::path full_dir = tmp / "full";
+    const long full_us = timed_run(segment_args({"--clips", full_dir.string()}));
+    const auto full = visible_files(full_dir);
+    ASSERT_GE(full.size(), 4u) << "the sample should cut into several clips";
+    for (const auto& [name, text] : full)
+        ASSERT_NO_THROW((void)choreoseg::motion::parse_bvh(text, name)) << name;
+
+    std::mt19937 rng(99);
+    std::uniform_int_distribution<long> delay_us(0, full_us + full_us / 4);
+    int killed_mid_run = 0, partial_sets = 0;
+    std::uniform_int_distribution<long> after_first_clip_us(0, 20000);
+    for (int trial = 0; trial < 12; ++trial) {
+        const fs::path dir = tmp / ("trial" + std::to_string(trial));
+        const auto args = segment_args({"--clips", dir.string()});
+        if (trial < 8) {
+            if (kill_after(args, delay_us(rng))) ++killed_mid_run;
+        } else {
+            // Writing the clips is a small part of a run: aim some kills at it by waiting
+            // for the first clip to appear.
+            const int pid = choreoseg::test::spawn_cli(args);
+            ASSERT_GT(pid, 0);
+            const auto deadline = std::chrono::steady_clock::now() + std::chrono::microseconds(4 * full_us);
+            while (visible_files(dir).empty() && std::chrono::steady_clock::now() < deadline)
+                std::this_thread::sleep_for(std::chrono::microseconds(200));
+            std::this_thread::sleep_for(std::chrono::microseconds(after_first_clip_us(rng)));
+            ::kill(pid, SIGKILL);
+            if (choreoseg::test::wait_process(pid) == 128 + SIGKILL) ++killed_mid_run;
+        }
+        const auto present = visible_files(dir);
+        // Clips are written in order, so the ones present are the first k of the full run.
+        std::size_t k = 0;
+        for (const auto& [name, text] : full) {
+            const auto it = present.find(name);
+            if (it == present.end()) break;
+            EXPECT_EQ(it->second, text) << "trial " << trial << ": " << name << " is torn ("
+                                        << it->second.size() << " of " << text.size() << " bytes)";
+            ++k;
+        }
+        EXPECT_EQ(k, present.size()) << "trial " << trial << ": clips present are not a prefix";
+        if (k > 0 && k < full.size()) ++partial_sets;
+    }
+    EXPECT_GE(killed_mid_run, 4);
+    // Kills must land while clips are being written too, or the prefix check proves little.
+    EXPECT_GE(partial_sets, 1);
 }
