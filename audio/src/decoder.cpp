@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "decoder.h"
 
+#include "choreoseg/input_limits.h"
+
 #include <fcntl.h>
 #include <samplerate.h>
 #include <sndfile.h>
@@ -216,6 +218,17 @@ AudioInfo decode_open(SNDFILE* opened, SF_INFO sfinfo, const std::string& path, 
                           " Hz (" + std::to_string(kMinRateHz) + " to " +
                           std::to_string(kMaxRateHz) + " Hz)");
 
+    // The analysis keeps features per 10 ms frame, so length is memory: refuse a declared
+    // duration over the limit before decoding, and a stream of unknown length once it passes it.
+    const double max_s = input_limits().max_audio_duration_s;
+    const auto over_limit = [&](sf_count_t frames) {
+        return static_cast<double>(frames) / sfinfo.samplerate > max_s;
+    };
+    const auto hours = [](double s) { return std::to_string(static_cast<long long>(std::ceil(s / 3600.0))); };
+    if (sfinfo.frames != SF_COUNT_MAX && over_limit(sfinfo.frames))
+        throw DecodeError(path + ": header declares " + std::to_string(sfinfo.frames) + " frames (about " +
+                          hours(static_cast<double>(sfinfo.frames) / sfinfo.samplerate) +
+                          " h of audio), over the " + hours(max_s) + " h limit");
     StreamResampler resampler(sfinfo.samplerate, target_rate_hz);
     const auto ch = static_cast<std::size_t>(sfinfo.channels);
     std::vector<float> interleaved(params.block_frames * ch);
@@ -238,6 +251,8 @@ AudioInfo decode_open(SNDFILE* opened, SF_INFO sfinfo, const std::string& path, 
         }
         resampler.push(mono.data(), n, sink);
         total += got;
+        if (over_limit(total))
+            throw DecodeError(path + ": audio runs past the " + hours(max_s) + " h limit");
     }
     if (sf_error(file.get()) != SF_ERR_NO_ERROR && total == 0)
         throw DecodeError(path + ": cannot decode: " + sf_strerror(file.get()));

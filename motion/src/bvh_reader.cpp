@@ -253,6 +253,13 @@ private:
         // so a lying header cannot make us allocate terabytes.
         const std::size_t bytes_left = static_cast<std::size_t>(end_ - p_);
         const std::size_t max_frames_possible = width > 0 ? bytes_left / (2 * width) + 1 : 1;
+        // A count the rest of the file cannot hold is refused now, not after scanning it:
+        // every value takes at least one character and one separator.
+        if (width > 0 && static_cast<unsigned long long>(declared) > max_frames_possible)
+            fail_at(frames_line, "'Frames:' declares " + std::to_string(declared) + " frames, but the " +
+                                     std::to_string(bytes_left) + " bytes after the header hold at most " +
+                                     std::to_string(max_frames_possible) + " frames of " + std::to_string(width) +
+                                     " values");
         values.reserve(std::min<std::size_t>(static_cast<std::size_t>(declared), max_frames_possible) * width);
 
         std::size_t frames = 0;

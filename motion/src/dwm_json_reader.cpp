@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "choreoseg/input_limits.h"
 #include "text_file.h"
 
 namespace choreoseg::motion {
@@ -17,6 +18,29 @@ using nlohmann::json;
 std::size_t line_of(std::string_view text, std::size_t byte) {
     byte = std::min(byte, text.size());
     return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(byte), '\n'));
+}
+
+// Throws unless every '[' and '{' outside strings is nested at most `max_depth` deep, so a
+// hostile file of a million '[' is refused before the parser allocates a value per level.
+void check_nesting(std::string_view text, const std::string& name, int max_depth) {
+    int depth = 0;
+    bool in_string = false, escaped = false;
+    std::size_t line = 1;
+    for (const char c : text) {
+        if (c == '\n') ++line;
+        if (in_string) {
+            if (escaped) escaped = false;
+            else if (c == '\\') escaped = true;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > max_depth)
+                throw ParseError(name, line, "JSON nested deeper than " + std::to_string(max_depth) + " levels");
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
 }
 
 // Parent of each point in the inferred layout; -1 where no bone is known (the two extra
@@ -51,6 +75,7 @@ const std::vector<std::string>& dwm_joint_names() {
 
 Motion parse_dwm_json(std::string_view text, const std::string& name, double fps) {
     if (!(fps > 0.0) || !std::isfinite(fps)) throw ParseError(name, "frame rate must be positive");
+    check_nesting(text, name, input_limits().max_json_depth);
     json doc;
     try {
         doc = json::parse(text.begin(), text.end());

@@ -194,7 +194,8 @@ TEST(BvhReaderErrors, FrameCountLowerThanTheFrames) {
 
 TEST(BvhReaderErrors, FrameCountHigherThanTheFrames) {
     EXPECT_EQ(error_of(replace(kTwoJoint, "Frames: 2", "Frames: 1000000000000")),
-              "t.bvh:17: 'Frames:' declares 1000000000000 frames but the file holds 2 (truncated motion?)");
+              "t.bvh:17: 'Frames:' declares 1000000000000 frames, but the 46 bytes after the header hold at "
+              "most 3 frames of 9 values");
 }
 
 TEST(BvhReaderErrors, NegativeFrameCount) {

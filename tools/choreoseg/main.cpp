@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <cstdint>
 #include <iostream>
 
 #include "choreoseg/commands.h"
+#include "choreoseg/input_limits.h"
 
 int main(int argc, char** argv) {
     using namespace choreoseg::cli;
@@ -10,6 +12,12 @@ int main(int argc, char** argv) {
         "Method: Okada et al., \"Dance Motion Segmentation Method based on Choreographic Primitives\"."};
     app.set_version_flag("--version", std::string("choreoseg ") + CHOREOSEG_VERSION);
     app.require_subcommand(1);
+    // The one input limit a user may need to raise (docs/limits.md); it may follow the
+    // subcommand, so subcommands hand options they do not know up to here.
+    double max_mocap_mb = static_cast<double>(choreoseg::input_limits().max_mocap_file_bytes >> 20);
+    app.add_option("--max-mocap-mb", max_mocap_mb, "Largest mocap text file read, in MiB (default 1024)")
+        ->check(CLI::PositiveNumber);
+    app.fallthrough();
 
     CommandRunner selected;
     add_beats_command(app, selected);
@@ -29,6 +37,7 @@ int main(int argc, char** argv) {
         return kExitUsageError;
     }
     if (!selected) return kExitUsageError;
+    choreoseg::input_limits().max_mocap_file_bytes = static_cast<std::uint64_t>(max_mocap_mb * 1048576.0);
     try {
         return selected();
     } catch (const CLI::ParseError& e) {  // a subcommand's own late argument check
