@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <utility>
 
 #include "support/test_support.h"
 
@@ -33,4 +34,22 @@ TEST(FuzzRegressions, DanceWithMelodyNumberOverflowIsRefused) {
     const fs::path input = tmp / "skeletons.json";
     fs::copy_file(source_dir() / "tests/fuzz/regressions/dwm_json/number_overflow", input);
     expect_clean_refusal("inspect", input);
+}
+
+TEST(FuzzRegressions, ManifestCellsWithLineBreaksGiveOneLineErrors) {
+    // Quoted CSV fields may hold line breaks; an error quoting one must stay one line.
+    const fs::path dir = source_dir() / "tests/fuzz/regressions/batch_manifest";
+    const std::pair<const char*, const char*> cases[] = {
+        {"header_line_break.csv", ":1: unknown column \"?\""},
+        {"number_line_break.csv", ":2: bpm \"1?2\" is not a number"},
+        {"id_line_break.csv", ":2: id \"a/?b\" contains a path separator"},
+    };
+    for (const auto& [name, problem] : cases) {
+        choreoseg::test::TempDir out;
+        const fs::path input = dir / name;
+        const auto r = run_cli({"batch", input.string(), "--out", (out / "results").string()});
+        EXPECT_EQ(r.exit_code, 1) << name << ": " << r.err;
+        EXPECT_EQ(r.err.rfind("choreoseg: " + input.string() + problem, 0), 0u) << r.err;
+        EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "expected one line: " << r.err;
+    }
 }

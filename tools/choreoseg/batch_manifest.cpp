@@ -27,6 +27,15 @@ const std::vector<std::string>& known_columns() {
     return cols;
 }
 
+// A cell as an error message shows it: a quoted CSV field may hold line breaks, and an
+// error is one line (found by fuzzing), so control characters become '?'.
+std::string shown(const std::string& cell) {
+    constexpr std::size_t kMaxShown = 60;
+    std::string out;
+    for (unsigned char c : cell.substr(0, kMaxShown)) out += (c < 0x20 || c == 0x7f) ? '?' : static_cast<char>(c);
+    return cell.size() > kMaxShown ? out + "..." : out;
+}
+
 std::string join(const std::vector<std::string>& v) {
     std::string out;
     for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
@@ -55,13 +64,13 @@ public:
         const char* end = c->data() + c->size();
         const auto [ptr, ec] = std::from_chars(c->data(), end, v);
         if (ec != std::errc() || ptr != end || !std::isfinite(v))
-            fail(name + " \"" + *c + "\" is not a number");
+            fail(name + " \"" + shown(*c) + "\" is not a number");
         return v;
     }
 
     std::optional<double> positive(const std::string& name) const {
         const auto v = number(name);
-        if (v && *v <= 0.0) fail(name + " must be positive, got " + rec_.fields[cols_.at(name)]);
+        if (v && *v <= 0.0) fail(name + " must be positive, got " + shown(rec_.fields[cols_.at(name)]));
         return v;
     }
 
@@ -72,7 +81,7 @@ public:
         const char* end = c->data() + c->size();
         const auto [ptr, ec] = std::from_chars(c->data(), end, v);
         if (ec != std::errc() || ptr != end || v < kMinMeter || v > kMaxMeter)
-            fail("meter \"" + *c + "\" is not a whole number of beats per bar (" +
+            fail("meter \"" + shown(*c) + "\" is not a whole number of beats per bar (" +
                  std::to_string(kMinMeter) + ".." + std::to_string(kMaxMeter) + ")");
         return v;
     }
@@ -94,8 +103,8 @@ std::string resolve(const fs::path& base, const std::string& p) {
 void check_item_id(const std::string& id, const std::string& where) {
     if (id.empty()) throw InputError(where + ": empty id");
     if (id.find('/') != std::string::npos || id.find('\\') != std::string::npos)
-        throw InputError(where + ": id \"" + id + "\" contains a path separator");
-    if (id.front() == '.') throw InputError(where + ": id \"" + id + "\" starts with '.'");
+        throw InputError(where + ": id \"" + shown(id) + "\" contains a path separator");
+    if (id.front() == '.') throw InputError(where + ": id \"" + shown(id) + "\" starts with '.'");
     for (unsigned char c : id)
         if (c < 0x20 || c == 0x7f) throw InputError(where + ": id contains a control character");
 }
@@ -113,8 +122,8 @@ std::vector<BatchItem> parse_manifest(const std::string& text, const std::string
         bool known = false;
         for (const auto& k : known_columns()) known = known || k == name;
         if (!known)
-            throw InputError(at_header + ": unknown column \"" + name + "\" (known: " + join(known_columns()) + ")");
-        if (!cols.emplace(name, i).second) throw InputError(at_header + ": duplicate column \"" + name + "\"");
+            throw InputError(at_header + ": unknown column \"" + shown(name) + "\" (known: " + join(known_columns()) + ")");
+        if (!cols.emplace(name, i).second) throw InputError(at_header + ": duplicate column \"" + shown(name) + "\"");
     }
     std::vector<std::string> required{"id", "audio"};
     if (mode == BatchMode::Segment) required.push_back("mocap");
