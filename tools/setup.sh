@@ -12,8 +12,19 @@ BUILD_PACKAGES=(g++ cmake make pkg-config
 # Tests: mir_eval checks our beat metrics; sox and aubio-tools are peers and converters.
 TEST_PACKAGES=(python3 python3-mir-eval sox aubio-tools parallel)
 
+# Fuzzing (.ci/run, tools/fuzz/run.sh): clang and its libFuzzer runtime, which Debian's
+# clang only recommends.
+FUZZ_PACKAGES=(clang libclang-rt-14-dev)
+
 want=("${BUILD_PACKAGES[@]}")
-if [[ "${1:-}" == "--with-test-tools" ]]; then want+=("${TEST_PACKAGES[@]}"); fi
+build=1
+for arg in "$@"; do
+  case "$arg" in
+    --with-test-tools) want+=("${TEST_PACKAGES[@]}") ;;
+    --fuzz-tools-only) want=("${FUZZ_PACKAGES[@]}"); build=0 ;;
+    *) echo "usage: $0 [--with-test-tools | --fuzz-tools-only]" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${want[@]}"; do
@@ -26,6 +37,7 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
 fi
 
+((build)) || exit 0
 BUILD_DIR="${CHOREOSEG_BUILD_DIR:-build}"
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release ${CHOREOSEG_CMAKE_ARGS:-} >/dev/null
 cmake --build "$BUILD_DIR" -j"$(nproc)"
