@@ -27,6 +27,8 @@ function(choreoseg_test_suite suite)
 endfunction()
 
 choreoseg_test_suite(audio choreoseg_audio)
+# White-box tests of the decoder's stream handling need its private header.
+target_include_directories(choreoseg_audio_tests PRIVATE ${PROJECT_SOURCE_DIR}/audio/src)
 choreoseg_test_suite(motion choreoseg_motion)
 choreoseg_test_suite(fusion choreoseg_fusion)
 choreoseg_test_suite(tools choreoseg_cli)

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 namespace choreoseg::audio {
 
@@ -31,7 +32,8 @@ const int kMaxRateHz = 768000;
 namespace {
 
 // libsndfile's MP3 decoder (mpg123) prints resync notes straight to stderr; our errors
-// must stay one line, so stderr is muted while libsndfile reads and restored afterwards.
+// must stay one line, so stderr is muted while libsndfile opens a file and, for MP3, while it
+// reads; then it is restored.
 class StderrMute {
   public:
     // Reference-counted across threads: fd 2 is process-wide, so with concurrent decodes
@@ -72,6 +74,13 @@ class StderrMute {
         return fd;
     }
 };
+
+// fd 2 is process-wide: while it is muted, every thread's messages are lost (batch --jobs N
+// reports failures as they happen). Only mpg123 prints on its own, and it may do so while
+// reading, so stderr stays muted for MP3 and is restored right after opening anything else.
+void keep_muted_only_for_mpeg(std::optional<StderrMute>& mute, const SF_INFO& sfinfo) {
+    if ((sfinfo.format & SF_FORMAT_TYPEMASK) != SF_FORMAT_MPEG) mute.reset();
+}
 
 struct SndfileCloser {
     void operator()(SNDFILE* f) const { sf_close(f); }
@@ -269,20 +278,22 @@ AudioInfo decode_open(SNDFILE* opened, SF_INFO sfinfo, const std::string& path, 
 
 AudioInfo decode_file(const std::string& path, int target_rate_hz, const SampleSink& sink,
                       std::vector<std::string>& warnings, const DecodeParams& params) {
-    const StderrMute mute;
+    std::optional<StderrMute> mute(std::in_place);
     SF_INFO sfinfo{};
     SNDFILE* f = sf_open(path.c_str(), SFM_READ, &sfinfo);
+    keep_muted_only_for_mpeg(mute, sfinfo);
     return decode_open(f, sfinfo, path, target_rate_hz, sink, warnings, params);
 }
 
 AudioInfo decode_memory(const void* data, std::size_t size, const std::string& name,
                         int target_rate_hz, const SampleSink& sink,
                         std::vector<std::string>& warnings, const DecodeParams& params) {
-    const StderrMute mute;
+    std::optional<StderrMute> mute(std::in_place);
     MemoryFile mem{static_cast<const unsigned char*>(data), static_cast<sf_count_t>(size)};
     SF_VIRTUAL_IO io = memory_io();
     SF_INFO sfinfo{};
     SNDFILE* f = size ? sf_open_virtual(&io, SFM_READ, &sfinfo, &mem) : nullptr;
+    keep_muted_only_for_mpeg(mute, sfinfo);
     if (!size) throw DecodeError(name + ": cannot decode: empty input");
     return decode_open(f, sfinfo, name, target_rate_hz, sink, warnings, params);
 }
