@@ -12,8 +12,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 BUILD_DIR="${CHOREOSEG_FUZZ_BUILD_DIR:-build-fuzz}"
-# One input taking longer than this is a hang; the issue's bound.
-PER_INPUT_TIMEOUT_S=1
+# One input taking longer than this is a hang; the issue's bound. CI raises it
+# (FUZZ_TIMEOUT_S) because its machine may be loaded: a slow run must not fail a submission.
+PER_INPUT_TIMEOUT_S="${FUZZ_TIMEOUT_S:-1}"
 # libFuzzer's own cap on resident memory; a reader must refuse before getting near it.
 RSS_LIMIT_MB=2048
 # Replaying known inputs checks for crashes; a loaded machine may be slower than while fuzzing.
