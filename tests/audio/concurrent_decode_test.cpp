@@ -43,8 +43,8 @@ TEST(ConcurrentDecode, StderrIsTheSameFileAfterParallelDecodes) {
 TEST(ConcurrentDecode, StderrStaysOpenWhileAWavDecodes) {
     choreoseg::test::TempDir tmp;
     choreoseg::test::DrumSpec spec;
-    spec.beats = choreoseg::test::steady_beats(120, 0.5, 1.0);
-    spec.duration_s = 1.0;
+    spec.beats = choreoseg::test::steady_beats(120, 0.5, 2.0);
+    spec.duration_s = 2.0;
     spec.rate = 22050;
     const std::string wav = (tmp / "drums.wav").string();
     ASSERT_TRUE(choreoseg::test::write_sound(wav, choreoseg::test::render_drums(spec), spec.rate,

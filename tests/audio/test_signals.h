@@ -63,8 +63,10 @@ inline std::vector<float> render_drums(const DrumSpec& s) {
         const bool down = i >= s.first_downbeat &&
                           (i - s.first_downbeat) % static_cast<std::size_t>(s.meter) == 0;
         add_kick(x, s.rate, s.beats[i], down ? 0.6f : 0.35f);
-        const double next =
-            i + 1 < s.beats.size() ? s.beats[i + 1] : s.beats[i] + (s.beats[i] - s.beats[i - 1]);
+        // After the last beat, one more period (or the end of the piece when there is one beat).
+        const double next = i + 1 < s.beats.size() ? s.beats[i + 1]
+                            : i > 0                ? s.beats[i] + (s.beats[i] - s.beats[i - 1])
+                                                   : s.duration_s;
         if (s.offbeat_hats)
             add_hat(x, s.rate, 0.5 * (s.beats[i] + next), 0.5f, rng);
         else
