@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "choreoseg/fusion/time_list_reader.h"
+#include "choreoseg/json_scan.h"
 
 #include <nlohmann/json.hpp>
 
@@ -247,32 +248,11 @@ TimeList parse_csv(const std::vector<Line>& lines, const std::string& name,
 
 // ---- JSON ----------------------------------------------------------------------------------
 
-std::size_t line_of_byte(std::string_view text, std::size_t byte) {
-    byte = std::min(byte, text.size());
-    return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(byte), '\n'));
-}
-
 // Refuses deep nesting before the parser builds (and later tears down) the tree.
 void check_json_depth(std::string_view text, const std::string& name, int max_depth) {
-    int depth = 0;
-    bool in_string = false, escaped = false;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const char c = text[i];
-        if (in_string) {
-            if (escaped) escaped = false;
-            else if (c == '\\') escaped = true;
-            else if (c == '"') in_string = false;
-        } else if (c == '"') {
-            in_string = true;
-        } else if (c == '[' || c == '{') {
-            if (++depth > max_depth)
-                throw TimeListError(located(name, line_of_byte(text, i),
-                                            "JSON nested deeper than " + std::to_string(max_depth) +
-                                                " levels"));
-        } else if (c == ']' || c == '}') {
-            --depth;
-        }
-    }
+    if (const auto at = json_too_deep_at(text, max_depth))
+        throw TimeListError(located(name, line_of_byte(text, *at),
+                                    "JSON nested deeper than " + std::to_string(max_depth) + " levels"));
 }
 
 std::vector<double> json_times(const json& array, const std::string& where,

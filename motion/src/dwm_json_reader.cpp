@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "choreoseg/input_limits.h"
+#include "choreoseg/json_scan.h"
 #include "text_file.h"
 
 namespace choreoseg::motion {
@@ -14,33 +15,10 @@ namespace {
 
 using nlohmann::json;
 
-// The line of a byte offset, for JSON errors that nlohmann reports by byte.
-std::size_t line_of(std::string_view text, std::size_t byte) {
-    byte = std::min(byte, text.size());
-    return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(byte), '\n'));
-}
-
-// Throws unless every '[' and '{' outside strings is nested at most `max_depth` deep, so a
-// hostile file of a million '[' is refused before the parser allocates a value per level.
+// Refused before parsing: see json_too_deep_at.
 void check_nesting(std::string_view text, const std::string& name, int max_depth) {
-    int depth = 0;
-    bool in_string = false, escaped = false;
-    std::size_t line = 1;
-    for (const char c : text) {
-        if (c == '\n') ++line;
-        if (in_string) {
-            if (escaped) escaped = false;
-            else if (c == '\\') escaped = true;
-            else if (c == '"') in_string = false;
-        } else if (c == '"') {
-            in_string = true;
-        } else if (c == '[' || c == '{') {
-            if (++depth > max_depth)
-                throw ParseError(name, line, "JSON nested deeper than " + std::to_string(max_depth) + " levels");
-        } else if ((c == ']' || c == '}') && depth > 0) {
-            --depth;
-        }
-    }
+    if (const auto at = json_too_deep_at(text, max_depth))
+        throw ParseError(name, line_of_byte(text, *at), "JSON nested deeper than " + std::to_string(max_depth) + " levels");
 }
 
 // Parent of each point in the inferred layout; -1 where no bone is known (the two extra
@@ -83,7 +61,7 @@ Motion parse_dwm_json(std::string_view text, const std::string& name, double fps
         // e.what() carries nlohmann's own "[json.exception...]" prefix; keep only the reason.
         std::string why = e.what();
         if (const auto pos = why.find("syntax error"); pos != std::string::npos) why = why.substr(pos);
-        throw ParseError(name, line_of(text, e.byte > 0 ? e.byte - 1 : 0), "invalid JSON: " + why);
+        throw ParseError(name, line_of_byte(text, e.byte > 0 ? e.byte - 1 : 0), "invalid JSON: " + why);
     } catch (const json::exception& e) {
         // Not a syntax error but still the file's fault, e.g. a number beyond double's range
         // (out_of_range.406, found by fuzzing); nlohmann gives no position for these.
