@@ -10,6 +10,7 @@ const char* source_name(BoundarySource s) {
         case BoundarySource::Footstep: return "footstep";
         case BoundarySource::FourBeats: return "four_beats";
         case BoundarySource::MotionBeat: return "motion_beat";
+        case BoundarySource::Repetition: return "repetition";
     }
     return "unknown";
 }

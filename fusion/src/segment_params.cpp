@@ -10,6 +10,8 @@ SegmentParams paper_params(SegmentParams p) {
     p.drop_unsnapped_footsteps = false;
     p.min_cues = 1;
     p.off_bar_min_cues = 1;
+    p.repetition_threshold = 2.0;  // off: the paper has no repetition cue
+    p.repetition_gates_cues = false;
     return p;
 }
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "choreoseg/fusion/refiner.h"
+#include "choreoseg/fusion/repetition_cue.h"
 
 namespace choreoseg::fusion {
 
@@ -84,6 +85,9 @@ std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCa
     apply_footstep_interval_rule(c, grid, footsteps, p);
     move_to_downbeats(c, grid, p.downbeat_window_beats);
     if (p.drop_unsnapped_footsteps) std::erase_if(c, [](const Candidate& x) { return !x.beat; });
+    if (p.repetition_threshold <= 1.0 && mc.shape.frame_count() >= 2)
+        apply_repetition_cue(c, grid, repetition_by_beat(grid, mc.shape, tl, p.repetition),
+                             p.repetition_threshold, p.repetition_gates_cues);
     if (p.min_cues > 1)
         std::erase_if(c, [&](const Candidate& x) {
             const bool eight = std::find(x.sources.begin(), x.sources.end(),

@@ -31,6 +31,7 @@ MotionCandidates detect_candidates(const MotionFeatures& f, const BodyMap& map, 
     MotionCandidates out;
     out.fps = f.fps;
     out.frame_count = f.frame_count();
+    out.shape = f.shape;
     out.symmetry = analyse_symmetry(f, p, grid).candidates;
     for (Side side : {Side::Left, Side::Right}) {
         const FootTrack& foot = side == Side::Left ? f.left_foot : f.right_foot;

@@ -166,6 +166,7 @@ MotionFeatures compute_features(const Motion& m, const BodyMap& map, const Featu
             }
         }
     }
+    out.shape = body_shape_track(m, map);
     return out;
 }
 

@@ -4,6 +4,7 @@
 // Run: build/tools/bench/choreoseg_bench_motion  (configure with -DCHOREOSEG_BUILD_BENCHMARKS=ON)
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,7 @@
 #include "choreoseg/motion/dwm_json_reader.h"
 #include "choreoseg/motion/features.h"
 #include "choreoseg/motion/forward_kinematics.h"
+#include "choreoseg/motion/repetition.h"
 
 namespace mo = choreoseg::motion;
 
@@ -126,6 +128,24 @@ void BM_DanceWithMelodyCha(benchmark::State& state) {
     state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(text->size()));
 }
 BENCHMARK(BM_DanceWithMelodyCha)->Unit(benchmark::kMillisecond);
+
+// The repetition cue on a take of N beats (17 body points, 50 frames a beat): it compares
+// every beat with every other, so it is the one quadratic step of segmentation. 150 beats is
+// aachan.bvh at 130 bpm; 1200 is a 10-minute take at 120 bpm; 4800 is 40 minutes.
+void BM_RepetitionChange(benchmark::State& state) {
+    const auto beats = static_cast<std::size_t>(state.range(0));
+    constexpr int kFramesPerBeat = 50, kColumns = 51;
+    mo::ShapeTrack shape;
+    shape.fps = 100.0;
+    shape.positions.resize(static_cast<Eigen::Index>(beats) * kFramesPerBeat + 1, kColumns);
+    for (Eigen::Index f = 0; f < shape.positions.rows(); ++f)
+        for (Eigen::Index c = 0; c < kColumns; ++c)
+            shape.positions(f, c) = static_cast<float>(std::sin(0.013 * static_cast<double>(f * (c + 1)) + c));
+    std::vector<double> frames;
+    for (std::size_t b = 0; b < beats; ++b) frames.push_back(static_cast<double>(b * kFramesPerBeat));
+    for (auto _ : state) benchmark::DoNotOptimize(mo::repetition_change(shape, frames));
+}
+BENCHMARK(BM_RepetitionChange)->Arg(150)->Arg(1200)->Arg(4800)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

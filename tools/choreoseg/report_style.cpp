@@ -10,6 +10,7 @@ const std::vector<SourceStyle>& source_styles() {
         {"footstep", "footstep", "#009E73"},
         {"four_beats", "4 beats", "#56B4E9"},
         {"motion_beat", "motion beat", "#CC79A7"},
+        {"repetition", "repetition", "#D55E00"},
     };
     return styles;
 }

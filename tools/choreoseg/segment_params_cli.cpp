@@ -42,6 +42,25 @@ void add_segment_param_options(CLI::App* cmd, fusion::SegmentParams& p) {
                     "okada: cues a boundary off the bar lines (neither 8-count nor downbeat) needs")
         ->check(CLI::Range(1, 2))
         ->capture_default_str();
+    cmd->add_option("--repetition-threshold", p.repetition_threshold,
+                    "okada: repetition change (0-1) that makes a bar line a boundary (> 1 = off)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    cmd->add_option("--repetition-gates-cues", p.repetition_gates_cues,
+                    "okada: symmetry/footstep boundaries off the 8-counts need the repetition change too")
+        ->capture_default_str();
+    cmd->add_option("--repetition-similarity-width", p.repetition.similarity_width,
+                    "Width of beat similarity, as a fraction of the take's median beat distance")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--repetition-min-lag-beats", p.repetition.min_lag_beats,
+                    "A repeat lies at least this many beats away")
+        ->check(CLI::Range(1.0, 1024.0))
+        ->capture_default_str();
+    cmd->add_option("--repetition-samples-per-beat", p.repetition.samples_per_beat,
+                    "Poses sampled per beat to compare beats")
+        ->check(CLI::Range(1, 32))
+        ->capture_default_str();
 }
 
 nlohmann::json segment_params_json(const fusion::SegmentParams& p) {
@@ -54,7 +73,12 @@ nlohmann::json segment_params_json(const fusion::SegmentParams& p) {
             {"downbeat_window_beats", p.downbeat_window_beats},
             {"drop_unsnapped_footsteps", p.drop_unsnapped_footsteps},
             {"min_cues", p.min_cues},
-            {"off_bar_min_cues", p.off_bar_min_cues}};
+            {"off_bar_min_cues", p.off_bar_min_cues},
+            {"repetition_threshold", p.repetition_threshold},
+            {"repetition_gates_cues", p.repetition_gates_cues},
+            {"repetition_similarity_width", p.repetition.similarity_width},
+            {"repetition_min_lag_beats", p.repetition.min_lag_beats},
+            {"repetition_samples_per_beat", p.repetition.samples_per_beat}};
 }
 
 }  // namespace choreoseg::cli

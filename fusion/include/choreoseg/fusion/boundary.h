@@ -9,9 +9,9 @@
 
 namespace choreoseg::fusion {
 
-enum class BoundarySource { EightCount, Symmetry, Footstep, FourBeats, MotionBeat };
+enum class BoundarySource { EightCount, Symmetry, Footstep, FourBeats, MotionBeat, Repetition };
 
-// The JSON spelling: "eight_count", "symmetry", "footstep", "four_beats", "motion_beat".
+// The JSON spelling: "eight_count", "symmetry", "footstep", "four_beats", "motion_beat", "repetition".
 const char* source_name(BoundarySource s);
 
 struct Boundary {

@@ -2,6 +2,8 @@
 // Every tunable of the segmentation methods, each a named default with its unit and reason.
 #pragma once
 
+#include "choreoseg/motion/repetition.h"
+
 namespace choreoseg::fusion {
 
 struct SegmentParams {
@@ -49,6 +51,21 @@ struct SegmentParams {
     // Our addition: a boundary off the bar lines (neither an 8-count nor a downbeat) needs
     // this many distinct cues agreeing on its beat. 1 = any cue (the paper).
     int off_bar_min_cues = 1;
+
+    // Our addition: the repetition cue (motion/repetition.h). A bar line that is not an
+    // 8-count becomes a boundary where a repeated stretch of the dance starts or ends with at
+    // least this change (0-1). Above 1 = off. Of 0.25-0.4, tried on the sample and Dance with
+    // Melody together, 0.35 scored best and every other value within 0.03 of it
+    // (docs/segmentation-accuracy.md).
+    double repetition_threshold = 0.35;
+
+    // Our addition: a symmetry or footstep boundary off the 8-counts stands only where the
+    // repetition change at its beat reaches repetition_threshold too. On Dance with Melody the
+    // footstep cue fires on nearly every bar line and on many off-beats (cha-cha's "4-and-1"),
+    // and only the repetition structure tells the figure boundaries among them.
+    bool repetition_gates_cues = true;
+
+    motion::RepetitionParams repetition;
 };
 
 // The paper's rules exactly, without our additions (`--method okada-paper`).

@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "choreoseg/motion/shape_track.h"
+
 namespace choreoseg::motion {
 
 enum class Side { Left, Right };
@@ -42,6 +44,9 @@ struct MotionCandidates {
     std::vector<FootstepCandidate> footsteps; // both feet, in frame order
     std::vector<ContactInterval> contacts;
     std::vector<MotionBeat> motion_beats;
+    // The body's shape per frame, for fusion's repetition cue (motion/repetition.h), which
+    // needs the beat grid on the mocap clock. Empty: that cue is off.
+    ShapeTrack shape;
 };
 
 }  // namespace choreoseg::motion

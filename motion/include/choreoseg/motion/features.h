@@ -8,6 +8,7 @@
 #include "choreoseg/motion/body_map.h"
 #include "choreoseg/motion/candidates.h"
 #include "choreoseg/motion/motion.h"
+#include "choreoseg/motion/shape_track.h"
 
 namespace choreoseg::motion {
 
@@ -41,6 +42,7 @@ struct MotionFeatures {
     // it is the same for BVH and position-only input.
     Eigen::VectorXd weight_effort;
     Eigen::VectorXd floor;  // per frame: up coordinate (times up_sign) of the local floor, source units
+    ShapeTrack shape;         // root-relative, heading-free joint positions (body_shape_track)
 
     std::size_t frame_count() const { return static_cast<std::size_t>(theta_dif_deg.size()); }
 };
