@@ -98,11 +98,9 @@ AudioAnalysis analyse_aubio(AudioAnalysis a, BeatGrid g, const AnalysisOptions& 
         return a;
     }
     if (opts.meter) g.meter = *opts.meter;
-    std::size_t first = 0;
-    if (opts.first_downbeat_s)
-        first = *g.nearest_beat(*opts.first_downbeat_s) % static_cast<std::size_t>(g.meter);
-    assign_downbeats(g, first);
+    assign_downbeats(g, 0);
     assign_eight_counts(g, 0);
+    if (opts.first_downbeat_s) pin_eight_count(g, *opts.first_downbeat_s);
     a.grid = std::move(g);
     return a;
 }

@@ -173,11 +173,14 @@ BarResult analyse_bars(const std::vector<double>& beats, const OnsetFeatures& f,
     for (int m : meters) {
         const auto um = static_cast<std::size_t>(std::max(1, m));
         for (std::size_t ph = 0; ph < um; ++ph) {
-            if (first_downbeat_beat && ph != *first_downbeat_beat % um) continue;
             const double s = bar_score(um, ph) - (m == 3 ? p.triple_margin : 0.0);
             if (s > best) best = s, res.meter = m, res.first_downbeat = ph;
         }
     }
+    // A given downbeat says where the bar starts, not how long it is: the meter is decided over
+    // every phase as above (restricting each meter to the given phase would let a 3/4 bar win
+    // merely because the music's own 4/4 bar lines fall elsewhere), then the phase is pinned.
+    if (first_downbeat_beat) res.first_downbeat = *first_downbeat_beat % static_cast<std::size_t>(res.meter);
     // In an even meter the kicks often fall on 1 and 3 alike, so the cues above can put the
     // bar half a bar late (the commonest GTZAN error). Between the two strong beats the bass
     // decides: the bass line moves to the new chord's root on the bar line.

@@ -92,6 +92,15 @@ void assign_downbeats(BeatGrid& grid, std::size_t first) {
         grid.downbeat_indices.push_back(i);
 }
 
+void pin_eight_count(BeatGrid& grid, double count_one_s) {
+    const auto given = grid.nearest_beat(count_one_s);
+    if (!given || grid.meter < 1) return;
+    const auto meter = static_cast<std::size_t>(grid.meter);
+    const std::size_t first = *given % meter;
+    assign_downbeats(grid, first);
+    assign_eight_counts(grid, ((*given - first) / meter) % 2);
+}
+
 void assign_eight_counts(BeatGrid& grid, std::size_t phase) {
     grid.eight_count_indices.clear();
     for (std::size_t k = phase; k < grid.downbeat_indices.size(); k += 2)

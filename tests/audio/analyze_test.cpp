@@ -79,6 +79,25 @@ TEST(AnalyzeSamples, MeterOverrideAndFirstDownbeatAreObeyed) {
                             [&](double t) { return std::abs(t - s.beats[1]) < 0.03; }));
 }
 
+// A given downbeat pins where the bar starts, not how long it is: a 4/4 song with count one
+// pinned one beat after its own accent stays 4/4 (restricting the meter search to the pinned
+// phase let 3/4 win, the music's own bar lines being elsewhere).
+TEST(AnalyzeSamples, FirstDownbeatPinsThePhaseButNotTheMeter) {
+    DrumSpec s;
+    s.beats = steady_beats(120, 0.5, 19.5);
+    const auto free = run(render_drums(s), s.rate);
+    ASSERT_EQ(free.grid.meter, 4);
+    for (std::size_t shift : {1u, 2u, 3u}) {
+        audio::AnalysisOptions o;
+        o.first_downbeat_s = s.beats[free.grid.downbeat_indices[2] + shift];
+        const auto a = run(render_drums(s), s.rate, o);
+        EXPECT_EQ(a.grid.meter, 4) << "shift " << shift;
+        const auto ec = a.grid.eight_count_times();
+        EXPECT_TRUE(std::any_of(ec.begin(), ec.end(), [&](double t) { return std::abs(t - *o.first_downbeat_s) < 0.03; }))
+            << "shift " << shift;
+    }
+}
+
 TEST(AnalyzeSamples, OffbeatHatsDoNotPullTheBeatHalfABeatLate) {
     DrumSpec s;
     s.beats = steady_beats(128, 0.5, 19.5);

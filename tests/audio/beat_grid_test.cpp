@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <stdexcept>
 
 using choreoseg::audio::BeatGrid;
@@ -52,6 +54,22 @@ TEST(ManualGrid, FirstDownbeatLaterThanFirstBeatSetsThePhase) {
     EXPECT_EQ(pos[2], 4);
     EXPECT_EQ(pos[3], 1);
     EXPECT_EQ(pos[4], 2);
+}
+
+TEST(PinEightCount, TheBeatNearestCountOneStartsAnEightCount) {
+    ManualGridSpec spec;
+    spec.bpm = 120.0;
+    spec.end_s = 20.0;
+    BeatGrid g = make_manual_grid(spec);  // 8-counts on beats 0, 8, 16...
+    const auto beats = g.beats;
+    pin_eight_count(g, 6.6);  // nearest beat: 13 (6.5 s)
+    EXPECT_EQ(g.beats, beats);
+    EXPECT_EQ(g.meter, 4);
+    EXPECT_EQ(g.downbeat_indices.front(), 1u);
+    EXPECT_EQ(g.eight_count_indices.front(), 5u);
+    EXPECT_TRUE(std::binary_search(g.eight_count_indices.begin(), g.eight_count_indices.end(), 13u));
+    EXPECT_FALSE(std::binary_search(g.eight_count_indices.begin(), g.eight_count_indices.end(), 9u));
+    EXPECT_NO_THROW(g.validate());
 }
 
 TEST(ManualGrid, ThreeFourMeter) {

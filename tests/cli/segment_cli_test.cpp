@@ -114,14 +114,57 @@ TEST(SegmentCli, EveryDefaultIsOverridableAndReported) {
     EXPECT_EQ(j["parameters"]["footstep_interval_tolerance_beats"], 0.5);
     EXPECT_EQ(j["parameters"]["footstep_min_equal_intervals"], 3);
     EXPECT_EQ(j["parameters"]["merge_window_beats"], 1.0);
+    const auto r = run_json({"segment", in.bvh, "--bpm", "120", "--repetition-threshold", "0.5",
+                             "--repetition-gates-cues", "false", "--repetition-similarity-width", "1.2",
+                             "--repetition-min-lag-beats", "16", "--repetition-samples-per-beat", "2"});
+    EXPECT_EQ(r["parameters"]["repetition_threshold"], 0.5);
+    EXPECT_EQ(r["parameters"]["repetition_gates_cues"], false);
+    EXPECT_EQ(r["parameters"]["repetition_similarity_width"], 1.2);
+    EXPECT_EQ(r["parameters"]["repetition_min_lag_beats"], 16.0);
+    EXPECT_EQ(r["parameters"]["repetition_samples_per_beat"], 2);
     // okada-paper turns our additions off, whatever was asked.
     const auto p = run_json(
         {"segment", in.bvh, "--bpm", "120", "--method", "okada-paper", "--min-segment-beats", "3"});
     EXPECT_EQ(p["parameters"]["min_segment_beats"], 0.0);
+    EXPECT_GT(p["parameters"]["repetition_threshold"].get<double>(), 1.0);  // the paper has no repetition cue
+    EXPECT_EQ(p["parameters"]["repetition_gates_cues"], false);
     EXPECT_EQ(p["method"], "okada-paper");
     EXPECT_EQ(run_cli({"segment", in.bvh, "--bpm", "120", "--snap-window-beats", "0.7"}).exit_code,
               2);
     EXPECT_EQ(run_cli({"segment", in.bvh, "--bpm", "120", "--method", "nope"}).exit_code, 2);
+}
+
+// A dancer who knows where "one" is pins the heard 8-counts there; the heard beats stay. The
+// same works on a beats JSON given with --grid.
+TEST(SegmentCli, FirstDownbeatPinsTheHeardEightCounts) {
+    Inputs in;
+    const auto heard = run_json({"segment", in.bvh, "--audio", in.wav});
+    ASSERT_TRUE(heard["grid"]["beats"].size() >= 16u);
+    const double one = heard["grid"]["beats"][5].get<double>();  // not an 8-count start when heard
+    for (const auto& args : {std::vector<std::string>{"segment", in.bvh, "--audio", in.wav},
+                             std::vector<std::string>{"segment", in.bvh, "--grid", ""}}) {
+        auto a = args;
+        if (a[2] == "--grid") {
+            const std::string grid = (in.dir / "grid.json").string();
+            ASSERT_EQ(run_cli({"beats", in.wav, "-o", grid}).exit_code, 0);
+            a[3] = grid;
+        }
+        a.insert(a.end(), {"--first-downbeat", std::to_string(one)});
+        const auto j = run_json(a);
+        EXPECT_EQ(j["grid"]["beats"], heard["grid"]["beats"]) << a[2];
+        bool pinned = false;
+        for (const auto& t : j["grid"]["eight_counts"]) pinned |= std::abs(t.get<double>() - one) < 1e-6;
+        EXPECT_TRUE(pinned) << a[2];
+        for (const auto& b : j["boundaries"])
+            if (b["beat"].is_number() && b["beat"].get<int>() == 5) {
+                bool eight = false;
+                for (const auto& s : b["sources"]) eight |= s == "eight_count";
+                EXPECT_TRUE(eight) << a[2];
+            }
+    }
+    bool was_eight = false;
+    for (const auto& t : heard["grid"]["eight_counts"]) was_eight |= std::abs(t.get<double>() - one) < 1e-6;
+    EXPECT_FALSE(was_eight);
 }
 
 TEST(SegmentCli, CsvAndLabelsFormats) {

@@ -205,7 +205,8 @@ def main():
     ap.add_argument("--data", default=os.path.join(here, "..", "..", "..", "shared", "data"))
     ap.add_argument("--markdown", action="store_true")
     ap.add_argument("--extra", default="", help="extra flags for every segment run")
-    ap.add_argument("--grids", default="annotation,audio")
+    ap.add_argument("--grids", default="annotation,audio,pinned",
+                    help="annotation, audio (heard), pinned (heard, 8-counts pinned to the first unit)")
     ap.add_argument("--no-auto-offset", action="store_true")
     ap.add_argument("--diagnose", action="store_true",
                     help="print how mocap, truth grid and heard beats line up, instead of the table")
@@ -241,14 +242,19 @@ def main():
             g = os.path.join(tmp, dance + ".audio.json")
             run([args.bin, "beats", mp3, "-o", g])
             grids["audio"] = g
+        if "audio" in grids and "pinned" in args.grids:
+            grids["pinned"] = grids["audio"]
         base = [args.bin, "segment", skel] + (["--fps", str(fps)] if fps else []) + args.extra.split()
         for gname, g in grids.items():
+            # pinned: the heard beats, with the 8-counts pinned to the choreography's first count
+            # (`--first-downbeat`), as a user who knows where "one" is would run it.
+            pin = ["--first-downbeat", str(offset)] if gname == "pinned" else []
             for m in METHODS:
                 out = os.path.join(tmp, f"{dance}.{gname}.{m}.json")
-                run(base + ["--grid", g, "--offset", str(offset), "--method", m, "-o", out])
+                run(base + ["--grid", g, "--offset", str(offset), "--method", m, "-o", out] + pin)
                 pred = [b["audio_time_s"] for b in json.load(open(out))["boundaries"]]
                 results[(gname, dance, m)] = score(truth, pred, 0.5 * period)
-            if not args.no_auto_offset:
+            if not args.no_auto_offset and gname != "pinned":
                 out = os.path.join(tmp, f"{dance}.{gname}.auto.json")
                 src = ["--audio", mp3] if gname == "audio" else ["--grid", g]
                 run(base + src + ["--auto-offset", "-o", out])
@@ -260,7 +266,7 @@ def main():
               f"beat {period:.3f} s", file=sys.stderr)
 
     sep = " | " if args.markdown else "  "
-    for gname in [g for g in ["annotation", "audio"] if g in args.grids]:
+    for gname in [g for g in ["annotation", "audio", "pinned"] if g in args.grids]:
         print(f"\n{'### ' if args.markdown else ''}grid: {gname}\n")
         cols = ["method"] + [f"{d[0][6:]} P/R/F" for d in DANCES] + ["4/4 mean F"]
         if args.markdown:

@@ -72,6 +72,7 @@ HeardMusic hear_audio(const SegmentRequest& r) {
     audio::AnalysisOptions ao;
     ao.bpm = r.bpm;
     ao.meter = r.meter;
+    ao.first_downbeat_s = r.first_downbeat_s;
     ao.tracker = r.tracker == "aubio" ? audio::Tracker::Aubio : audio::Tracker::Choreoseg;
     auto a = audio::analyze_file(r.audio, ao);
     if (a.grid.beats.size() < 2)
@@ -113,7 +114,18 @@ HeardMusic build_hand_grid(const SegmentRequest& r, double take_s) {
 }
 
 HeardMusic hear(const SegmentRequest& r, double take_s) {
-    if (!r.grid_file.empty()) return read_grid(r.grid_file);
+    if (!r.grid_file.empty()) {
+        HeardMusic m = read_grid(r.grid_file);
+        if (r.first_downbeat_s) {
+            audio::pin_eight_count(m.grid, *r.first_downbeat_s);
+            std::vector<double> downs, eights;
+            for (std::size_t i : m.grid.downbeat_indices) downs.push_back(m.grid.beats[i]);
+            for (std::size_t i : m.grid.eight_count_indices) eights.push_back(m.grid.beats[i]);
+            m.grid_json["downbeats"] = downs;
+            m.grid_json["eight_counts"] = eights;
+        }
+        return m;
+    }
     if (!r.audio.empty()) return hear_audio(r);
     return build_hand_grid(r, take_s);
 }
@@ -265,7 +277,9 @@ void add_segment_request_options(CLI::App* cmd, SegmentRequest& r) {
                     "Hand-built grid: audio time (s) of a beat that starts an 8-count; the grid extends both ways")
         ->capture_default_str();
     cmd->add_option("--first-downbeat", r.first_downbeat_s,
-                    "Hand-built grid: time of the first 8-count start (default: the first beat)");
+                    "Audio time (s) of a count 1 that starts an 8-count: pins the heard 8-counts "
+                    "to it (the heard beats stay), or places the hand-built grid's (default: the first beat)")
+        ->check(CLI::NonNegativeNumber);
     cmd->add_option("--meter", r.meter, "Beats per bar (hand-built grid default 4; with --audio, heard)")
         ->check(CLI::Range(1, 16));
     cmd->add_option("--tracker", r.tracker, "Beat tracker for --audio")

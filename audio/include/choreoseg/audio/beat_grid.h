@@ -61,4 +61,8 @@ void assign_eight_counts(BeatGrid& grid, std::size_t phase);
 // Marks every `meter`-th beat as a downbeat starting at beat index `first`.
 void assign_downbeats(BeatGrid& grid, std::size_t first);
 
+// Re-phases the bars so that the beat nearest count_one_s is a downbeat that starts an
+// 8-count: what a dancer who knows where "one" is asks for. Beats and meter stay.
+void pin_eight_count(BeatGrid& grid, double count_one_s);
+
 }  // namespace choreoseg::audio
