@@ -11,8 +11,10 @@ so offset = start/25 and fps = frames * 25 / (end - start) (26.3 fps for C_2, 18
 both 4/4 dances under this clock). `--sync 25fps` keeps the third-party loader's
 (start + k)/25 s instead (the waltz spans its choreography either way).
 
-Two beat grids, reported separately:
+Three beat grids, reported separately:
   audio       the grid `choreoseg beats` hears in the dance's mp3 (what a user gets);
+  pinned      the same heard beats with the 8-counts pinned to the first unit's start
+              (`--first-downbeat`), as a user who knows where "one" is would run it;
   annotation  the uniform grid the truth itself was laid on (start_pos/25 + k * beat_period,
               8-counts from the first unit's start): a perfect grid, as the paper had.
 Precision / recall / F1 with one-to-one matching at +-0.5 beat (of the annotation period).
@@ -21,7 +23,7 @@ The waltz (W_1) is 3/4 and is reported apart from the 4/4 mean.
 
 Usage: /usr/bin/python3 tools/accuracy/segmentation_table.py [--bin build/choreoseg]
        [--data DIR (default: ../shared/data beside the checkout)] [--markdown] [--extra "--min-segment-beats 2 ..."]
-       [--sync span|25fps] [--diagnose]
+       [--sync span|25fps] [--diagnose] [--perfume]
 """
 import argparse
 import json
@@ -115,6 +117,7 @@ def diagnose(args, dwm, tmp):
               f"choreography ({fpb_span:.2f} frames/beat, {frames / span_s:.2f} fps), "
               f"{lag / (25 * period):.2f} beats at 25 fps")
         # 2. Motion cues against the truth's grid under both clocks.
+        events = {}
         for sync, fps in (("25fps", 25.0), ("span", frames / span_s)):
             if dance == "DANCE_W_1" and sync == "25fps":
                 continue
@@ -124,6 +127,8 @@ def diagnose(args, dwm, tmp):
             cells = []
             for key in ("footsteps", "motion_beats"):
                 t = [c["time_s"] + s0 for c in det[key]["candidates"]]
+                if sync == "span":
+                    events[key] = np.array(t)
                 r, ph = vector_strength(t, s0, period)
                 cells.append(f"{key} {r:.2f} (phase {ph:+.2f})")
             print(f"   vector strength vs the truth's grid, sync {sync}: " + ", ".join(cells))
@@ -142,6 +147,14 @@ def diagnose(args, dwm, tmp):
         print(f"   tracker {grid['tempo']['bpm']:.2f} bpm vs truth {60 / period:.2f} bpm; {len(inside)} heard beats "
               f"for {n_ann + 1} annotated; IBIs >15% off their median: {np.mean(abs(ibi / np.median(ibi) - 1) > 0.15):.0%}; "
               f"annotated beats with a heard beat within 0.25 beat: {np.mean(abs(dev) <= 0.25):.0%}")
+        # Which clock does the dancer follow? Phase of the motion events within the heard beat
+        # interval around them, against their phase on the truth's constant-tempo grid.
+        cells = []
+        for key, t in events.items():
+            i = np.clip(np.searchsorted(beats, t) - 1, 0, len(beats) - 2)
+            heard_vs = abs(np.exp(2j * np.pi * (t - beats[i]) / (beats[i + 1] - beats[i])).mean())
+            cells.append(f"{key} {vector_strength(t, s0, period)[0]:.2f} vs {heard_vs:.2f}")
+        print("   motion events locked to the truth's grid vs to the heard beats (vector strength): " + ", ".join(cells))
         blocks = [f"{np.median(dev[k:k + 16]):+.2f}" for k in range(0, len(dev), 16)]
         print("   heard - truth grid, median per 16 beats (beats): " + " ".join(blocks))
         # 4. Where the tracker's 8-counts fall on the truth's grid, and the truth on the tracker's.
@@ -198,6 +211,35 @@ def diagnose(args, dwm, tmp):
               f"histogram {hist8.tolist()}; {np.mean(frac <= 0.25):.0%} within 0.25 beat of a heard beat")
 
 
+def perfume(args):
+    """No truth on Perfume, but its three dancers perform one choreography: how many boundaries
+    each method finds (Okada et al. report 25 primitives from five professional dancers) and
+    how well the three dancers' boundaries agree (pairwise F1, +-0.5 beat). The grid is built by
+    hand (--bpm 130 --first-beat 0.42), as in tests/cli/segment_perfume_test.cpp."""
+    import itertools
+    folder = os.path.join(args.data, "perfume")
+    dancers = ["aachan", "kashiyuka", "nocchi"]
+    if not all(os.path.exists(os.path.join(folder, d + ".bvh")) for d in dancers):
+        sys.exit("no Perfume data at " + folder)
+    runs = [("okada", []), ("okada, --repetition-gates-cues false", ["--repetition-gates-cues", "false"]),
+            ("okada, --repetition-threshold 2 (cue off)", ["--repetition-threshold", "2"])]
+    runs += [(m, ["--method", m]) for m in METHODS[1:]]
+    sep = " | " if args.markdown else "  "
+    if args.markdown:
+        print("| method | boundaries (aachan, kashiyuka, nocchi) | pairwise F1 | mean |")
+        print("|---|---|---|---|")
+    for name, extra in runs:
+        times = {}
+        for d in dancers:
+            r = run([args.bin, "segment", os.path.join(folder, d + ".bvh"), "--bpm", "130", "--first-beat", "0.42"]
+                    + extra + args.extra.split())
+            times[d] = [b["time_s"] for b in json.loads(r.stdout)["boundaries"]]
+        f = [score(times[a], times[b], 0.5 * 60 / 130)[2] for a, b in itertools.combinations(dancers, 2)]
+        cells = [name, ", ".join(str(len(times[d])) for d in dancers), " ".join(f"{x:.2f}" for x in f),
+                 f"{sum(f) / 3:.2f}"]
+        print("| " + " | ".join(cells) + " |" if args.markdown else sep.join(cells))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     here = os.path.dirname(os.path.abspath(__file__))
@@ -213,7 +255,11 @@ def main():
     ap.add_argument("--sync", choices=["span", "25fps"], default="span",
                     help="span: the skeleton's frames span the choreography [start, end] (default); "
                          "25fps: the third-party loader's (start + k)/25 s (waltz still spans)")
+    ap.add_argument("--perfume", action="store_true",
+                    help="print boundary counts and inter-dancer agreement on Perfume instead")
     args = ap.parse_args()
+    if args.perfume:
+        return perfume(args)
     dwm = os.path.join(args.data, "dance_with_melody")
     if not os.path.isdir(dwm):
         sys.exit("no Dance-with-Melody data at " + dwm)
