@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "frame_spectrum.h"
+
 namespace choreoseg::audio {
 
 struct BassChromaParams {
@@ -33,9 +35,6 @@ struct BassChroma {
 class BassChromaAnalyzer {
   public:
     BassChromaAnalyzer(int sample_rate_hz, const BassChromaParams& params = {});
-    ~BassChromaAnalyzer();
-    BassChromaAnalyzer(const BassChromaAnalyzer&) = delete;
-    BassChromaAnalyzer& operator=(const BassChromaAnalyzer&) = delete;
 
     // Samples at the input rate.
     void push(const float* samples, std::size_t n);
@@ -52,13 +51,8 @@ class BassChromaAnalyzer {
     std::vector<float> history_;  // the last taps_.size() input samples, twice (no wrap in the MAC)
     std::size_t history_pos_ = 0;
     std::size_t phase_ = 0;
-    std::vector<float> ring_;  // decimated samples
-    std::size_t pushed_ = 0;
-    std::vector<float> window_;
+    FrameSpectrum spectrum_;   // of the decimated samples
     std::vector<int> bin_pc_;  // pitch class per FFT bin, -1 outside [lo_hz, hi_hz]
-    float* fft_in_ = nullptr;
-    void* fft_out_ = nullptr;  // fftwf_complex*
-    void* plan_ = nullptr;     // fftwf_plan
     BassChroma out_;
 };
 

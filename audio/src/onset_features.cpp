@@ -1,22 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "onset_features.h"
 
-#include <fftw3.h>
-
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <mutex>
 #include <numbers>
 
 namespace choreoseg::audio {
-
-// FFTW's planner is not thread-safe; `batch` may analyse songs on several threads.
-std::mutex& fftw_planner_mutex() {
-    static std::mutex m;
-    return m;
-}
 
 namespace {
 
@@ -32,24 +23,12 @@ inline float fast_log(float x) {
 }  // namespace
 
 OnsetAnalyzer::OnsetAnalyzer(const OnsetParams& params)
-    : params_(params), bass_(params.sample_rate_hz) {
+    : params_(params),
+      // Unit-sine gain: log_gain then means a dB range.
+      spectrum_(params.frame_samples, params.hop_samples, FrameSpectrum::Gain::UnitSine),
+      bass_(params.sample_rate_hz) {
     const int n = params_.frame_samples;
     const int bins = n / 2 + 1;
-    // Start with half a frame of silence so that frame k is centred on sample k * hop.
-    ring_.assign(static_cast<std::size_t>(n), 0.0f);
-    window_.resize(static_cast<std::size_t>(n));
-    double wsum = 0;
-    for (int i = 0; i < n; ++i) {
-        window_[static_cast<std::size_t>(i)] =
-            static_cast<float>(0.5 - 0.5 * std::cos(2 * std::numbers::pi * i / n));
-        wsum += window_[static_cast<std::size_t>(i)];
-    }
-    // Scale so a full-scale sine has magnitude ~1 in its bin: log_gain then means dB range.
-    for (auto& w : window_) w = static_cast<float>(w * 2.0 / wsum);
-    fft_in_ = fftwf_alloc_real(static_cast<std::size_t>(n));
-    fft_out_ = fftwf_alloc_complex(static_cast<std::size_t>(bins));
-    const std::lock_guard<std::mutex> lock(fftw_planner_mutex());
-    plan_ = fftwf_plan_dft_r2c_1d(n, fft_in_, static_cast<fftwf_complex*>(fft_out_), FFTW_ESTIMATE);
     history_.assign(static_cast<std::size_t>(std::max(1, params_.flux_lag_frames)),
                     std::vector<float>(static_cast<std::size_t>(bins), 0.0f));
     logmag_.resize(static_cast<std::size_t>(bins));
@@ -74,28 +53,12 @@ OnsetAnalyzer::OnsetAnalyzer(const OnsetParams& params)
     low_lo_bin_ = static_cast<int>(std::ceil(params_.low_band_lo_hz / bin_hz));
     low_hi_bin_ = static_cast<int>(std::floor(params_.low_band_hi_hz / bin_hz));
     out_.frame_rate_hz = static_cast<double>(params_.sample_rate_hz) / params_.hop_samples;
-    // Fill the first half of the ring with zeros already: the first real sample sits mid-frame.
-    pushed_ = static_cast<std::size_t>(n / 2);
-}
-
-OnsetAnalyzer::~OnsetAnalyzer() {
-    const std::lock_guard<std::mutex> lock(fftw_planner_mutex());
-    fftwf_destroy_plan(static_cast<fftwf_plan>(plan_));
-    fftwf_free(fft_in_);
-    fftwf_free(fft_out_);
 }
 
 void OnsetAnalyzer::push(const float* samples, std::size_t n) {
     bass_.push(samples, n);
-    const auto fs = static_cast<std::size_t>(params_.frame_samples);
-    const auto hop = static_cast<std::size_t>(params_.hop_samples);
-    for (std::size_t i = 0; i < n; ++i) {
-        ring_[pushed_ % fs] = samples[i];
-        ++pushed_;
-        // Frame k covers samples [k*hop - fs/2, k*hop + fs/2); it is complete once
-        // pushed_ (counting the fs/2 leading zeros) reaches k*hop + fs.
-        if (pushed_ >= fs && (pushed_ - fs) % hop == 0) process_frame();
-    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (spectrum_.push(samples[i])) process_frame();
 }
 
 OnsetFeatures OnsetAnalyzer::finish() {
@@ -107,19 +70,12 @@ OnsetFeatures OnsetAnalyzer::finish() {
 }
 
 void OnsetAnalyzer::process_frame() {
-    const auto fs = static_cast<std::size_t>(params_.frame_samples);
-    const std::size_t start = pushed_ % fs;  // oldest sample in the ring
-    const std::size_t first = fs - start;    // samples from `start` to the ring's end
-    for (std::size_t i = 0; i < first; ++i) fft_in_[i] = ring_[start + i] * window_[i];
-    for (std::size_t i = first; i < fs; ++i) fft_in_[i] = ring_[i - first] * window_[i];
-    fftwf_execute(static_cast<fftwf_plan>(plan_));
-    const auto* X = static_cast<const fftwf_complex*>(fft_out_);
-    const std::size_t bins = fs / 2 + 1;
+    const std::size_t bins = spectrum_.bins();
     float energy = 0, low = 0;
     std::array<float, 12> chroma{};
     const auto g = static_cast<float>(params_.log_gain);
     for (std::size_t k = 0; k < bins; ++k) {
-        const float p = X[k][0] * X[k][0] + X[k][1] * X[k][1];
+        const float p = spectrum_.power(k);
         energy += p;
         if (static_cast<int>(k) >= low_lo_bin_ && static_cast<int>(k) <= low_hi_bin_) low += p;
         if (bin_chroma_[k] >= 0) chroma[static_cast<std::size_t>(bin_chroma_[k])] += p;

@@ -5,10 +5,10 @@
 
 #include <array>
 #include <cstddef>
-#include <mutex>
 #include <vector>
 
 #include "bass_chroma.h"
+#include "frame_spectrum.h"
 
 namespace choreoseg::audio {
 
@@ -42,15 +42,9 @@ struct OnsetFeatures {
     std::size_t frames() const { return low_energy.size(); }
 };
 
-// FFTW's planner is not thread-safe; every plan creation or destruction holds this.
-std::mutex& fftw_planner_mutex();
-
 class OnsetAnalyzer {
   public:
     explicit OnsetAnalyzer(const OnsetParams& params = {});
-    ~OnsetAnalyzer();
-    OnsetAnalyzer(const OnsetAnalyzer&) = delete;
-    OnsetAnalyzer& operator=(const OnsetAnalyzer&) = delete;
 
     void push(const float* samples, std::size_t n);
     // Flushes the tail (zero padding) and hands over the features.
@@ -61,12 +55,7 @@ class OnsetAnalyzer {
     void process_frame();
 
     OnsetParams params_;
-    std::vector<float> ring_;  // last frame_samples samples
-    std::size_t pushed_ = 0;
-    std::vector<float> window_;
-    float* fft_in_ = nullptr;
-    void* fft_out_ = nullptr;                  // fftwf_complex*
-    void* plan_ = nullptr;                     // fftwf_plan
+    FrameSpectrum spectrum_;
     std::vector<std::vector<float>> history_;  // log magnitudes of the last flux_lag_frames frames
     std::size_t history_pos_ = 0;
     std::vector<float> logmag_, maxf_;
