@@ -6,7 +6,9 @@ file(GLOB CHOREOSEG_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/s
 add_library(choreoseg_test_support STATIC ${CHOREOSEG_TEST_SUPPORT})
 target_include_directories(choreoseg_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(choreoseg_test_support PUBLIC GTest::gtest)
-target_compile_definitions(choreoseg_test_support PUBLIC
+# Private: absolute paths in every suite's flags would keep ccache from sharing test
+# objects between checkouts; suites ask source_dir() and choreoseg_binary() instead.
+target_compile_definitions(choreoseg_test_support PRIVATE
   CHOREOSEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CHOREOSEG_BINARY="$<TARGET_FILE:choreoseg>")
 choreoseg_target_defaults(choreoseg_test_support)

@@ -13,13 +13,13 @@ TEST(BatchParallel, GnuParallelShardsThenMergeEqualTheUnshardedRun) {
     TempDir tmp;
     const auto set = make_click_set(tmp.path(), 2, true);  // 9 items
     fs::create_directories(tmp / "logs");
-    EXPECT_EQ(run_to_end({CHOREOSEG_BINARY, "batch", set.manifest.string(), "--beats-only", "--out",
+    EXPECT_EQ(run_to_end({choreoseg_binary(), "batch", set.manifest.string(), "--beats-only", "--out",
                           (tmp / "whole").string(), "-j", "1", "-q"},
                          tmp / "logs"),
               1);
 
     // parallel -j3 choreoseg batch MANIFEST --beats-only --out OUT -j1 -q --shard {}/3 ::: 1 2 3
-    const int code = run_to_end({"parallel", "--will-cite", "-j3", CHOREOSEG_BINARY, "batch", set.manifest.string(),
+    const int code = run_to_end({"parallel", "--will-cite", "-j3", choreoseg_binary(), "batch", set.manifest.string(),
                                  "--beats-only", "--out", (tmp / "sharded").string(), "-j", "1", "-q",
                                  "--shard", "{}/3", ":::", "1", "2", "3"},
                                 tmp / "logs");

@@ -10,7 +10,7 @@ namespace fs = std::filesystem;
 
 namespace {
 std::vector<std::string> batch_args(const BatchSet& set, const fs::path& out) {
-    return {CHOREOSEG_BINARY, "batch", set.manifest.string(), "--beats-only", "--out", out.string(), "-j", "1"};
+    return {choreoseg_binary(), "batch", set.manifest.string(), "--beats-only", "--out", out.string(), "-j", "1"};
 }
 }  // namespace
 

@@ -30,6 +30,7 @@ std::optional<fs::path> shared_data_dir() {
 }
 
 fs::path source_dir() { return fs::path(CHOREOSEG_SOURCE_DIR); }
+std::string choreoseg_binary() { return CHOREOSEG_BINARY; }
 
 TempDir::TempDir() {
     std::string tmpl = (fs::temp_directory_path() / "choreoseg-test-XXXXXX").string();

@@ -16,6 +16,8 @@ std::optional<std::filesystem::path> shared_data_dir();
 
 // The project's source tree (for data/ and the generated sample).
 std::filesystem::path source_dir();
+// The built `choreoseg` binary.
+std::string choreoseg_binary();
 
 // A fresh temporary directory, removed by the destructor.
 class TempDir {
