@@ -282,24 +282,12 @@ TimeList parse_json(std::string_view text, const std::string& name, const TimeLi
     try {
         doc = json::parse(text.begin(), text.end());
     } catch (const json::parse_error& e) {
-        // nlohmann's message is "[json.exception.parse_error.N] parse error at line L, column C:
-        // what"; we keep only "what" and give the line ourselves.
-        std::string what = e.what();
-        if (const auto col = what.find("column"); col != std::string::npos)
-            if (const auto colon = what.find(": ", col); colon != std::string::npos)
-                what = what.substr(colon + 2);
-        // "; last read: '...'" quotes raw input, possibly control characters or a huge token.
-        if (const auto last = what.find("; last read"); last != std::string::npos) what.resize(last);
         const std::size_t byte = e.byte == 0 ? 0 : e.byte - 1;
-        throw TimeListError(located(name, line_of_byte(text, byte), "invalid JSON: " + what));
+        throw TimeListError(located(name, line_of_byte(text, byte), "invalid JSON: " + json_error_reason(e.what())));
     } catch (const json::exception& e) {
         // Not a syntax error but a value the parser cannot hold (out_of_range.406: a number
         // beyond double's range). nlohmann gives no position for these. Found by fuzzing.
-        std::string what = e.what();
-        if (const auto tag = what.find("] "); tag != std::string::npos) what = what.substr(tag + 2);
-        constexpr std::size_t kMaxDetail = 120;  // the message quotes the token, which may be huge
-        if (what.size() > kMaxDetail) what = what.substr(0, kMaxDetail) + "...";
-        throw TimeListError(name + ": invalid JSON: " + what);
+        throw TimeListError(name + ": invalid JSON: " + json_error_reason(e.what()));
     }
     const TimeCollector collect(options);
     TimeList out;

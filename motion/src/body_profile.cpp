@@ -5,6 +5,8 @@
 #include "choreoseg/motion/body_map.h"
 #include "choreoseg/motion/parse_error.h"
 #include "text_file.h"
+#include "choreoseg/input_limits.h"
+#include "choreoseg/json_scan.h"
 
 namespace choreoseg::motion {
 
@@ -45,13 +47,16 @@ BodyMapOverrides dance_with_melody_profile() {
 BodyMapOverrides read_body_profile(const std::string& path) {
     if (path == kDwmProfileName) return dance_with_melody_profile();
     const std::string text = read_text_file(path);
+    if (const auto at = json_too_deep_at(text, input_limits().max_json_depth))
+        throw ParseError(path, line_of_byte(text, *at),
+                         "JSON nested deeper than " + std::to_string(input_limits().max_json_depth) + " levels");
     nlohmann::json doc;
     try {
         doc = nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
-        const std::size_t upto = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-        const auto line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upto), '\n'));
-        throw ParseError(path, line, "invalid JSON body profile");
+        throw ParseError(path, line_of_byte(text, e.byte > 0 ? e.byte - 1 : 0), "invalid JSON body profile");
+    } catch (const nlohmann::json::exception& e) {
+        throw ParseError(path, "invalid JSON body profile: " + json_error_reason(e.what()));
     }
     if (doc.is_object() && doc.contains("joints")) doc = doc["joints"];
     if (!doc.is_object()) throw ParseError(path, 1, "a body profile is a JSON object {\"left_elbow\": \"NAME\", ...}");

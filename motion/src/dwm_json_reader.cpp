@@ -58,16 +58,11 @@ Motion parse_dwm_json(std::string_view text, const std::string& name, double fps
     try {
         doc = json::parse(text.begin(), text.end());
     } catch (const json::parse_error& e) {
-        // e.what() carries nlohmann's own "[json.exception...]" prefix; keep only the reason.
-        std::string why = e.what();
-        if (const auto pos = why.find("syntax error"); pos != std::string::npos) why = why.substr(pos);
-        throw ParseError(name, line_of_byte(text, e.byte > 0 ? e.byte - 1 : 0), "invalid JSON: " + why);
+        throw ParseError(name, line_of_byte(text, e.byte > 0 ? e.byte - 1 : 0), "invalid JSON: " + json_error_reason(e.what()));
     } catch (const json::exception& e) {
         // Not a syntax error but still the file's fault, e.g. a number beyond double's range
         // (out_of_range.406, found by fuzzing); nlohmann gives no position for these.
-        std::string why = e.what();
-        if (const auto pos = why.find("] "); pos != std::string::npos) why = why.substr(pos + 2);
-        throw ParseError(name, "invalid JSON: " + why);
+        throw ParseError(name, "invalid JSON: " + json_error_reason(e.what()));
     }
     if (!doc.is_object() || !doc.contains("skeletons") || !doc.contains("center"))
         throw ParseError(name, 1, "not a Dance-with-Melody skeletons file: expected an object with \"center\" and \"skeletons\"");

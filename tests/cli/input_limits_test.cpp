@@ -143,3 +143,34 @@ TEST(InputLimits, MaxMocapMbMovesTheSizeLimit) {
     EXPECT_EQ(run_measured(tmp, {"inspect", bvh.string(), "--max-mocap-mb", "1"}).exit_code, 0);
     EXPECT_EQ(run_measured(tmp, {"--max-mocap-mb", "0", "inspect", bvh.string()}).exit_code, 2);
 }
+
+// The JSON documents the commands read (a --grid beats file, report --segments, synth
+// library entries) share one bounded reader: too big, too deep or not JSON, each is one line
+// naming the file (and the line).
+TEST(InputLimits, JsonDocumentsAreBoundedAndNamedWithTheirLine) {
+    TempDir tmp;
+    const std::string sample = (choreoseg::test::source_dir() / "data/sample/dance.bvh").string();
+    const fs::path huge = tmp / "huge.json";
+    write_sparse(huge, "{\"beats\": [", 65ull << 20);
+    expect_refused(run_measured(tmp, {"segment", sample, "--grid", huge.string()}), huge,
+                   "file is 65.0 MiB, over the 64.0 MiB limit for JSON documents");
+    const fs::path deep = tmp / "deep.json";
+    write_file(deep, "{\n\"beats\": " + std::string(1'000'000, '[') + "\n");
+    expect_refused(run_measured(tmp, {"segment", sample, "--grid", deep.string()}), deep,
+                   ":2: JSON nested deeper than 64 levels");
+    const fs::path broken = tmp / "broken.json";
+    write_file(broken, "{\n\"beats\": [0.5, 1.0,\n oops]}\n");
+    expect_refused(run_measured(tmp, {"segment", sample, "--grid", broken.string()}), broken, ":3: invalid JSON: ");
+    expect_refused(run_measured(tmp, {"report", sample, "--segments", broken.string(), "-o", (tmp / "r.html").string()}),
+                   broken, ":3: invalid JSON: ");
+    EXPECT_FALSE(fs::exists(tmp / "r.html"));
+}
+
+TEST(InputLimits, DeeplyNestedBodyProfileIsRefusedBeforeParsing) {
+    TempDir tmp;
+    const std::string sample = (choreoseg::test::source_dir() / "data/sample/dance.bvh").string();
+    const fs::path deep = tmp / "profile.json";
+    write_file(deep, "{\"left_elbow\": " + std::string(1'000'000, '[') + "\n");
+    expect_refused(run_measured(tmp, {"inspect", sample, "--profile", deep.string()}), deep,
+                   ":1: JSON nested deeper than 64 levels");
+}

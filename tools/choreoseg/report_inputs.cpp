@@ -7,6 +7,7 @@
 #include "choreoseg/cli_common.h"
 #include "choreoseg/report_audio.h"
 #include "choreoseg/report_builder.h"
+#include "json_document.h"
 #include "segment_json.h"
 
 namespace choreoseg::report {
@@ -14,15 +15,6 @@ namespace choreoseg::report {
 namespace {
 using json = nlohmann::json;
 
-json read_json_file(const std::string& path) {
-    cli::require_readable_file(path);
-    std::ifstream in(path, std::ios::binary);
-    try {
-        return json::parse(in);
-    } catch (const json::exception& e) {
-        throw cli::InputError(path + ": not JSON (" + std::string(e.what()).substr(0, 80) + ")");
-    }
-}
 }  // namespace
 
 void add_report_input_options(CLI::App* cmd, ReportInputs& in) {
@@ -52,7 +44,7 @@ ReportData gather_report_data(const ReportInputs& in) {
         fill_from_segmentation(d, cli::report_to_json(run->report), "segment output");
         fill_from_motion(d, run->mocap.motion, run->body_map);
     } else {
-        fill_from_segmentation(d, read_json_file(in.segments_file), in.segments_file);
+        fill_from_segmentation(d, cli::read_json_document(in.segments_file), in.segments_file);
         // Read the take the way segment did, so the lanes show what it detected.
         const auto mocap = cli::load_take(in.segment.mocap);
         fill_from_motion(d, mocap.motion, cli::resolve_take_body_map(in.segment.mocap, mocap.motion));

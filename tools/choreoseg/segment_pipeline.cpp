@@ -14,6 +14,7 @@
 #include "choreoseg/fusion/segmenter.h"
 #include "grid_json.h"
 #include "segment_params_cli.h"
+#include "json_document.h"
 
 namespace choreoseg::cli {
 
@@ -49,13 +50,7 @@ void trim_before(audio::BeatGrid& g, double t_s) {
 // A beats JSON written earlier by `choreoseg beats` (or any tool writing that shape).
 HeardMusic read_grid(const std::string& path) {
     HeardMusic m;
-    std::ifstream in(path, std::ios::binary);
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-        throw InputError(path + ": not a beats JSON (" + std::string(e.what()).substr(0, 80) + ")");
-    }
+    const nlohmann::json j = read_json_document(path);
     auto grid = grid_from_json(j);
     if (!grid)
         throw InputError(path + ": not a beats JSON: needs increasing \"beats\" (and downbeats, eight_counts)");

@@ -24,6 +24,10 @@ struct InputLimits {
     // JSON nested deeper than this is refused before parsing: the Dance-with-Melody layout
     // needs 3 levels, and each level costs the parser a heap allocation.
     int max_json_depth = 64;
+    // A JSON document the commands read (a beats grid, a segment result, a synth library
+    // entry) larger than this is refused before it is read: the grid of a day-long take at
+    // 200 bpm is about 5 MB, and the parser holds about 10x the text.
+    std::uint64_t max_json_document_bytes = std::uint64_t{64} << 20;
     // Audio whose header declares a longer duration is refused before decoding: a dance
     // is minutes long, and decoding a day of audio would take hours, not seconds.
     double max_audio_duration_s = 24.0 * 3600.0;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace choreoseg {
@@ -39,6 +40,22 @@ inline std::optional<std::size_t> json_too_deep_at(std::string_view text, int ma
         }
     }
     return std::nullopt;
+}
+
+// The reason in a JSON parser's exception text, for a one-line error that names the line
+// itself: without nlohmann's "[json.exception.parse_error.101] parse error at line L, column
+// C: " prefix (or any "[json.exception...] " tag), without its "; last read: '...'" tail (raw
+// input: control characters, or a token megabytes long), and at most max_chars long.
+inline std::string json_error_reason(std::string_view what, std::size_t max_chars = 120) {
+    if (const auto col = what.find("column"); col != std::string_view::npos) {
+        if (const auto colon = what.find(": ", col); colon != std::string_view::npos) what = what.substr(colon + 2);
+    } else if (const auto tag = what.find("] "); tag != std::string_view::npos) {
+        what = what.substr(tag + 2);
+    }
+    if (const auto last = what.find("; last read"); last != std::string_view::npos) what = what.substr(0, last);
+    std::string out(what.substr(0, max_chars));
+    if (what.size() > max_chars) out += "...";
+    return out;
 }
 
 }  // namespace choreoseg
