@@ -84,6 +84,32 @@ TEST(BatchSegment, RowWithoutAudioUsesTheHandGridOfItsBpmAndFirstBeat) {
     EXPECT_NEAR(summary["items"][0]["tempo_bpm"].get<double>(), tempo, 1e-6);
 }
 
+// A row's first_downbeat_s pins the heard 8-counts, exactly as `segment --first-downbeat`.
+TEST(BatchSegment, FirstDownbeatColumnPinsTheHeardEightCountsAsSegmentDoes) {
+    const fs::path sample = source_dir() / "data" / "sample";
+    TempDir tmp;
+    const std::string s = sample.string();
+    const auto truth = load_json(sample / "truth.json");
+    const std::string offset = std::to_string(truth["offset_s"].get<double>());
+    // A beat of the song that does not start an 8-count when heard: the 8-count start plus a beat.
+    const double beat_s = 60.0 / truth["tempo"]["bpm"].get<double>();
+    const std::string one = std::to_string(truth["first_beat_s"].get<double>() + beat_s);
+    write_file(tmp / "m.csv", "id,mocap,audio,offset_s,first_downbeat_s\npinned," + s + "/dance.bvh," + s +
+                                  "/song.wav," + offset + "," + one + "\n");
+    const auto r = run_cli({"batch", (tmp / "m.csv").string(), "--out", (tmp / "out").string(), "-q"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto mine = load_json(tmp / "out" / "pinned.segments.json");
+    const auto seg = run_cli({"segment", s + "/dance.bvh", "--audio", s + "/song.wav", "--offset", offset,
+                              "--first-downbeat", one});
+    ASSERT_EQ(seg.exit_code, 0) << seg.err;
+    const auto theirs = nlohmann::json::parse(seg.out);
+    EXPECT_EQ(mine["grid"]["eight_counts"], theirs["grid"]["eight_counts"]);
+    EXPECT_EQ(mine["boundaries"], theirs["boundaries"]);
+    const auto free = run_cli({"segment", s + "/dance.bvh", "--audio", s + "/song.wav", "--offset", offset});
+    ASSERT_EQ(free.exit_code, 0) << free.err;
+    EXPECT_NE(nlohmann::json::parse(free.out)["grid"]["eight_counts"], mine["grid"]["eight_counts"]);
+}
+
 // --auto-offset and the segment tunables reach every item: the offset is found near the
 // sample's true one, and a tunable changes the result exactly as it does for `segment`.
 TEST(BatchSegment, AutoOffsetAndTunablesApplyToEveryItem) {

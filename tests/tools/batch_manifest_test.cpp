@@ -123,6 +123,18 @@ TEST(BatchManifest, ATakeWithoutAudioGetsAHandGridFromBpmAndFirstBeat) {
               kManifest + ":2: first_beat_s builds the grid of a take without audio; this row has audio");
 }
 
+TEST(BatchManifest, FirstDownbeatIsReadForRowsWithAndWithoutAudio) {
+    const auto items = parse_manifest("id,mocap,audio,bpm,first_beat_s,first_downbeat_s\n"
+                                      "a,a.bvh,a.wav,,,12.5\nb,b.bvh,,130,0.42,2.27\nc,c.bvh,c.wav,,,\n",
+                                      kManifest, BatchMode::Segment);
+    ASSERT_EQ(items.size(), 3u);
+    EXPECT_DOUBLE_EQ(*items[0].first_downbeat_s, 12.5);
+    EXPECT_DOUBLE_EQ(*items[1].first_downbeat_s, 2.27);
+    EXPECT_FALSE(items[2].first_downbeat_s);
+    EXPECT_EQ(error_of("id,mocap,audio,first_downbeat_s\na,a.bvh,a.wav,-1\n"),
+              kManifest + ":2: first_downbeat_s must be a time (s) of at least 0");
+}
+
 TEST(BatchManifest, NumbersMustParseWhole) {
     EXPECT_EQ(error_of("id,mocap,audio,bpm\na,a.bvh,a.wav,12O\n"), kManifest + ":2: bpm \"12O\" is not a number");
     EXPECT_EQ(error_of("id,mocap,audio,offset_s\na,a.bvh,a.wav,1.5s\n"),

@@ -20,6 +20,7 @@ ItemKind beats_kind(const KindOptions& options) {
         audio::AnalysisOptions ao;
         ao.bpm = item.bpm;
         ao.meter = item.meter;
+        ao.first_downbeat_s = item.first_downbeat_s;
         audio::AudioAnalysis a;
         try {
             a = audio::analyze_file(item.audio, ao);

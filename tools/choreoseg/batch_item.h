@@ -22,6 +22,7 @@ struct BatchItem {
     std::optional<double> offset_s;   // audio time of mocap frame 0
     std::optional<double> bpm;        // tempo to hold while tracking; without audio, the hand grid's
     std::optional<double> first_beat_s;  // without audio: a beat that starts an 8-count
+    std::optional<double> first_downbeat_s;  // a count one: pins the heard (or hand-built) 8-counts
     std::optional<double> check_bpm;  // manual BPM to check the estimate against
     std::optional<int> meter;
     std::string truth;  // boundary truth file; empty when none

@@ -22,8 +22,8 @@ constexpr int kMinMeter = 2;
 constexpr int kMaxMeter = 12;
 
 const std::vector<std::string>& known_columns() {
-    static const std::vector<std::string> cols{"id",           "mocap",     "audio", "offset_s", "bpm",
-                                               "first_beat_s", "check_bpm", "meter", "truth"};
+    static const std::vector<std::string> cols{"id",           "mocap",           "audio",     "offset_s", "bpm",
+                                               "first_beat_s", "first_downbeat_s", "check_bpm", "meter",    "truth"};
     return cols;
 }
 
@@ -160,6 +160,9 @@ std::vector<BatchItem> parse_manifest(const std::string& text, const std::string
                                                     "and first_beat_s)");
         if (!item.audio.empty() && item.first_beat_s)
             row.fail("first_beat_s builds the grid of a take without audio; this row has audio");
+        item.first_downbeat_s = row.number("first_downbeat_s");
+        if (item.first_downbeat_s && *item.first_downbeat_s < 0)
+            row.fail("first_downbeat_s must be a time (s) of at least 0");
         item.check_bpm = row.positive("check_bpm");
         item.meter = row.meter();
         if (const std::string* t = row.cell("truth")) item.truth = resolve(base, *t);

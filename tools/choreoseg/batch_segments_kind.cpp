@@ -40,6 +40,7 @@ ItemResult run_segment(const BatchItem& item, const KindOptions& options) {
     request.audio = item.audio;
     request.bpm = item.bpm;
     request.meter = item.meter;
+    request.first_downbeat_s = item.first_downbeat_s;
     if (item.audio.empty()) {
         if (!item.bpm || !item.first_beat_s)
             throw InputError(item.mocap + ": no soundtrack: the item needs bpm and first_beat_s to build its grid");

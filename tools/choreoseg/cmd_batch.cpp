@@ -15,7 +15,7 @@ void add_batch_command(CLI::App& app, CommandRunner& selected) {
     auto* cmd = app.add_subcommand("batch", "Segment or tempo-check a directory or manifest of items");
     cmd->add_option("input", opts->input,
                     "Directory of mocap+audio pairs (matched by stem) or a manifest CSV with columns "
-                    "id,mocap,audio[,offset_s,bpm,first_beat_s,check_bpm,meter,truth]");
+                    "id,mocap,audio[,offset_s,bpm,first_beat_s,first_downbeat_s,check_bpm,meter,truth]");
     cmd->add_option("--out", opts->out_dir, "Output directory for <id>.segments.json|.beats.json and summary.*")
         ->required();
     cmd->add_flag("--beats-only", opts->beats_only, "Audio only: beat grids and --check-bpm per item");
