@@ -3,34 +3,33 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 
 namespace choreoseg::motion {
 
 namespace {
 
-// Rows of the pose track at fractional frames, linearly interpolated, clamped into the take.
-Eigen::RowVectorXf pose_at(const ShapeTrack& pose, double frame) {
-    const auto last = static_cast<double>(pose.frame_count() - 1);
+// The shape at a fractional frame, linearly interpolated, clamped into the take.
+Eigen::RowVectorXf shape_at(const ShapeTrack& shape, double frame) {
+    const auto last = static_cast<double>(shape.frame_count() - 1);
     const double f = std::clamp(frame, 0.0, last);
     const auto a = static_cast<Eigen::Index>(std::floor(f));
     const Eigen::Index b = std::min<Eigen::Index>(a + 1, static_cast<Eigen::Index>(last));
     const auto t = static_cast<float>(f - static_cast<double>(a));
-    return (1.0f - t) * pose.positions.row(a) + t * pose.positions.row(b);
+    return (1.0f - t) * shape.positions.row(a) + t * shape.positions.row(b);
 }
 
 // One row per beat: the pose and its velocity (per beat) at samples_per_beat instants, each
 // column standardised over the take so that no joint or axis dominates by its range alone.
-Eigen::MatrixXf beat_descriptors(const ShapeTrack& pose, const std::vector<double>& beat_frames, int sub) {
+Eigen::MatrixXf beat_descriptors(const ShapeTrack& shape, const std::vector<double>& beat_frames, int sub) {
     const auto nb = static_cast<Eigen::Index>(beat_frames.size());
-    const Eigen::Index dims = pose.positions.cols();
+    const Eigen::Index dims = shape.positions.cols();
     Eigen::MatrixXf s(nb * sub, 2 * dims);
     for (Eigen::Index i = 0; i < nb; ++i) {
         const auto ii = static_cast<std::size_t>(i);
         const double step = ii + 1 < beat_frames.size() ? beat_frames[ii + 1] - beat_frames[ii]
                                                         : beat_frames[ii] - beat_frames[ii - 1];
         for (int k = 0; k < sub; ++k)
-            s.block(i * sub + k, 0, 1, dims) = pose_at(pose, beat_frames[ii] + step * k / sub);
+            s.block(i * sub + k, 0, 1, dims) = shape_at(shape, beat_frames[ii] + step * k / sub);
     }
     const Eigen::Index n = s.rows();
     for (Eigen::Index r = 0; r < n; ++r) {
@@ -52,67 +51,74 @@ Eigen::MatrixXf beat_descriptors(const ShapeTrack& pose, const std::vector<doubl
     return out;
 }
 
-// Calls f(i, distances from beat i to every beat) for i in order, a block of rows at a time so
-// that a long take never holds its whole beats x beats matrix.
-template <class F>
-void for_each_distance_row(const Eigen::MatrixXf& d, F&& f) {
-    constexpr Eigen::Index kBlockRows = 64;  // one matrix product per block, not one per beat
-    const Eigen::Index nb = d.rows();
-    const Eigen::VectorXf sq = d.rowwise().squaredNorm();
-    Eigen::RowVectorXf row(nb);
-    for (Eigen::Index i0 = 0; i0 < nb; i0 += kBlockRows) {
-        const Eigen::Index m = std::min(kBlockRows, nb - i0);
-        const Eigen::MatrixXf gram = d.middleRows(i0, m) * d.transpose();
-        for (Eigen::Index r = 0; r < m; ++r) {
-            const Eigen::Index i = i0 + r;
-            row = ((sq.transpose().array() + sq[i]) - 2.0f * gram.row(r).array()).max(0.0f).sqrt();
-            f(i, row);
-        }
-    }
+// Distances from beat i to every beat, `sq` holding each row's squared norm.
+Eigen::MatrixXf distance_rows(const Eigen::MatrixXf& rows, const Eigen::VectorXf& rows_sq, const Eigen::MatrixXf& d,
+                              const Eigen::VectorXf& sq) {
+    Eigen::MatrixXf out = -2.0f * rows * d.transpose();
+    out.colwise() += rows_sq;
+    out.rowwise() += sq.transpose();
+    return out.cwiseMax(0.0f).cwiseSqrt();
+}
+
+// The take's typical distance between two beats: the median over every pair, or over the
+// pairs of evenly spaced rows once there are more than kMaxPairs (a long take).
+double median_distance(const Eigen::MatrixXf& d, const Eigen::VectorXf& sq) {
+    constexpr std::size_t kMaxPairs = 2'000'000;
+    const auto nb = static_cast<std::size_t>(d.rows());
+    const std::size_t stride = (nb * nb + kMaxPairs - 1) / kMaxPairs;
+    std::vector<Eigen::Index> picked;
+    for (std::size_t i = 0; i < nb; i += std::max<std::size_t>(1, stride)) picked.push_back(static_cast<Eigen::Index>(i));
+    const Eigen::MatrixXf rows = d(picked, Eigen::all);
+    const Eigen::MatrixXf dist = distance_rows(rows, sq(picked), d, sq);
+    std::vector<float> values;
+    values.reserve(picked.size() * nb);
+    for (Eigen::Index r = 0; r < dist.rows(); ++r)
+        for (Eigen::Index j = 0; j < dist.cols(); ++j)
+            if (j != picked[static_cast<std::size_t>(r)]) values.push_back(dist(r, j));
+    if (values.empty()) return 0.0;
+    auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+    std::nth_element(values.begin(), mid, values.end());
+    return *mid;
 }
 
 }  // namespace
 
-std::vector<double> repetition_change(const ShapeTrack& pose, const std::vector<double>& beat_frames,
+std::vector<double> repetition_change(const ShapeTrack& shape, const std::vector<double>& beat_frames,
                                       const RepetitionParams& p) {
     const std::size_t nb = beat_frames.size();
     std::vector<double> out(nb, 0.0);
     const auto lag = static_cast<std::size_t>(std::ceil(std::max(1.0, p.min_lag_beats)));
-    if (nb < lag + 2 || pose.frame_count() < 2 || p.samples_per_beat < 1 || !(p.similarity_width > 0.0))
+    if (nb < lag + 2 || shape.frame_count() < 2 || p.samples_per_beat < 1 || !(p.similarity_width > 0.0))
         return out;
-    const Eigen::MatrixXf d = beat_descriptors(pose, beat_frames, p.samples_per_beat);
+    const Eigen::MatrixXf d = beat_descriptors(shape, beat_frames, p.samples_per_beat);
 
-    // The take's typical distance between two beats: the median over (at most about a
-    // million, evenly strided) pairs.
-    constexpr std::uint64_t kMaxMedianPairs = 1'000'000;
-    const std::uint64_t pairs = static_cast<std::uint64_t>(nb) * (nb - 1) / 2;
-    const std::uint64_t stride = std::max<std::uint64_t>(1, pairs / kMaxMedianPairs);
-    std::vector<float> sample;
-    std::uint64_t k = 0;
-    for_each_distance_row(d, [&](Eigen::Index i, const Eigen::RowVectorXf& row) {
-        for (Eigen::Index j = i + 1; j < row.size(); ++j)
-            if (k++ % stride == 0) sample.push_back(row[j]);
-    });
-    auto mid = sample.begin() + static_cast<std::ptrdiff_t>(sample.size() / 2);
-    std::nth_element(sample.begin(), mid, sample.end());
-    const double median = *mid;
+    const Eigen::VectorXf sq = d.rowwise().squaredNorm();
+    const double median = median_distance(d, sq);
     if (!(median > 0.0)) return out;  // a frozen take: every beat alike, nothing repeats
     const auto inv_width = static_cast<float>(1.0 / (p.similarity_width * median));
 
-    Eigen::RowVectorXf prev, sim;
-    for_each_distance_row(d, [&](Eigen::Index i, const Eigen::RowVectorXf& row) {
-        sim = (-(row.array() * inv_width).square()).exp();
-        if (i > 0) {
-            const auto ii = static_cast<std::size_t>(i);
-            float best = 0.0f;
-            for (std::size_t j = 1; j < nb; ++j) {
-                if ((j > ii ? j - ii : ii - j) < lag) continue;
-                best = std::max(best, std::abs(sim[static_cast<Eigen::Index>(j)] - prev[static_cast<Eigen::Index>(j - 1)]));
+    // A block of distance rows at a time (one matrix product each), never the whole
+    // beats x beats matrix; row i is compared with row i - 1 shifted by one beat.
+    constexpr Eigen::Index kBlockRows = 64;
+    Eigen::RowVectorXf prev;
+    for (Eigen::Index i0 = 0; i0 < static_cast<Eigen::Index>(nb); i0 += kBlockRows) {
+        const Eigen::Index m = std::min<Eigen::Index>(kBlockRows, static_cast<Eigen::Index>(nb) - i0);
+        const Eigen::MatrixXf sim =
+            (-(distance_rows(d.middleRows(i0, m), sq.segment(i0, m), d, sq).array() * inv_width).square()).exp();
+        for (Eigen::Index r = 0; r < m; ++r) {
+            const auto ii = static_cast<std::size_t>(i0 + r);
+            if (ii > 0) {
+                float best = 0.0f;
+                for (std::size_t j = 1; j < nb; ++j) {
+                    if ((j > ii ? j - ii : ii - j) < lag) continue;
+                    const auto jj = static_cast<Eigen::Index>(j);
+                    best = std::max(best, std::abs(sim(r, jj) - prev[jj - 1]));
+                }
+                out[ii] = best;
             }
-            out[ii] = best;
+            prev = sim.row(r);
         }
-        std::swap(prev, sim);
-    });
+    }
     return out;
 }
 

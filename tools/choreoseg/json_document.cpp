@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 
 #include "choreoseg/input_limits.h"
 #include "choreoseg/json_scan.h"
@@ -24,18 +23,15 @@ nlohmann::json read_json_document(const std::string& path) {
         return InputError(path + buf);
     };
     if (!ec && size > limit) throw too_big(size);
+    // Counted again while reading: a pipe has no size, and a file may grow.
     std::ifstream in(path, std::ios::binary);
     std::string text;
-    // Read at most one byte past the limit: a pipe or a growing file has no size to stat.
-    text.resize(static_cast<std::size_t>(std::min<std::uint64_t>(ec ? limit + 1 : size + 1, limit + 1)));
-    in.read(text.data(), static_cast<std::streamsize>(text.size()));
-    text.resize(static_cast<std::size_t>(in.gcount()));
-    while (in && text.size() <= limit) {
-        char chunk[1 << 16];
-        in.read(chunk, sizeof chunk);
+    if (!ec) text.reserve(static_cast<std::size_t>(size));
+    char chunk[1 << 16];
+    while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
         text.append(chunk, static_cast<std::size_t>(in.gcount()));
+        if (text.size() > limit) throw too_big(text.size());
     }
-    if (text.size() > limit) throw too_big(text.size());
     if (const auto at = json_too_deep_at(text, input_limits().max_json_depth))
         throw InputError(path + ":" + std::to_string(line_of_byte(text, *at)) + ": JSON nested deeper than " +
                          std::to_string(input_limits().max_json_depth) + " levels");

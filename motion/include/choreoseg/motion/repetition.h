@@ -35,7 +35,7 @@ struct RepetitionParams {
 // a repeat, or inside moves that never recur, scores near 0. The first beat scores 0 (nothing
 // before it to compare), as does every beat of a take with fewer than two beats or
 // min_lag_beats + 2 beats in all.
-std::vector<double> repetition_change(const ShapeTrack& pose, const std::vector<double>& beat_frames,
+std::vector<double> repetition_change(const ShapeTrack& shape, const std::vector<double>& beat_frames,
                                       const RepetitionParams& params = {});
 
 }  // namespace choreoseg::motion
