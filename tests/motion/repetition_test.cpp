@@ -80,3 +80,14 @@ TEST(Repetition, FollowsTheBeatFramesGiven) {
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-4) << "beat " << i;
 }
+
+// A long take (1600 beats: the median is taken from a sample of rows) reads its edges as a
+// short one does.
+TEST(Repetition, ALongTakeFindsTheSameEdges) {
+    std::string figures = "ABCADB";
+    while (figures.size() < 400) figures += "EFGHIJKLMN"[figures.size() % 10];
+    const auto shape = test::figure_sequence(figures, 4, kFramesPerBeat);
+    const auto change = motion::repetition_change(shape, beat_frames(4 * figures.size()));
+    for (std::size_t b : {4u, 16u, 20u}) EXPECT_GT(change[b], 0.65) << "beat " << b;
+    for (std::size_t b : {13u, 14u, 15u}) EXPECT_LT(change[b], 0.3) << "beat " << b;
+}
