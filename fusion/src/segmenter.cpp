@@ -74,8 +74,9 @@ void apply_footstep_interval_rule(std::vector<Candidate>& c, const audio::BeatGr
     remove_inside_stretches(c, stretches);
 }
 
+// repetition_change receives the repetition cue's evidence per grid beat when it runs.
 std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCandidates& mc,
-                             const Timeline& tl, const SegmentParams& p) {
+                             const Timeline& tl, const SegmentParams& p, std::vector<double>& repetition_change) {
     std::vector<Candidate> c = eight_counts(grid);
     append(c, snap_candidates(grid, audio_times(mc.symmetry, tl), BoundarySource::Symmetry,
                               p.snap_window_beats, Unsnapped::Drop));
@@ -85,9 +86,10 @@ std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCa
     apply_footstep_interval_rule(c, grid, footsteps, p);
     move_to_downbeats(c, grid, p.downbeat_window_beats);
     if (p.drop_unsnapped_footsteps) std::erase_if(c, [](const Candidate& x) { return !x.beat; });
-    if (p.repetition_threshold <= 1.0 && mc.shape.frame_count() >= 2)
-        apply_repetition_cue(c, grid, repetition_by_beat(grid, mc.shape, tl, p.repetition),
-                             p.repetition_threshold, p.repetition_gates_cues);
+    if (p.repetition_threshold <= 1.0 && mc.shape.frame_count() >= 2) {
+        repetition_change = repetition_by_beat(grid, mc.shape, tl, p.repetition);
+        apply_repetition_cue(c, grid, repetition_change, p.repetition_threshold, p.repetition_gates_cues);
+    }
     if (p.min_cues > 1)
         std::erase_if(c, [&](const Candidate& x) {
             const bool eight = std::find(x.sources.begin(), x.sources.end(),
@@ -115,12 +117,13 @@ Segmentation segment(const audio::BeatGrid& grid, const motion::MotionCandidates
     if (tl.frame_count == 0) throw std::invalid_argument("the take has no frames");
     if (!(tl.fps > 0.0)) throw std::invalid_argument("frame rate must be positive");
     std::vector<Candidate> c;
+    Segmentation s;
     switch (method) {
         case Method::Okada:
-            c = okada(grid, mc, tl, params);
+            c = okada(grid, mc, tl, params, s.repetition_change);
             break;
         case Method::OkadaPaper:
-            c = okada(grid, mc, tl, paper_params(params));
+            c = okada(grid, mc, tl, paper_params(params), s.repetition_change);
             break;
         case Method::Beats8:
             c = eight_counts(grid);
@@ -145,7 +148,6 @@ Segmentation segment(const audio::BeatGrid& grid, const motion::MotionCandidates
                                                  params.snap_window_beats, Unsnapped::Drop));
             break;
     }
-    Segmentation s;
     s.boundaries = to_boundaries(c, tl);
     s.segments = make_segments(s.boundaries, tl, grid);
     return s;

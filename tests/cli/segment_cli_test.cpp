@@ -167,6 +167,34 @@ TEST(SegmentCli, FirstDownbeatPinsTheHeardEightCounts) {
     EXPECT_FALSE(was_eight);
 }
 
+// okada reports the repetition cue's evidence, one value per grid beat (null outside the
+// take); a method that does not use the cue reports none.
+TEST(SegmentCli, OkadaReportsTheRepetitionEvidencePerBeat) {
+    const std::string sample = (choreoseg::test::source_dir() / "data" / "sample").string();
+    const auto j = run_json({"segment", sample + "/dance.bvh", "--audio", sample + "/song.wav", "--offset", "0.25"});
+    ASSERT_TRUE(j.contains("repetition_change"));
+    ASSERT_EQ(j["repetition_change"].size(), j["grid"]["beats"].size());
+    for (const auto& b : j["boundaries"]) {
+        bool repetition = false;
+        for (const auto& s : b["sources"]) repetition |= s == "repetition";
+        if (repetition) {
+            EXPECT_GE(j["repetition_change"][b["beat"].get<std::size_t>()].get<double>(), 0.35);
+        }
+    }
+    const double take_end_s = 0.25 + (j["mocap"]["frames"].get<double>() - 1) / j["mocap"]["fps"].get<double>();
+    for (std::size_t i = 0; i < j["grid"]["beats"].size(); ++i) {
+        const double t = j["grid"]["beats"][i].get<double>();
+        if (t < 0.2 || t > take_end_s + 0.05) {
+            EXPECT_TRUE(j["repetition_change"][i].is_null()) << "beat " << i;
+        }
+    }
+    for (const char* m : {"beats4", "okada-paper"}) {
+        const auto other = run_json({"segment", sample + "/dance.bvh", "--audio", sample + "/song.wav", "--offset", "0.25",
+                                     "--method", m});
+        EXPECT_FALSE(other.contains("repetition_change")) << m;
+    }
+}
+
 TEST(SegmentCli, CsvAndLabelsFormats) {
     Inputs in;
     TempDir out;

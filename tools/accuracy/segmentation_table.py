@@ -96,6 +96,16 @@ def diagnose(args, dwm, tmp):
         z = np.exp(2j * np.pi * (np.asarray(times) - grid_start) / period)
         return abs(z.mean()), np.angle(z.mean()) / (2 * np.pi)
 
+    # How often a choreography reuses its units: the premise of the repetition cue.
+    choreo = os.path.join(args.data, "choreonet", "choreography")
+    for style in "CRW":
+        path = os.path.join(choreo, style + ".json")
+        if os.path.exists(path):
+            dances = json.load(open(path))
+            units = sum(len(d["movements"]) for d in dances)
+            repeats = sum(len(d["movements"]) - len(set(d["movements"])) for d in dances)
+            print(f"ChoreoNet {style}.json: {len(dances)} dances, {units} units, "
+                  f"{repeats / units:.0%} repeat an earlier unit of the same dance")
     for dance, meter, _ in DANCES:
         start, end, period, truth_all = read_cau(os.path.join(dwm, "derived_cau_boundaries", dance + ".cau.csv"))
         skel = os.path.join(dwm, dance, "skeletons.json")
@@ -202,11 +212,20 @@ def diagnose(args, dwm, tmp):
         starts = {int(round((t - s0) / period)) for t in truth_all}
         mid = [b for b in range(meter, len(F) - 2) if b % (2 * meter) == meter]
         nov = {b: np.linalg.norm(F[b:b + 2].mean(0) - F[b - 2:b].mean(0)) for b in mid}
-        pos_n = [nov[b] for b in mid if b in starts]
-        neg_n = [nov[b] for b in mid if b not in starts]
-        if pos_n and neg_n:
-            auc = np.mean([1.0 if p > q else 0.5 if p == q else 0.0 for p in pos_n for q in neg_n])
-            print(f"   mid-8-count bar lines: {len(pos_n)} unit starts, {len(neg_n)} not; pose-change AUC {auc:.2f} (0.5 = no information)")
+        def auc(score):
+            pos = [score[b] for b in mid if b in starts and b in score]
+            neg = [score[b] for b in mid if b not in starts and b in score]
+            return len(pos), len(neg), np.mean([1.0 if p > q else 0.5 if p == q else 0.0 for p in pos for q in neg])
+        # The repetition cue's own evidence (okada on the truth's grid), at the same bar lines.
+        g = os.path.join(tmp, dance + ".diag-annotation.json")
+        json.dump(annotation_grid(s0, period, meter, s0 + span_s + 60), open(g, "w"))
+        out = os.path.join(tmp, dance + ".diag-okada.json")
+        run([args.bin, "segment", skel, "--fps", str(frames / span_s), "--grid", g, "--offset", str(s0), "-o", out])
+        change = json.load(open(out)).get("repetition_change", [])
+        rep = {b: v for b, v in enumerate(change) if v is not None}
+        n_pos, n_neg, pose_auc = auc(nov)
+        print(f"   mid-8-count bar lines: {n_pos} unit starts, {n_neg} not; AUC (0.5 = no information): "
+              f"pose change {pose_auc:.2f}, repetition change {auc(rep)[2]:.2f}")
         print(f"   truth boundaries on the tracker's grid: beats after its 8-count start (mod {2 * meter}) "
               f"histogram {hist8.tolist()}; {np.mean(frac <= 0.25):.0%} within 0.25 beat of a heard beat")
 

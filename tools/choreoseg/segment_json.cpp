@@ -67,6 +67,12 @@ json report_to_json(const SegmentReport& r) {
                         {"label", s.label}});
     }
     j["segments"] = segs;
+    if (!r.segmentation.repetition_change.empty()) {
+        // One value per grid beat, null where the beat lies outside the take.
+        json rc = json::array();
+        for (double v : r.segmentation.repetition_change) rc.push_back(v < 0.0 ? json(nullptr) : json(v));
+        j["repetition_change"] = rc;
+    }
     return j;
 }
 

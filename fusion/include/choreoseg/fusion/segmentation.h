@@ -27,6 +27,10 @@ struct Segment {
 struct Segmentation {
     std::vector<Boundary> boundaries;  // strictly increasing frames
     std::vector<Segment> segments;
+    // The evidence behind `okada`'s repetition boundaries: the change (0-1) at each grid beat,
+    // negative outside the take. Empty when the cue did not run (another method, no shape
+    // track, or the cue switched off).
+    std::vector<double> repetition_change;
 };
 
 // Cuts the take at the boundaries. A boundary on the last frame starts no segment.
