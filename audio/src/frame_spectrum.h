@@ -31,7 +31,6 @@ class FrameSpectrum {
     // Adds one sample; true when it completes a frame, whose spectrum power() then reads.
     bool push(float sample);
     std::size_t bins() const { return bins_; }              // frame_samples / 2 + 1
-    std::size_t frame_samples() const { return ring_.size(); }
     float power(std::size_t bin) const;                     // |X_bin|^2 of the last frame
 
   private:

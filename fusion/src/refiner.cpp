@@ -8,16 +8,16 @@
 
 namespace choreoseg::fusion {
 
+bool has_source(const Candidate& c, BoundarySource s) {
+    return std::find(c.sources.begin(), c.sources.end(), s) != c.sources.end();
+}
+
 namespace {
 // Beat period near t: from the grid, or from its tempo when it has a single beat.
 std::optional<double> period_at(const audio::BeatGrid& grid, double t) {
     if (auto p = grid.beat_period_at(t)) return p;
     if (grid.tempo && grid.tempo->bpm > 0.0) return 60.0 / grid.tempo->bpm;
     return std::nullopt;
-}
-
-bool has_source(const Candidate& c, BoundarySource s) {
-    return std::find(c.sources.begin(), c.sources.end(), s) != c.sources.end();
 }
 
 void add_sources(Candidate& into, const Candidate& from) {

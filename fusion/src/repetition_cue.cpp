@@ -6,10 +6,6 @@
 namespace choreoseg::fusion {
 
 namespace {
-bool has_source(const Candidate& c, BoundarySource s) {
-    return std::find(c.sources.begin(), c.sources.end(), s) != c.sources.end();
-}
-
 bool contains_index(const std::vector<std::size_t>& sorted, std::size_t i) {
     return std::binary_search(sorted.begin(), sorted.end(), i);
 }

@@ -92,14 +92,12 @@ std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCa
     }
     if (p.min_cues > 1)
         std::erase_if(c, [&](const Candidate& x) {
-            const bool eight = std::find(x.sources.begin(), x.sources.end(),
-                                         BoundarySource::EightCount) != x.sources.end();
+            const bool eight = has_source(x, BoundarySource::EightCount);
             return !eight && static_cast<int>(x.sources.size()) < p.min_cues;
         });
     if (p.off_bar_min_cues > 1)
         std::erase_if(c, [&](const Candidate& x) {
-            const bool eight = std::find(x.sources.begin(), x.sources.end(),
-                                         BoundarySource::EightCount) != x.sources.end();
+            const bool eight = has_source(x, BoundarySource::EightCount);
             const bool bar_line =
                 x.beat && std::binary_search(grid.downbeat_indices.begin(),
                                              grid.downbeat_indices.end(), *x.beat);

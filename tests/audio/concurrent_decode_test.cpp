@@ -12,15 +12,27 @@
 #include "support/test_support.h"
 #include "test_signals.h"
 
+namespace {
+// `seconds` of steady 120 bpm drums as a 22.05 kHz 16-bit WAV in `dir`.
+std::string write_drums_wav(const choreoseg::test::TempDir& dir, double seconds) {
+    choreoseg::test::DrumSpec spec;
+    spec.beats = choreoseg::test::steady_beats(120, 0.5, seconds);
+    spec.duration_s = seconds;
+    spec.rate = 22050;
+    const std::string wav = (dir / "drums.wav").string();
+    EXPECT_TRUE(choreoseg::test::write_sound(wav, choreoseg::test::render_drums(spec), spec.rate,
+                                             SF_FORMAT_WAV | SF_FORMAT_PCM_16));
+    return wav;
+}
+
+bool same_file(const struct stat& a, const struct stat& b) {
+    return a.st_dev == b.st_dev && a.st_ino == b.st_ino && a.st_rdev == b.st_rdev;
+}
+}  // namespace
+
 TEST(ConcurrentDecode, StderrIsTheSameFileAfterParallelDecodes) {
     choreoseg::test::TempDir tmp;
-    choreoseg::test::DrumSpec spec;
-    spec.beats = choreoseg::test::steady_beats(120, 0.5, 4.0);
-    spec.duration_s = 4.0;
-    spec.rate = 22050;
-    const std::string wav = (tmp / "drums.wav").string();
-    ASSERT_TRUE(choreoseg::test::write_sound(wav, choreoseg::test::render_drums(spec), spec.rate,
-                                             SF_FORMAT_WAV | SF_FORMAT_PCM_16));
+    const std::string wav = write_drums_wav(tmp, 4.0);
     struct stat before {};
     ASSERT_EQ(::fstat(STDERR_FILENO, &before), 0);
 
@@ -33,22 +45,14 @@ TEST(ConcurrentDecode, StderrIsTheSameFileAfterParallelDecodes) {
 
     struct stat after {};
     ASSERT_EQ(::fstat(STDERR_FILENO, &after), 0);
-    EXPECT_EQ(after.st_dev, before.st_dev);
-    EXPECT_EQ(after.st_ino, before.st_ino);
-    EXPECT_EQ(after.st_rdev, before.st_rdev);
+    EXPECT_TRUE(same_file(after, before));
 }
 
 // While a WAV decodes, stderr is the real one: only MP3 decoding mutes it, so another
 // thread's message (a batch failure report) is not lost meanwhile.
 TEST(ConcurrentDecode, StderrStaysOpenWhileAWavDecodes) {
     choreoseg::test::TempDir tmp;
-    choreoseg::test::DrumSpec spec;
-    spec.beats = choreoseg::test::steady_beats(120, 0.5, 2.0);
-    spec.duration_s = 2.0;
-    spec.rate = 22050;
-    const std::string wav = (tmp / "drums.wav").string();
-    ASSERT_TRUE(choreoseg::test::write_sound(wav, choreoseg::test::render_drums(spec), spec.rate,
-                                             SF_FORMAT_WAV | SF_FORMAT_PCM_16));
+    const std::string wav = write_drums_wav(tmp, 2.0);
     struct stat real {};
     ASSERT_EQ(::fstat(STDERR_FILENO, &real), 0);
     bool checked = false, same = false;
@@ -59,7 +63,7 @@ TEST(ConcurrentDecode, StderrStaysOpenWhileAWavDecodes) {
             if (checked) return;
             struct stat now {};
             checked = ::fstat(STDERR_FILENO, &now) == 0;
-            same = checked && now.st_dev == real.st_dev && now.st_ino == real.st_ino && now.st_rdev == real.st_rdev;
+            same = checked && same_file(now, real);
         },
         warnings);
     ASSERT_TRUE(checked) << "the sink was never called";

@@ -10,16 +10,11 @@
 using namespace choreoseg;
 using fusion::BoundarySource;
 using fusion::Candidate;
+using fusion::has_source;
 
 namespace {
 Candidate at_beat(const audio::BeatGrid& g, std::size_t beat, BoundarySource s) {
     return {g.beats[beat], beat, {s}};
-}
-
-bool has(const Candidate& c, BoundarySource s) {
-    for (auto x : c.sources)
-        if (x == s) return true;
-    return false;
 }
 }  // namespace
 
@@ -34,11 +29,11 @@ TEST(RepetitionCue, MakesBarLinesBoundariesAndGatesTheOtherCues) {
     auto gated = c;
     fusion::apply_repetition_cue(gated, g, change, 0.35, true);
     ASSERT_EQ(test::beat_indices(gated), (std::vector<std::size_t>{6, 8, 12, 16}));
-    EXPECT_TRUE(has(gated[0], BoundarySource::Footstep));  // supported: stays, off the bar lines too
-    EXPECT_TRUE(has(gated[2], BoundarySource::Repetition));
+    EXPECT_TRUE(has_source(gated[0], BoundarySource::Footstep));  // supported: stays, off the bar lines too
+    EXPECT_TRUE(has_source(gated[2], BoundarySource::Repetition));
     EXPECT_EQ(gated[2].sources.size(), 1u);
     // An 8-count is a boundary anyway and is not also a repetition boundary.
-    EXPECT_FALSE(has(gated[3], BoundarySource::Repetition));
+    EXPECT_FALSE(has_source(gated[3], BoundarySource::Repetition));
 
     auto open = c;
     fusion::apply_repetition_cue(open, g, change, 0.35, false);
@@ -52,8 +47,8 @@ TEST(RepetitionCue, ACandidateOnARepetitionBarLineGainsTheSource) {
     std::vector<Candidate> c = {at_beat(g, 20, BoundarySource::Footstep)};
     fusion::apply_repetition_cue(c, g, change, 0.35, true);
     ASSERT_EQ(c.size(), 1u);
-    EXPECT_TRUE(has(c[0], BoundarySource::Footstep));
-    EXPECT_TRUE(has(c[0], BoundarySource::Repetition));
+    EXPECT_TRUE(has_source(c[0], BoundarySource::Footstep));
+    EXPECT_TRUE(has_source(c[0], BoundarySource::Repetition));
 }
 
 // Beats outside the take get no value; inside, the values are motion::repetition_change at

@@ -226,6 +226,9 @@ def diagnose(args, dwm, tmp):
         n_pos, n_neg, pose_auc = auc(nov)
         print(f"   mid-8-count bar lines: {n_pos} unit starts, {n_neg} not; AUC (0.5 = no information): "
               f"pose change {pose_auc:.2f}, repetition change {auc(rep)[2]:.2f}")
+        # Does the cue prefer a beat in the bar? (It would then reveal the bar phase.)
+        by_phase = [np.mean([v for b, v in rep.items() if b % meter == k]) for k in range(meter)]
+        print("   repetition change, mean by beat in the truth's bar: " + " ".join(f"{v:.2f}" for v in by_phase))
         print(f"   truth boundaries on the tracker's grid: beats after its 8-count start (mod {2 * meter}) "
               f"histogram {hist8.tolist()}; {np.mean(frac <= 0.25):.0%} within 0.25 beat of a heard beat")
 

@@ -113,11 +113,8 @@ HeardMusic hear(const SegmentRequest& r, double take_s) {
         HeardMusic m = read_grid(r.grid_file);
         if (r.first_downbeat_s) {
             audio::pin_eight_count(m.grid, *r.first_downbeat_s);
-            std::vector<double> downs, eights;
-            for (std::size_t i : m.grid.downbeat_indices) downs.push_back(m.grid.beats[i]);
-            for (std::size_t i : m.grid.eight_count_indices) eights.push_back(m.grid.beats[i]);
-            m.grid_json["downbeats"] = downs;
-            m.grid_json["eight_counts"] = eights;
+            m.grid_json["downbeats"] = m.grid.downbeat_times();
+            m.grid_json["eight_counts"] = m.grid.eight_count_times();
         }
         return m;
     }

@@ -69,6 +69,9 @@ void merge_into_eight_counts(std::vector<Candidate>& candidates, const audio::Be
 void move_to_downbeats(std::vector<Candidate>& candidates, const audio::BeatGrid& grid,
                        double window_beats);
 
+// Whether `s` is among the candidate's sources.
+bool has_source(const Candidate& c, BoundarySource s);
+
 // How strongly a candidate is supported: an 8-count start beats everything, then the number
 // of cues that agree, then being on a beat.
 int support(const Candidate& c);
