@@ -20,8 +20,10 @@ option(CHOREOSEG_USE_CCACHE "Compile through ccache when it is installed" ON)
 if(CHOREOSEG_USE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   find_program(CHOREOSEG_CCACHE ccache)
   if(CHOREOSEG_CCACHE)
-    set(CMAKE_C_COMPILER_LAUNCHER ${CHOREOSEG_CCACHE})
-    set(CMAKE_CXX_COMPILER_LAUNCHER ${CHOREOSEG_CCACHE})
+    # base_dir rewrites the checkout's absolute paths relative to the build directory, so
+    # two checkouts in different folders (CI's clean clone, worktrees) share the objects.
+    set(CMAKE_C_COMPILER_LAUNCHER env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${CHOREOSEG_CCACHE})
+    set(CMAKE_CXX_COMPILER_LAUNCHER env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${CHOREOSEG_CCACHE})
   endif()
 endif()
 
