@@ -1,6 +1,11 @@
 #!/usr/bin/env bash
-# Installs what choreoseg needs (Debian 12 packages; a no-op when all are present)
-# and builds it in build/. Run as root, or with sudo available.
+# Installs what choreoseg needs (Debian 12 packages; a no-op when all are present) and
+# builds the `choreoseg` command in build/ (only it: the tests build in tools/test.sh, so
+# the README's first command prints a result minutes sooner). Run as root, or with sudo.
+#   tools/setup.sh                    build and runtime packages, then build/choreoseg
+#   tools/setup.sh --with-test-tools  also everything the test suite runs (peers, mir_eval,
+#                                     Chromium, Node.js and npm for the browser test)
+#   tools/setup.sh --fuzz-tools-only  clang and libFuzzer only, no build
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -9,8 +14,13 @@ BUILD_PACKAGES=(g++ cmake make pkg-config
   libaubio-dev libsndfile1-dev libfftw3-dev libsamplerate0-dev libeigen3-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev
   ccache)  # optional: CMake compiles through it when present (repeat builds, worktrees)
-# Tests: mir_eval checks our beat metrics; sox and aubio-tools are peers and converters.
-TEST_PACKAGES=(python3 python3-mir-eval sox aubio-tools parallel)
+# Tests: mir_eval checks our beat metrics; sox and aubio-tools are peers and converters;
+# GNU parallel runs the README's batch recipe; Chromium drives the report page.
+TEST_PACKAGES=(python3 python3-mir-eval sox aubio-tools parallel chromium)
+# Node.js and npm run the browser test (playwright-core). A machine that already has a
+# `node` (another distribution of it, such as NodeSource's, which bundles npm) keeps it:
+# Debian's npm conflicts with such a package.
+NODE_PACKAGES=(nodejs npm)
 
 # Fuzzing (.ci/run, tools/fuzz/run.sh): clang and its libFuzzer runtime, which Debian's
 # clang only recommends.
@@ -20,7 +30,10 @@ want=("${BUILD_PACKAGES[@]}")
 build=1
 for arg in "$@"; do
   case "$arg" in
-    --with-test-tools) want+=("${TEST_PACKAGES[@]}") ;;
+    --with-test-tools)
+      want+=("${TEST_PACKAGES[@]}")
+      command -v node >/dev/null && command -v npm >/dev/null || want+=("${NODE_PACKAGES[@]}")
+      ;;
     --fuzz-tools-only) want=("${FUZZ_PACKAGES[@]}"); build=0 ;;
     *) echo "usage: $0 [--with-test-tools | --fuzz-tools-only]" >&2; exit 2 ;;
   esac
@@ -40,4 +53,4 @@ fi
 ((build)) || exit 0
 BUILD_DIR="${CHOREOSEG_BUILD_DIR:-build}"
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release ${CHOREOSEG_CMAKE_ARGS:-} >/dev/null
-cmake --build "$BUILD_DIR" -j"$(nproc)"
+cmake --build "$BUILD_DIR" -j"$(nproc)" --target choreoseg
