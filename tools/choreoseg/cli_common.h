@@ -24,9 +24,11 @@ public:
 // Throws InputError unless `path` names a readable regular file.
 void require_readable_file(const std::string& path);
 
-// Writes `content` to stdout when path is empty or "-"; otherwise to a temporary file in
-// the target's directory, flushed to disk, then renamed over the target, so a reader never
-// sees a half-written result. Throws InputError naming the path when it cannot.
+// Writes `content` to stdout when path is empty or "-". A new path or a regular file gets a
+// temporary file in its directory, flushed to disk, then renamed over it, so a reader never
+// sees a half-written result. A symbolic link is followed and its target replaced that way
+// (the link stays); a device or FIFO is written in place, never replaced. A directory or
+// socket is refused. Throws InputError naming the path when it cannot.
 void write_output(const std::string& path, const std::string& content);
 
 // For subcommands whose issue has not landed: says so on stderr, returns kExitInputError.
