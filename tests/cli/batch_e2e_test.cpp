@@ -36,8 +36,8 @@ TEST(BatchE2E, BeatsOnlyManifestGivesStatusesAndExitOne) {
     EXPECT_EQ(read_file(tmp / "out" / "summary.csv").rfind("id,status,", 0), 0u);
     // Not a terminal: plain lines, no carriage returns; each failure on its own line.
     EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("batch: corrupt: failed: "), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("batch: 6/6 done, 2 failed"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("choreoseg batch: corrupt: failed: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("choreoseg batch: 6/6 done, 2 failed"), std::string::npos) << r.err;
 }
 
 TEST(BatchE2E, OnlyBpmMismatchesExitThreeAndAllGoodExitsZero) {
@@ -76,7 +76,7 @@ TEST(BatchE2E, BadManifestIsOneLineNamingFileAndLine) {
     write_file(tmp / "m.csv", "id,audio,tempo\na,a.wav,120\n");
     const auto r = run_cli({"batch", (tmp / "m.csv").string(), "--beats-only", "--out", (tmp / "out").string()});
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err.rfind("choreoseg: " + (tmp / "m.csv").string() + ":1: unknown column \"tempo\"", 0), 0u) << r.err;
+    EXPECT_EQ(r.err.rfind("choreoseg batch: " + (tmp / "m.csv").string() + ":1: unknown column \"tempo\"", 0), 0u) << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
     EXPECT_FALSE(fs::exists(tmp / "out"));
 }

@@ -48,7 +48,7 @@ TEST(BatchCli, RunsADirectoryAndNamesItemsByStem) {
     EXPECT_EQ(j["items"][2]["error"], (tmp / "in" / "c.bvh").string() +
                                           ": no audio file with the same stem (.wav, .flac, .ogg, .mp3)");
     EXPECT_EQ(fake.calls.load(), 2);
-    EXPECT_NE(err.str().find("batch: 3 items: 1 ok, 2 failed, 0 skipped, 0 bpm_mismatch"), std::string::npos)
+    EXPECT_NE(err.str().find("choreoseg batch: 3 items: 1 ok, 2 failed, 0 skipped, 0 bpm_mismatch"), std::string::npos)
         << err.str();
 }
 

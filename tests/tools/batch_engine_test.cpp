@@ -296,3 +296,71 @@ TEST(BatchEngine, UnusableOutputDirectoryIsAnInputError) {
     FakeKind fake;
     EXPECT_THROW(run_batch(mixed_items(1), fake.kind(), config_for(tmp / "file" / "sub", 1)), InputError);
 }
+
+TEST(BatchEngine, ResumeRerunsAnItemWhoseParametersChanged) {
+    TempDir tmp;
+    const auto items = mixed_items(3);
+    FakeKind first;
+    ItemKind k8 = first.kind();
+    k8.parameters = {{"min_segment_beats", 8.0}};
+    run_batch(items, k8, config_for(tmp / "out", 3));
+    EXPECT_EQ(load_json(tmp / "out" / "item0.fake.json")["provenance"]["parameters"]["min_segment_beats"], 8.0);
+
+    FakeKind second;
+    ItemKind k2 = second.kind();
+    k2.parameters = {{"min_segment_beats", 2.0}};
+    BatchConfig c = config_for(tmp / "out", 3);
+    c.resume = true;
+    const Summary s = run_batch(items, k2, c);
+    EXPECT_EQ(s.resumed, 0u);
+    EXPECT_EQ(second.calls.load(), 3);
+    EXPECT_EQ(s.rerun, 2u);  // item3-fail left no result to recall
+    const auto summary = load_json(tmp / "out" / "summary.json");
+    EXPECT_EQ(summary["items"][0]["note"], "rerun: parameters changed");
+    EXPECT_EQ(summary["run"]["rerun"], 2);
+    EXPECT_NE(read_file(tmp / "out" / "summary.csv").find(",rerun: parameters changed\n"), std::string::npos);
+    EXPECT_EQ(load_json(tmp / "out" / "item0.fake.json")["provenance"]["parameters"]["min_segment_beats"], 2.0);
+
+    // Same settings again: everything complete is recalled, nothing noted.
+    FakeKind third;
+    ItemKind again = third.kind();
+    again.parameters = k2.parameters;
+    const Summary s3 = run_batch(items, again, c);
+    EXPECT_EQ(s3.resumed, 2u);
+    EXPECT_EQ(s3.rerun, 0u);
+    EXPECT_TRUE(load_json(tmp / "out" / "summary.json")["items"][0]["note"].is_null());
+}
+
+TEST(BatchEngine, ResumeRerunsAnItemWhoseColumnsOrFilesChanged) {
+    TempDir tmp;
+    auto items = mixed_items(2);
+    choreoseg::test::write_file(tmp / "a.bvh", "first take");
+    items[0].mocap = (tmp / "a.bvh").string();
+    FakeKind first;
+    run_batch(items, first.kind(), config_for(tmp / "out", 2));
+
+    choreoseg::test::write_file(tmp / "a.bvh", "a longer, edited take");
+    items[1].offset_s = 1.5;
+    FakeKind second;
+    BatchConfig c = config_for(tmp / "out", 2);
+    c.resume = true;
+    const Summary s = run_batch(items, second.kind(), c);
+    EXPECT_EQ(second.calls.load(), 2);
+    const auto summary = load_json(tmp / "out" / "summary.json");
+    EXPECT_EQ(summary["items"][0]["note"], "rerun: inputs changed");
+    EXPECT_EQ(summary["items"][1]["note"], "rerun: parameters changed");
+}
+
+TEST(BatchEngine, ResumeRerunsAResultWithoutProvenance) {
+    TempDir tmp;
+    const auto items = mixed_items(1);
+    fs::create_directories(tmp / "out");
+    choreoseg::test::write_file(tmp / "out" / "item0.fake.json",
+                                "{\"id\":\"item0\",\"status\":\"ok\",\"tempo\":1,\"segments\":1,\"scored\":true}");
+    FakeKind fake;
+    BatchConfig c = config_for(tmp / "out", 1);
+    c.resume = true;
+    const Summary s = run_batch(items, fake.kind(), c);
+    EXPECT_EQ(fake.calls.load(), 1);
+    EXPECT_EQ(s.rows[0].note, "rerun: no provenance recorded");
+}

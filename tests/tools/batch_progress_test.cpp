@@ -42,7 +42,7 @@ TEST(BatchProgress, DurationsReadLikeAClock) {
 TEST(BatchProgress, BarShowsDoneTotalFailuresAndEta) {
     EXPECT_EQ(format_bar(5, 10, 1, 31.0, 10), "[#####.....] 5/10  1 failed  ETA 0:31");
     EXPECT_EQ(format_bar(0, 0, 0, std::nullopt, 4), "[####] 0/0  0 failed  ETA ?");
-    EXPECT_EQ(format_line(45, 200, 2, 31.0), "batch: 45/200 done, 2 failed, ETA 0:31");
+    EXPECT_EQ(format_line(45, 200, 2, 31.0), "choreoseg batch: 45/200 done, 2 failed, ETA 0:31");
 }
 
 TEST(BatchProgress, PlainLinesComeAtTheIntervalNotPerItem) {
@@ -56,15 +56,15 @@ TEST(BatchProgress, PlainLinesComeAtTheIntervalNotPerItem) {
     EXPECT_EQ(err.str(), "") << "too soon for a line";
     now = 11.0;
     p.tick();
-    EXPECT_EQ(err.str(), "batch: 2/4 done, 0 failed, ETA 0:11\n");
+    EXPECT_EQ(err.str(), "choreoseg batch: 2/4 done, 0 failed, ETA 0:11\n");
     now = 12.0;
     p.item_done(item("c"), result(ItemStatus::Failed, "c.wav: corrupt"));
     p.item_done(item("d"), result(ItemStatus::Ok));
     p.finish();
     EXPECT_EQ(err.str(),
-              "batch: 2/4 done, 0 failed, ETA 0:11\n"
-              "batch: c: failed: c.wav: corrupt\n"
-              "batch: 4/4 done, 1 failed, ETA 0:00\n");
+              "choreoseg batch: 2/4 done, 0 failed, ETA 0:11\n"
+              "choreoseg batch: c: failed: c.wav: corrupt\n"
+              "choreoseg batch: 4/4 done, 1 failed, took 0:12\n");
     EXPECT_EQ(count(err.str(), "\r"), 0u) << "no carriage returns in a log";
 }
 
@@ -79,7 +79,7 @@ TEST(BatchProgress, BarRedrawsInPlaceAndClearsBeforeMessages) {
     p.item_done(item("b"), result(ItemStatus::Failed, "boom"));
     p.finish();
     const std::string out = err.str();
-    EXPECT_NE(out.find("\r\033[Kbatch: b: failed: boom\n"), std::string::npos) << out;
+    EXPECT_NE(out.find("\r\033[Kchoreoseg batch: b: failed: boom\n"), std::string::npos) << out;
     EXPECT_NE(out.find("2/2  1 failed"), std::string::npos) << out;
     EXPECT_EQ(out.back(), '\n') << "the shell prompt must not land on the bar";
 }
@@ -91,14 +91,39 @@ TEST(BatchProgress, ResumedItemsCountAsDoneButNotInThePace) {
     p.add_done(8);
     now = 4.0;
     p.item_done(item("i"), result(ItemStatus::Ok));
-    EXPECT_EQ(err.str(), "batch: 9/10 done, 0 failed, ETA 0:04\n");
+    EXPECT_EQ(err.str(), "choreoseg batch: 9/10 done, 0 failed, ETA 0:04\n");
 }
 
-TEST(BatchProgress, QuietPrintsNothing) {
+TEST(BatchProgress, QuietPrintsOnlyFailures) {
     std::ostringstream err;
     ProgressReporter p(ProgressStyle::Quiet, err, 2);
+    ItemResult warned = result(ItemStatus::Ok);
+    warned.warnings = {"the audio ends before the take"};
+    p.item_done(item("b"), warned);
     p.item_done(item("a"), result(ItemStatus::Failed, "x"));
     p.message("hello");
     p.finish();
-    EXPECT_EQ(err.str(), "");
+    EXPECT_EQ(err.str(), "choreoseg batch: a: failed: x\n");
+}
+
+TEST(BatchProgress, WarningsGetTheirOwnLineAboveTheBar) {
+    std::ostringstream err;
+    double now = 0.0;
+    ProgressReporter p(ProgressStyle::Bar, err, 2, [&] { return now; });
+    now = 1.0;
+    p.item_done(item("a"), result(ItemStatus::Ok));
+    now = 1.01;  // within the redraw interval: the bar is still on screen
+    ItemResult warned = result(ItemStatus::Ok);
+    warned.warnings = {"song.wav: the audio ends early"};
+    p.item_done(item("take1"), warned);
+    p.finish();
+    const std::string out = err.str();
+    // The bar is cleared, the warning starts at the line's beginning, the bar comes back below.
+    EXPECT_NE(out.find("\r\033[Kchoreoseg batch: take1: warning: song.wav: the audio ends early\n\r\033[K["),
+              std::string::npos)
+        << out;
+    EXPECT_EQ(out.find("ETA 0:01choreoseg"), std::string::npos) << out;
+    const std::string last = out.substr(out.rfind("\r\033[K"));
+    EXPECT_NE(last.find("took 0:01"), std::string::npos) << last;
+    EXPECT_EQ(last.find("ETA"), std::string::npos) << last;
 }

@@ -4,6 +4,7 @@
 #include "choreoseg/batch_csv.h"
 #include "choreoseg/batch_summary.h"
 #include "choreoseg/cli_common.h"
+#include "choreoseg/json_rounding.h"
 
 using namespace choreoseg::cli::batch;
 using choreoseg::cli::InputError;
@@ -41,6 +42,8 @@ Summary sample() {
     c.result.recall = 0.0;
     c.result.f1 = 0.0;
     SummaryRow d = row(3, "d", ItemStatus::Ok);
+    d.result.warnings = {"d.wav: the audio ends early", "d.bvh: 3 frames repeat"};
+    d.note = "rerun: parameters changed";
     d.result.manual_bpm = 90.0;
     d.result.bpm_relation = "same";
     s.rows = {a, b, c, d};
@@ -89,14 +92,16 @@ TEST(BatchSummary, CsvStartsWithIdStatusAndQuotesErrors) {
     ASSERT_EQ(recs.size(), 5u);
     EXPECT_EQ(recs[0].fields, (std::vector<std::string>{"id", "status", "error", "tempo_bpm", "manual_bpm",
                                                         "bpm_relation", "segments", "precision", "recall", "f1",
-                                                        "seconds"}));
+                                                        "seconds", "warnings", "note"}));
     EXPECT_EQ(recs[1].fields, (std::vector<std::string>{"a", "ok", "", "120.50", "", "", "12", "1.0000", "0.5000",
-                                                        "0.6667", "0.250"}));
+                                                        "0.6667", "0.250", "", ""}));
     EXPECT_EQ(recs[2].fields[1], "failed");
     EXPECT_EQ(recs[2].fields[2], "b.wav: bad header, \"RIFF\" missing");
     EXPECT_EQ(recs[3].fields[1], "bpm_mismatch");
     EXPECT_EQ(recs[3].fields[5], "three_halves");
     EXPECT_EQ(recs[4].fields[10], "") << "an untimed item has no seconds";
+    EXPECT_EQ(recs[4].fields[11], "d.wav: the audio ends early | d.bvh: 3 frames repeat");
+    EXPECT_EQ(recs[4].fields[12], "rerun: parameters changed");
 }
 
 TEST(BatchSummary, JsonRoundTripsEveryRowField) {
@@ -111,7 +116,7 @@ TEST(BatchSummary, JsonRoundTripsEveryRowField) {
     EXPECT_EQ(back.input_items, 4u);
     ASSERT_EQ(back.rows.size(), s.rows.size());
     for (std::size_t i = 0; i < s.rows.size(); ++i)
-        EXPECT_EQ(row_to_json(back.rows[i]), row_to_json(s.rows[i])) << i;
+        EXPECT_EQ(row_to_json(back.rows[i]), choreoseg::cli::rounded_for_output(row_to_json(s.rows[i]))) << i;
 }
 
 TEST(BatchSummary, StreamedTextIsTheSameJson) {

@@ -5,21 +5,22 @@
 #include "choreoseg/batch_runners.h"
 #include "choreoseg/cli_common.h"
 #include "grid_json.h"
+#include "json_rounding.h"
 
 namespace choreoseg::cli::batch {
-
-namespace {
-constexpr const char* kTrackerName = "choreoseg";
-}  // namespace
 
 ItemKind beats_kind(const KindOptions& options) {
     ItemKind k;
     k.result_suffix = ".beats.json";
+    k.parameters = {{"bpm_tolerance_pct", options.bpm_tolerance_pct},
+                    {"tracker", options.tracker},
+                    {"default_meter", options.meter ? nlohmann::json(*options.meter) : nlohmann::json(nullptr)}};
     k.run = [options](const BatchItem& item, const std::atomic<bool>&) {
         require_readable_file(item.audio);
         audio::AnalysisOptions ao;
         ao.bpm = item.bpm;
-        ao.meter = item.meter;
+        ao.meter = item.meter ? item.meter : options.meter;
+        ao.tracker = options.tracker == "aubio" ? audio::Tracker::Aubio : audio::Tracker::Choreoseg;
         ao.first_downbeat_s = item.first_downbeat_s;
         audio::AudioAnalysis a;
         try {
@@ -28,9 +29,10 @@ ItemKind beats_kind(const KindOptions& options) {
             throw InputError(item.audio + ": " + e.what());
         }
         ItemResult r;
-        auto j = grid_to_json(a, kTrackerName);
+        r.warnings = a.warnings;
+        auto j = grid_to_json(a, options.tracker.c_str());
         apply_bpm_check(item, options.bpm_tolerance_pct, j, r);
-        r.result_json = j.dump(2) + "\n";
+        r.result_json = json_output_text(j);
         return r;
     };
     k.recall = [](const BatchItem& item, const nlohmann::json& stored) {

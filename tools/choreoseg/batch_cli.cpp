@@ -27,7 +27,7 @@ int run_merge(const BatchCliOptions& o, std::ostream& err) {
     if (!std::filesystem::is_directory(o.out_dir)) throw InputError(o.out_dir + ": cannot create output directory");
     Summary merged = merge_summaries(o.merge, o.out_dir);
     write_summary(merged, o.out_dir, "summary");
-    if (!o.quiet) err << "batch: merged " << summary_line(merged) << "\n";
+    if (!o.quiet) err << "choreoseg batch: merged " << summary_line(merged) << "\n";
     return exit_code(merged);
 }
 
@@ -39,7 +39,7 @@ std::vector<BatchItem> list_items(const BatchCliOptions& o, std::ostream& err) {
     if (std::filesystem::is_directory(o.input, ec)) {
         PairingResult paired = pair_directory(o.input, o.recursive, mode);
         if (!o.quiet)
-            for (const auto& w : paired.warnings) err << "batch: " << w << "\n";
+            for (const auto& w : paired.warnings) err << "choreoseg batch: " << w << "\n";
         return std::move(paired.items);
     }
     if (o.recursive) throw CLI::ValidationError("--recursive", "applies to a directory input only");
@@ -87,8 +87,9 @@ int run_batch_cli(const BatchCliOptions& o, const KindFactory& kinds, std::ostre
     config.interrupt_signal = &StopSignals::signal_number;
     const Summary s = run_batch(items, *kind, config);
     if (!o.quiet) {
-        err << "batch: " << summary_line(s);
+        err << "choreoseg batch: " << summary_line(s);
         if (s.resumed) err << " (" << s.resumed << " recalled by --resume)";
+        if (s.rerun) err << " (" << s.rerun << " rerun: inputs or parameters changed, see summary.csv)";
         err << "\n";
     }
     return exit_code(s);

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "choreoseg/batch_pool.h"
+#include "choreoseg/batch_provenance.h"
 #include "choreoseg/batch_resume.h"
 #include "choreoseg/cli_common.h"
 
@@ -22,10 +23,23 @@ double since_s(std::chrono::steady_clock::time_point t0) {
 
 bool has_result(ItemStatus s) { return s == ItemStatus::Ok || s == ItemStatus::BpmMismatch; }
 
+// The result file's text with its provenance and warnings added (so --resume recalls both),
+// indented as the kinds write it.
+std::string with_provenance(const std::string& result_json, const nlohmann::json& provenance,
+                            const std::vector<std::string>& warnings) {
+    nlohmann::json j = nlohmann::json::parse(result_json);
+    if (!j.is_object()) throw std::runtime_error("result is not a JSON object");
+    j[kProvenanceKey] = provenance;
+    j[kWarningsKey] = warnings;
+    return j.dump(2) + "\n";
+}
+
 // Runs one item: the runner, then its result file. Never throws.
 ItemResult run_one(const BatchItem& item, const ItemKind& kind, const std::string& result_path,
                    const std::atomic<bool>& stop) {
     const auto t0 = std::chrono::steady_clock::now();
+    // Stamped before the run: an input changed while it runs makes the next --resume redo it.
+    const nlohmann::json provenance = item_provenance(item, kind.parameters);
     ItemResult r;
     if (!item.listing_error.empty()) {
         r.status = ItemStatus::Failed;
@@ -35,7 +49,7 @@ ItemResult run_one(const BatchItem& item, const ItemKind& kind, const std::strin
             r = kind.run(item, stop);
             if (has_result(r.status)) {
                 if (r.result_json.empty()) throw InputError(item.id + ": the runner produced no result");
-                write_output(result_path, r.result_json);
+                write_output(result_path, with_provenance(r.result_json, provenance, r.warnings));
             }
         } catch (const std::exception& e) {
             r = ItemResult{};
@@ -84,14 +98,19 @@ Summary run_batch(const std::vector<BatchItem>& items, const ItemKind& kind, con
     std::vector<std::size_t> todo_row;
     for (std::size_t i = 0; i < items.size(); ++i) {
         const std::string name = items[i].id + kind.result_suffix;
-        std::optional<ItemResult> recalled;
+        Recall recalled;
         if (config.resume && items[i].listing_error.empty())
-            recalled = recall_complete_result(items[i], kind, (out / name).string());
-        if (recalled) {
-            s.rows[i].result = std::move(*recalled);
+            recalled = recall_complete_result(items[i], kind, (out / name).string(),
+                                              item_provenance(items[i], kind.parameters));
+        if (recalled.result) {
+            s.rows[i].result = std::move(*recalled.result);
             s.rows[i].result_file = name;
             ++s.resumed;
         } else {
+            if (!recalled.rerun_reason.empty()) {
+                s.rows[i].note = "rerun: " + recalled.rerun_reason;
+                ++s.rerun;
+            }
             todo.push_back(items[i]);
             todo_row.push_back(i);
         }

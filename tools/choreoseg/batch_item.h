@@ -9,6 +9,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -49,6 +50,7 @@ struct ItemResult {
     std::optional<double> recall;
     std::optional<double> f1;
     std::optional<double> seconds;  // wall time of this item; nullopt when recalled by --resume
+    std::vector<std::string> warnings;  // one line each, e.g. the audio ends before the take
     // The result file's content; the engine writes it atomically and then drops it, so
     // memory holds only the results of items in flight.
     std::string result_json;
@@ -68,6 +70,9 @@ struct ItemKind {
     std::string result_suffix;  // ".segments.json" or ".beats.json"
     ItemRunner run;
     ResultRecaller recall;
+    // The run-wide settings that shape a result (method, tunables, tolerances), recorded in
+    // each result file so --resume re-runs an item whose settings changed.
+    nlohmann::json parameters = nlohmann::json::object();
 };
 
 }  // namespace choreoseg::cli::batch

@@ -88,6 +88,7 @@ Summary merge_summaries(const std::vector<std::string>& inputs, const std::strin
         merged.wall_seconds = std::max(merged.wall_seconds, part.wall_seconds);
         merged.jobs = std::max(merged.jobs, part.jobs);
         merged.resumed += part.resumed;
+        merged.rerun += part.rerun;
     }
     if (n > 1)
         for (std::size_t k = 1; k <= n; ++k)

@@ -54,7 +54,7 @@ std::string format_bar(std::size_t done, std::size_t total, std::size_t failed, 
 }
 
 std::string format_line(std::size_t done, std::size_t total, std::size_t failed, std::optional<double> eta_s) {
-    return "batch: " + std::to_string(done) + "/" + std::to_string(total) + " done, " + std::to_string(failed) +
+    return "choreoseg batch: " + std::to_string(done) + "/" + std::to_string(total) + " done, " + std::to_string(failed) +
            " failed, ETA " + format_duration(eta_s);
 }
 
@@ -75,9 +75,10 @@ void ProgressReporter::add_done(std::size_t n) {
 
 void ProgressReporter::item_done(const BatchItem& item, const ItemResult& result) {
     ++done_;
+    for (const auto& w : result.warnings) message(item.id + ": warning: " + w);
     if (result.status == ItemStatus::Failed) {
         ++failed_;
-        message(item.id + ": failed: " + result.error);
+        error(item.id + ": failed: " + result.error);
     }
     draw(false);
 }
@@ -86,12 +87,20 @@ void ProgressReporter::tick() { draw(false); }
 
 void ProgressReporter::message(const std::string& line) {
     if (style_ == ProgressStyle::Quiet) return;
+    error(line);
+}
+
+void ProgressReporter::error(const std::string& line) {
+    // On its own line above the bar; the bar is drawn again below it.
+    const bool redraw = bar_visible_;
     clear_bar();
-    err_ << "batch: " << line << "\n" << std::flush;
+    err_ << "choreoseg batch: " << line << "\n" << std::flush;
+    if (redraw) draw(true);
 }
 
 void ProgressReporter::finish() {
     if (style_ == ProgressStyle::Quiet) return;
+    finished_ = true;
     draw(true);
     if (bar_visible_) err_ << "\n" << std::flush;
     bar_visible_ = false;
@@ -111,11 +120,18 @@ void ProgressReporter::draw(bool force) {
     last_draw_s_ = now;
     // Pace from the items run in this process; recalled ones took no time.
     const auto eta = eta_seconds(done_ - done_before_start_, total_ - done_before_start_, now - start_s_);
+    // The last line says how long the run took; an ETA of nothing left says nothing.
+    std::string line = style_ == ProgressStyle::Bar ? format_bar(done_, total_, failed_, eta, kBarWidthChars)
+                                                     : format_line(done_, total_, failed_, eta);
+    if (finished_) {
+        const std::size_t at = line.rfind("ETA ");
+        if (at != std::string::npos) line = line.substr(0, at) + "took " + format_duration(now - start_s_);
+    }
     if (style_ == ProgressStyle::Bar) {
-        err_ << "\r\033[K" << format_bar(done_, total_, failed_, eta, kBarWidthChars) << std::flush;
+        err_ << "\r\033[K" << line << std::flush;
         bar_visible_ = true;
     } else {
-        err_ << format_line(done_, total_, failed_, eta) << "\n" << std::flush;
+        err_ << line << "\n" << std::flush;
     }
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Progress on stderr: a redrawn bar on a terminal, plain periodic lines otherwise (so CI
-// logs stay readable), nothing with --quiet. Each failure is listed on its own line.
+// logs stay readable). Each warning and failure is listed on its own line above the bar;
+// --quiet leaves only the failures. The last line says how long the run took.
 #pragma once
 
 #include <chrono>
@@ -50,7 +51,8 @@ public:
     void add_done(std::size_t n);
     void item_done(const BatchItem& item, const ItemResult& result);
     void tick();
-    void message(const std::string& line);  // one line, above the bar
+    void message(const std::string& line);  // one line, above the bar; not with --quiet
+    void error(const std::string& line);    // the same, even with --quiet
     void finish();
 
 private:
@@ -68,6 +70,7 @@ private:
     std::size_t done_before_start_ = 0;
     std::size_t failed_ = 0;
     bool bar_visible_ = false;
+    bool finished_ = false;
 };
 
 }  // namespace choreoseg::cli::batch

@@ -5,27 +5,36 @@
 #include <fstream>
 #include <sstream>
 
+#include "choreoseg/batch_provenance.h"
+
 namespace choreoseg::cli::batch {
 
 namespace fs = std::filesystem;
 
-std::optional<ItemResult> recall_complete_result(const BatchItem& item, const ItemKind& kind,
-                                                 const std::string& result_path) {
+Recall recall_complete_result(const BatchItem& item, const ItemKind& kind, const std::string& result_path,
+                              const nlohmann::json& provenance) {
+    Recall out;
     std::error_code ec;
-    if (!fs::is_regular_file(result_path, ec)) return std::nullopt;
+    // A missing or truncated result (a killed run) is simply run, without a note, so a
+    // resumed run ends with the summary an uninterrupted one would have written.
+    if (!fs::is_regular_file(result_path, ec)) return out;
     std::ifstream in(result_path, std::ios::binary);
-    if (!in) return std::nullopt;
+    if (!in) return out;
     std::ostringstream ss;
     ss << in.rdbuf();
     try {
         const auto stored = nlohmann::json::parse(ss.str());
+        out.rerun_reason = provenance_change(stored, provenance);
+        if (!out.rerun_reason.empty()) return out;
         ItemResult r = kind.recall(item, stored);
         r.seconds.reset();
         r.result_json.clear();
-        return r;
+        if (const auto w = stored.find(kWarningsKey); w != stored.end() && w->is_array())
+            for (const auto& line : *w) r.warnings.push_back(line.get<std::string>());
+        out.result = std::move(r);
     } catch (const std::exception&) {
-        return std::nullopt;
     }
+    return out;
 }
 
 void remove_stale_temporaries(const std::string& dir, const std::set<std::string>& names) {

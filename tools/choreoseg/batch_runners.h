@@ -2,7 +2,9 @@
 // The real per-item analyses: a beat grid (--beats-only) or a segmentation.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "choreoseg/batch_item.h"
 #include "choreoseg/batch_manifest.h"
@@ -17,6 +19,11 @@ struct KindOptions {
     bool auto_offset = false;           // as `segment --auto-offset`, around each item's offset_s
     double offset_range_s = 30.0;       // as `segment --offset-range`
     fusion::SegmentParams params;       // as `segment`'s tunables
+    std::optional<double> fps;          // as `segment --fps`: overrides every take's frame rate
+    std::vector<std::string> joints;    // as `segment --joint ROLE=NAME`
+    std::string tracker = "choreoseg";  // as `segment --tracker`
+    std::optional<int> meter;           // beats per bar for rows without a meter column
+    std::string clips_dir;              // as `segment --clips`, one folder per item: DIR/<id>/
 };
 
 // <id>.beats.json: the `choreoseg beats` JSON (with "check_bpm" when the item has one).

@@ -2,6 +2,7 @@
 // Segment-mode items: what `choreoseg segment` does for one take, on the item's columns
 // (offset_s, bpm, meter; first_beat_s for a take without a soundtrack), through the same
 // pipeline.
+#include <filesystem>
 #include <stdexcept>
 
 #include "choreoseg/batch_bpm_check.h"
@@ -10,7 +11,10 @@
 #include "choreoseg/fusion/boundary_metrics.h"
 #include "grid_json.h"
 #include "segment_json.h"
+#include "segment_clips.h"
+#include "segment_params_cli.h"
 #include "segment_pipeline.h"
+#include "json_rounding.h"
 
 namespace choreoseg::cli::batch {
 
@@ -39,7 +43,10 @@ ItemResult run_segment(const BatchItem& item, const KindOptions& options) {
     request.mocap.path = item.mocap;
     request.audio = item.audio;
     request.bpm = item.bpm;
-    request.meter = item.meter;
+    request.meter = item.meter ? item.meter : options.meter;
+    request.mocap.fps = options.fps;
+    request.mocap.joints = options.joints;
+    request.tracker = options.tracker;
     request.first_downbeat_s = item.first_downbeat_s;
     if (item.audio.empty()) {
         if (!item.bpm || !item.first_beat_s)
@@ -51,14 +58,18 @@ ItemResult run_segment(const BatchItem& item, const KindOptions& options) {
     request.offset_range_s = options.offset_range_s;
     request.method = options.method;
     request.params = options.params;
-    request.warning_prefix = "batch: " + item.id;
+    std::vector<std::string> warnings;
+    request.on_warning = [&warnings](const std::string& w) { warnings.push_back(w); };
     SegmentRun run = run_segment_pipeline(request);
 
     ItemResult r;
+    r.warnings = std::move(warnings);
     apply_bpm_check(item, options.bpm_tolerance_pct, run.report.grid, r);
     const nlohmann::json j = report_to_json(run.report);
     fill_from_report(item, j, options.truth_tolerance_beats, r);
-    r.result_json = j.dump(2) + "\n";
+    if (!options.clips_dir.empty())
+        write_segment_clips((std::filesystem::path(options.clips_dir) / item.id).string(), run.mocap, run.report);
+    r.result_json = json_output_text(j);
     return r;
 }
 
@@ -70,6 +81,17 @@ ItemKind segments_kind(const KindOptions& options) {
     const std::string method_name = fusion::method_name(*method);
     ItemKind k;
     k.result_suffix = ".segments.json";
+    k.parameters = {{"method", method_name},
+                    {"auto_offset", options.auto_offset},
+                    {"offset_range_s", options.offset_range_s},
+                    {"bpm_tolerance_pct", options.bpm_tolerance_pct},
+                    {"truth_tolerance_beats", options.truth_tolerance_beats},
+                    {"segment_params", segment_params_json(options.params)},
+                    {"fps", options.fps ? nlohmann::json(*options.fps) : nlohmann::json(nullptr)},
+                    {"joints", options.joints},
+                    {"tracker", options.tracker},
+                    {"default_meter", options.meter ? nlohmann::json(*options.meter) : nlohmann::json(nullptr)},
+                    {"clips_dir", options.clips_dir}};
     k.run = [options](const BatchItem& item, const std::atomic<bool>&) { return run_segment(item, options); };
     k.recall = [options, method_name](const BatchItem& item, const nlohmann::json& stored) {
         if (stored.at("method").get<std::string>() != method_name)

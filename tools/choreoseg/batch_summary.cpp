@@ -7,6 +7,7 @@
 
 #include "choreoseg/batch_csv.h"
 #include "choreoseg/cli_common.h"
+#include "json_rounding.h"
 
 namespace choreoseg::cli::batch {
 
@@ -36,6 +37,16 @@ const char* stop_name(StopReason r) {
         case StopReason::FailFast: return "fail_fast";
     }
     return nullptr;
+}
+
+// Several warnings share one CSV cell, split by " | " (a bar appears in no warning text).
+std::string joined_warnings(const std::vector<std::string>& warnings) {
+    std::string out;
+    for (const auto& w : warnings) {
+        if (!out.empty()) out += " | ";
+        out += w;
+    }
+    return out;
 }
 
 std::optional<double> mean(double sum, std::size_t n) {
@@ -97,7 +108,9 @@ json row_to_json(const SummaryRow& row) {
                 {"recall", opt(r.recall)},
                 {"f1", opt(r.f1)},
                 {"seconds", opt(r.seconds)},
-                {"result", row.result_file.empty() ? json(nullptr) : json(row.result_file)}};
+                {"result", row.result_file.empty() ? json(nullptr) : json(row.result_file)},
+                {"warnings", r.warnings},
+                {"note", row.note.empty() ? json(nullptr) : json(row.note)}};
 }
 
 SummaryRow row_from_json(const json& j) {
@@ -119,6 +132,9 @@ SummaryRow row_from_json(const json& j) {
     r.f1 = opt_number(j, "f1");
     r.seconds = opt_number(j, "seconds");
     if (j.contains("result") && !j["result"].is_null()) row.result_file = j["result"].get<std::string>();
+    if (j.contains("note") && !j["note"].is_null()) row.note = j["note"].get<std::string>();
+    if (j.contains("warnings") && j["warnings"].is_array())
+        for (const auto& w : j["warnings"]) r.warnings.push_back(w.get<std::string>());
     return row;
 }
 
@@ -144,6 +160,7 @@ json run_json(const Summary& s, const Aggregate& a) {
                 {"wall_seconds", s.wall_seconds},
                 {"item_seconds", a.item_seconds},
                 {"resumed", s.resumed},
+                {"rerun", s.rerun},
                 {"stopped", stop ? json(stop) : json(nullptr)},
                 {"exit_code", exit_code(s)}};
 }
@@ -154,12 +171,12 @@ json summary_to_json(const Summary& s) {
     json items = json::array();
     for (const auto& row : s.rows) items.push_back(row_to_json(row));
     const Aggregate a = aggregate(s.rows);
-    return json{{"kind", s.kind},
-                {"shard", json{{"k", s.shard.k}, {"n", s.shard.n}}},
-                {"input_items", s.input_items},
-                {"items", items},
-                {"aggregate", aggregate_json(a)},
-                {"run", run_json(s, a)}};
+    return rounded_for_output(json{{"kind", s.kind},
+                                   {"shard", json{{"k", s.shard.k}, {"n", s.shard.n}}},
+                                   {"input_items", s.input_items},
+                                   {"items", items},
+                                   {"aggregate", aggregate_json(a)},
+                                   {"run", run_json(s, a)}});
 }
 
 Summary summary_from_json(const json& j, const std::string& file) {
@@ -175,6 +192,7 @@ Summary summary_from_json(const json& j, const std::string& file) {
             s.jobs = run.value("jobs", 1u);
             s.wall_seconds = run.value("wall_seconds", 0.0);
             s.resumed = run.value("resumed", std::size_t{0});
+            s.rerun = run.value("rerun", std::size_t{0});
             const auto stop = run.find("stopped");
             if (stop != run.end() && stop->is_string())
                 s.stopped = *stop == "interrupted" ? StopReason::Interrupted : StopReason::FailFast;
@@ -187,13 +205,13 @@ Summary summary_from_json(const json& j, const std::string& file) {
 
 std::string summary_to_csv(const Summary& s) {
     std::string out = csv_line({"id", "status", "error", "tempo_bpm", "manual_bpm", "bpm_relation", "segments",
-                                "precision", "recall", "f1", "seconds"});
+                                "precision", "recall", "f1", "seconds", "warnings", "note"});
     for (const auto& row : s.rows) {
         const ItemResult& r = row.result;
         out += csv_line({row.id, status_name(r.status), r.error, text(r.tempo_bpm, "%.2f"),
                          text(r.manual_bpm, "%.2f"), r.bpm_relation,
                          r.segments ? std::to_string(*r.segments) : "", text(r.precision, "%.4f"),
-                         text(r.recall, "%.4f"), text(r.f1, "%.4f"), text(r.seconds, "%.3f")});
+                         text(r.recall, "%.4f"), text(r.f1, "%.4f"), text(r.seconds, "%.3f"), joined_warnings(r.warnings), row.note});
     }
     return out;
 }
@@ -208,11 +226,11 @@ std::string summary_json_text(const Summary& s) {
     out += "  \"items\": [";
     for (std::size_t i = 0; i < s.rows.size(); ++i) {
         out += i ? ",\n    " : "\n    ";
-        out += row_to_json(s.rows[i]).dump();
+        out += rounded_for_output(row_to_json(s.rows[i])).dump();
     }
     out += s.rows.empty() ? "],\n" : "\n  ],\n";
-    out += "  \"aggregate\": " + aggregate_json(a).dump() + ",\n";
-    out += "  \"run\": " + run_json(s, a).dump() + "\n}\n";
+    out += "  \"aggregate\": " + rounded_for_output(aggregate_json(a)).dump() + ",\n";
+    out += "  \"run\": " + rounded_for_output(run_json(s, a)).dump() + "\n}\n";
     return out;
 }
 

@@ -20,6 +20,7 @@ struct SummaryRow {
     std::string id;
     std::string result_file;  // file name inside the output directory; empty without a result
     ItemResult result;        // result_json unused
+    std::string note;         // e.g. "rerun: parameters changed" when --resume could not recall it
 };
 
 enum class StopReason { None, Interrupted, FailFast };
@@ -33,6 +34,7 @@ struct Summary {
     unsigned jobs = 1;
     double wall_seconds = 0.0;
     std::size_t resumed = 0;
+    std::size_t rerun = 0;  // --resume found a result but ran the item again (see SummaryRow::note)
     StopReason stopped = StopReason::None;
     int stop_signal = 0;  // the signal that interrupted the run, 0 if none
 };
@@ -59,7 +61,7 @@ std::string summary_json_text(const Summary& s);
 // Throws InputError naming `file` when the JSON is not a batch summary.
 Summary summary_from_json(const nlohmann::json& j, const std::string& file);
 
-// Header "id,status,error,tempo_bpm,manual_bpm,bpm_relation,segments,precision,recall,f1,seconds".
+// Header "id,status,error,tempo_bpm,manual_bpm,bpm_relation,segments,precision,recall,f1,seconds,warnings,note".
 std::string summary_to_csv(const Summary& s);
 
 // Writes DIR/<base>.json and DIR/<base>.csv atomically.

@@ -6,7 +6,10 @@
 #include "choreoseg/batch_runners.h"
 #include "choreoseg/batch_stderr.h"
 #include "choreoseg/commands.h"
+#include "flag_rules.h"
+#include "help_layout.h"
 #include "segment_params_cli.h"
+#include "number_checks.h"
 
 namespace choreoseg::cli {
 
@@ -21,7 +24,7 @@ void add_batch_command(CLI::App& app, CommandRunner& selected) {
     cmd->add_flag("--beats-only", opts->beats_only, "Audio only: beat grids and --check-bpm per item");
     cmd->add_flag("--recursive", opts->recursive, "Look for pairs in subdirectories too");
     cmd->add_option("-j,--jobs", opts->jobs, "Items processed at once (default: the machine's cores)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     cmd->add_flag("--fail-fast", opts->fail_fast, "Stop at the first failed item");
     cmd->add_flag("--resume", opts->resume, "Skip items whose result file is already complete");
     cmd->add_option("--shard", opts->shard, "Process the K-th of N deterministic slices, e.g. 2/8");
@@ -35,16 +38,27 @@ void add_batch_command(CLI::App& app, CommandRunner& selected) {
     cmd->add_flag("--auto-offset", kind->auto_offset,
                   "Estimate each item's offset (searching around its offset_s), as `segment --auto-offset`");
     cmd->add_option("--offset-range", kind->offset_range_s, "With --auto-offset: search within +-this many seconds")
-        ->check(CLI::NonNegativeNumber)
+        ->check(non_negative_number())
         ->capture_default_str();
+    cmd->add_option("--tracker", kind->tracker, "Beat tracker for every item's audio, as for `segment`")
+        ->check(CLI::IsMember({"choreoseg", "aubio"}))
+        ->capture_default_str();
+    cmd->add_option("--meter", kind->meter, "Beats per bar for items without a meter column")->check(number_in(1, 16));
+    cmd->add_option("--fps", kind->fps, "Segment mode: override every take's frame rate")->check(positive_number());
+    cmd->add_option("--joint", kind->joints, "Segment mode: name a body role's joint, ROLE=NAME; repeatable");
+    cmd->add_option("--clips", kind->clips_dir,
+                    "Segment mode: each item's segments as clips in DIR/<id>/ (as `segment --clips`)");
     add_segment_param_options(cmd, kind->params);
     cmd->add_option("--bpm-tolerance", kind->bpm_tolerance_pct,
                     "Tolerance of the check_bpm column in percent (default 2)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     cmd->add_option("--tolerance-beats", kind->truth_tolerance_beats,
                     "Truth boundaries match within this many beats (default 0.5)")
-        ->check(CLI::PositiveNumber);
-    cmd->callback([opts, kind, &selected] {
+        ->check(positive_number());
+    arrange_help(cmd, {"choreoseg batch dances/ --out results/ --jobs 4 --resume",
+                       "choreoseg batch songs.csv --beats-only --out grids/ --bpm-tolerance 3"});
+    cmd->callback([opts, kind, cmd, &selected] {
+        refuse_ignored_flags(*cmd);
         selected = [opts, kind] {
             const batch::KindFactory factory = [kind](batch::BatchMode mode) {
                 return std::optional<batch::ItemKind>(batch::make_item_kind(mode, *kind));
