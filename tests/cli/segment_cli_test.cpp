@@ -122,9 +122,11 @@ TEST(SegmentCli, EveryDefaultIsOverridableAndReported) {
     EXPECT_EQ(r["parameters"]["repetition_similarity_width"], 1.2);
     EXPECT_EQ(r["parameters"]["repetition_min_lag_beats"], 16.0);
     EXPECT_EQ(r["parameters"]["repetition_samples_per_beat"], 2);
-    // okada-paper turns our additions off, whatever was asked.
-    const auto p = run_json(
-        {"segment", in.bvh, "--bpm", "120", "--method", "okada-paper", "--min-segment-beats", "3"});
+    // okada-paper turns our additions off; asking for one with it is refused, not ignored.
+    EXPECT_EQ(run_cli({"segment", in.bvh, "--bpm", "120", "--method", "okada-paper", "--min-segment-beats", "3"})
+                  .exit_code,
+              2);
+    const auto p = run_json({"segment", in.bvh, "--bpm", "120", "--method", "okada-paper"});
     EXPECT_EQ(p["parameters"]["min_segment_beats"], 0.0);
     EXPECT_GT(p["parameters"]["repetition_threshold"].get<double>(), 1.0);  // the paper has no repetition cue
     EXPECT_EQ(p["parameters"]["repetition_gates_cues"], false);

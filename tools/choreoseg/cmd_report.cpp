@@ -5,9 +5,12 @@
 #include <memory>
 
 #include "choreoseg/commands.h"
+#include "flag_rules.h"
+#include "help_layout.h"
 #include "choreoseg/report_audio.h"
 #include "choreoseg/report_html.h"
 #include "choreoseg/report_inputs.h"
+#include "text_format.h"
 
 namespace choreoseg::cli {
 
@@ -26,6 +29,8 @@ std::string audio_src_for(const std::string& audio, const std::string& output) {
 }
 
 int run(const ReportOptions& o) {
+    if (writes_to_terminal(o.in.output))
+        throw CLI::ValidationError("-o", "an HTML page would fill the terminal; give -o report.html (or pipe it: | cat)");
     auto data = report::gather_report_data(o.in);
     if (!o.in.audio().empty())
         data.audio_src = o.embed_audio ? report::audio_data_uri(o.in.audio()) : audio_src_for(o.in.audio(), o.in.output);
@@ -39,7 +44,10 @@ void add_report_command(CLI::App& app, CommandRunner& selected) {
     auto* cmd = app.add_subcommand("report", "Write a self-contained HTML page: timeline, dancing figure, boundaries");
     report::add_report_input_options(cmd, opts->in);
     cmd->add_flag("--embed-audio", opts->embed_audio, "Put the soundtrack inside the page (base64) instead of linking it");
-    cmd->callback([opts, &selected] {
+    arrange_help(cmd, {"choreoseg report dance.bvh --audio song.wav --truth truth.csv -o report.html",
+                       "choreoseg report dance.bvh --segments seg.json --audio song.wav --embed-audio -o page.html"});
+    cmd->callback([opts, cmd, &selected] {
+        refuse_ignored_flags(*cmd);
         selected = [opts] { return run(*opts); };
     });
 }

@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "flag_rules.h"
+
+#include <array>
+#include <string>
+
+namespace choreoseg::cli {
+
+namespace {
+
+// Tunables of the okada method's own additions; the other methods never read them, and
+// okada-paper replaces them with the paper's values.
+constexpr std::array kOkadaOnly = {
+    "--min-segment-beats",     "--merge-window-beats",         "--downbeat-window-beats",
+    "--drop-unsnapped-footsteps", "--min-cues",                "--off-bar-min-cues",
+    "--repetition-threshold",  "--repetition-gates-cues",      "--repetition-similarity-width",
+    "--repetition-min-lag-beats", "--repetition-samples-per-beat"};
+// The footstep rule's tunables: read by okada, okada-paper and footsteps.
+constexpr std::array kFootstepRule = {"--footstep-interval-tolerance-beats", "--footstep-min-equal-intervals",
+                                      "--footstep-stretch-includes-first-step"};
+// What builds or hears the beat grid and aligns the clocks: nothing to do when the
+// segmentation is read from a file.
+constexpr std::array kGridAndClock = {"--grid", "--bpm", "--first-beat", "--first-downbeat",
+                                      "--meter", "--tracker", "--offset", "--auto-offset", "--offset-range"};
+
+const CLI::Option* find(const CLI::App& cmd, const std::string& name) {
+    return cmd.get_option_no_throw(name);
+}
+
+bool given(const CLI::App& cmd, const std::string& name) {
+    const CLI::Option* o = find(cmd, name);
+    return o && o->count() > 0;
+}
+
+std::string method_of(const CLI::App& cmd) {
+    const CLI::Option* o = find(cmd, "--method");
+    if (!o || o->count() == 0) return "okada";
+    return o->as<std::string>();
+}
+
+[[noreturn]] void refuse(const std::string& flag, const std::string& why) {
+    throw CLI::ValidationError(flag, why);
+}
+
+template <std::size_t N>
+void refuse_any(const CLI::App& cmd, const std::array<const char*, N>& flags, const std::string& why) {
+    for (const char* f : flags)
+        if (given(cmd, f)) refuse(f, why);
+}
+
+void grid_rules(const CLI::App& cmd) {
+    const bool audio = given(cmd, "--audio");
+    const bool grid = given(cmd, "--grid");
+    if (given(cmd, "--first-beat") && (audio || grid))
+        refuse("--first-beat", std::string("places a hand-built grid; with ") + (audio ? "--audio the beats are heard" : "--grid the beats are read") +
+                                   " (--first-downbeat pins their 8-counts)");
+    if (grid) {
+        if (given(cmd, "--bpm")) refuse("--bpm", "the --grid file already fixes the tempo");
+        if (given(cmd, "--meter")) refuse("--meter", "the --grid file already fixes the bars");
+    }
+    if (given(cmd, "--tracker") && !audio) refuse("--tracker", "chooses how --audio is heard; no --audio given");
+}
+
+void segmentation_rules(const CLI::App& cmd) {
+    if (given(cmd, "--offset-range") && !given(cmd, "--auto-offset"))
+        refuse("--offset-range", "bounds the --auto-offset search; without --auto-offset it changes nothing");
+    const std::string method = method_of(cmd);
+    if (method != "okada")
+        refuse_any(cmd, kOkadaOnly, "tunes --method okada only; --method " + method + " does not read it");
+    if (method != "okada" && method != "okada-paper" && method != "footsteps")
+        refuse_any(cmd, kFootstepRule, "tunes the footstep rule of okada, okada-paper and footsteps only");
+    if ((method == "beats8" || method == "beats4") && given(cmd, "--snap-window-beats"))
+        refuse("--snap-window-beats", "--method " + method + " cuts on the beat grid alone; nothing is snapped");
+}
+
+void segment_rules(const CLI::App& cmd) {
+    grid_rules(cmd);
+    segmentation_rules(cmd);
+}
+
+void report_rules(const CLI::App& cmd) {
+    if (given(cmd, "--tolerance-beats") && !given(cmd, "--truth"))
+        refuse("--tolerance-beats", "is how --truth boundaries match; no --truth given");
+    if (given(cmd, "--embed-audio") && !given(cmd, "--audio"))
+        refuse("--embed-audio", "embeds the --audio file; no --audio given");
+    if (given(cmd, "--segments")) {
+        const std::string why = "--segments reads a finished segmentation; settings that make one do not apply";
+        for (const char* f : kGridAndClock)
+            if (given(cmd, f)) refuse(f, why);
+        if (given(cmd, "--method")) refuse("--method", why);
+        refuse_any(cmd, kOkadaOnly, why);
+        refuse_any(cmd, kFootstepRule, why);
+        if (given(cmd, "--snap-window-beats")) refuse("--snap-window-beats", why);
+        return;
+    }
+    segment_rules(cmd);
+}
+
+void batch_rules(const CLI::App& cmd) {
+    if (given(cmd, "--merge")) {
+        // Merging joins summaries: it reads no input and runs nothing.
+        for (const CLI::Option* o : cmd.get_options()) {
+            const std::string name = o->get_name();
+            if (o->count() == 0 || name == "--merge" || name == "--out" || name == "--quiet" || name == "--help")
+                continue;
+            if (name == "input") continue;  // refused with its own message by the command
+            refuse(name, "--merge only joins shard summaries; it runs nothing, so this changes nothing");
+        }
+        return;
+    }
+    if (given(cmd, "--beats-only")) {
+        const std::string why = "--beats-only computes beat grids; segmentation settings do not apply";
+        for (const char* f : {"--method", "--auto-offset", "--offset-range", "--tolerance-beats", "--snap-window-beats",
+                              "--fps", "--joint", "--clips"})
+            if (given(cmd, f)) refuse(f, why);
+        refuse_any(cmd, kOkadaOnly, why);
+        refuse_any(cmd, kFootstepRule, why);
+        return;
+    }
+    segmentation_rules(cmd);
+}
+
+}  // namespace
+
+void refuse_ignored_flags(const CLI::App& cmd) {
+    const std::string& name = cmd.get_name();
+    if (name == "segment") return segment_rules(cmd);
+    if (name == "report" || name == "plot") return report_rules(cmd);
+    if (name == "batch") return batch_rules(cmd);
+}
+
+}  // namespace choreoseg::cli
