@@ -13,6 +13,8 @@
 #include <memory>
 #include <sstream>
 
+#include "choreoseg/quote_input.h"
+
 namespace choreoseg::fusion {
 
 namespace {
@@ -31,13 +33,7 @@ std::string show(double x) {
 }
 
 // Quotes a field in a message, shortened so an error stays one readable line.
-std::string quoted(std::string_view s) {
-    constexpr std::size_t kMaxQuoted = 40;
-    std::string out = "'";
-    for (char c : s.substr(0, kMaxQuoted)) out += (c >= 0x20 && c < 0x7f) ? c : '?';
-    if (s.size() > kMaxQuoted) out += "...";
-    return out + "'";
-}
+std::string quoted(std::string_view s) { return quote_input(s); }
 
 std::string_view trim(std::string_view s) {
     const auto ws = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };

@@ -7,6 +7,7 @@
 #include "text_file.h"
 #include "choreoseg/input_limits.h"
 #include "choreoseg/json_scan.h"
+#include "choreoseg/quote_input.h"
 
 namespace choreoseg::motion {
 
@@ -23,9 +24,9 @@ std::string valid_roles() {
 void add_joint_override(BodyMapOverrides& overrides, const std::string& spec) {
     const auto eq = spec.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
-        throw std::invalid_argument("--joint expects ROLE=JOINT, got '" + spec + "'");
+        throw std::invalid_argument("--joint expects ROLE=JOINT, got " + quote_input(spec));
     const auto role = parse_role(spec.substr(0, eq));
-    if (!role) throw std::invalid_argument("unknown body role '" + spec.substr(0, eq) + "' (roles: " + valid_roles() + ")");
+    if (!role) throw std::invalid_argument("unknown body role " + quote_input(spec.substr(0, eq)) + " (roles: " + valid_roles() + ")");
     overrides.joints[*role] = spec.substr(eq + 1);
     if (overrides.source.empty()) overrides.source = "--joint";
 }
@@ -64,13 +65,13 @@ BodyMapOverrides read_body_profile(const std::string& path) {
     o.source = path;
     for (const auto& [key, value] : doc.items()) {
         const auto role = parse_role(key);
-        if (!role) throw ParseError(path, "unknown body role '" + key + "' (roles: " + valid_roles() + ")");
+        if (!role) throw ParseError(path, "unknown body role " + quote_input(key) + " (roles: " + valid_roles() + ")");
         if (value.is_string()) {
             o.joints[*role] = value.get<std::string>();
         } else if (value.is_number_unsigned()) {
             o.joints[*role] = std::to_string(value.get<std::size_t>());
         } else {
-            throw ParseError(path, "role '" + key + "' must name a joint (a string) or give its index");
+            throw ParseError(path, "role " + quote_input(key) + " must name a joint (a string) or give its index");
         }
     }
     return o;

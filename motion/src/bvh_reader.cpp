@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "text_file.h"
+#include "choreoseg/quote_input.h"
 
 namespace choreoseg::motion {
 
@@ -22,13 +23,7 @@ constexpr std::size_t kMaxChannelsPerJoint = 6;
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
-std::string quoted(std::string_view s) {
-    constexpr std::size_t kMaxShown = 40;
-    std::string out = "'";
-    for (char c : s.substr(0, kMaxShown)) out += (static_cast<unsigned char>(c) < 32) ? '?' : c;
-    if (s.size() > kMaxShown) out += "...";
-    return out + "'";
-}
+std::string quoted(std::string_view s) { return quote_input(s); }
 
 bool iequals(std::string_view a, std::string_view b) {
     if (a.size() != b.size()) return false;

@@ -40,16 +40,16 @@ TEST(FuzzRegressions, ManifestCellsWithLineBreaksGiveOneLineErrors) {
     // Quoted CSV fields may hold line breaks; an error quoting one must stay one line.
     const fs::path dir = source_dir() / "tests/fuzz/regressions/batch_manifest";
     const std::pair<const char*, const char*> cases[] = {
-        {"header_line_break.csv", ":1: unknown column \"?\""},
-        {"number_line_break.csv", ":2: bpm \"1?2\" is not a number"},
-        {"id_line_break.csv", ":2: id \"a/?b\" contains a path separator"},
+        {"header_line_break.csv", ":1: unknown column \"\\x0a\""},
+        {"number_line_break.csv", ":2: bpm \"1\\x0a2\" is not a number"},
+        {"id_line_break.csv", ":2: id \"a/\\x0ab\" contains a path separator"},
     };
     for (const auto& [name, problem] : cases) {
         choreoseg::test::TempDir out;
         const fs::path input = dir / name;
         const auto r = run_cli({"batch", input.string(), "--out", (out / "results").string()});
         EXPECT_EQ(r.exit_code, 1) << name << ": " << r.err;
-        EXPECT_EQ(r.err.rfind("choreoseg: " + input.string() + problem, 0), 0u) << r.err;
+        EXPECT_EQ(r.err.rfind("choreoseg batch: " + input.string() + problem, 0), 0u) << r.err;
         EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "expected one line: " << r.err;
     }
 }

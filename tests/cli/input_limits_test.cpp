@@ -52,7 +52,9 @@ constexpr long kMaxRssMb = 400;
 
 void expect_refused(const MeasuredRun& r, const fs::path& file, const std::string& reason) {
     EXPECT_EQ(r.exit_code, 1) << r.err;
-    EXPECT_EQ(r.err.rfind("choreoseg: " + file.string(), 0), 0u) << "must name the file: " << r.err;
+    // "choreoseg SUBCOMMAND: FILE...": the command, then the file.
+    EXPECT_EQ(r.err.rfind("choreoseg ", 0), 0u) << r.err;
+    EXPECT_EQ(r.err.find(": " + file.string()), r.err.find(": ")) << "must name the file: " << r.err;
     EXPECT_NE(r.err.find(reason), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "expected one line: " << r.err;
     EXPECT_LT(r.max_rss_mb, kMaxRssMb);

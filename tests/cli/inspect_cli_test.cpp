@@ -68,7 +68,7 @@ std::string write_dancer(const TempDir& tmp, const std::string& name) {
 void expect_one_line_error(const choreoseg::test::CliResult& r, const std::string& must_start_with) {
     EXPECT_EQ(r.exit_code, 1) << r.err;
     EXPECT_TRUE(r.out.empty()) << r.out;
-    EXPECT_EQ(r.err.rfind("choreoseg: " + must_start_with, 0), 0u) << r.err;
+    EXPECT_EQ(r.err.rfind("choreoseg inspect: " + must_start_with, 0), 0u) << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
 }
 

@@ -10,6 +10,7 @@
 
 #include "choreoseg/batch_csv.h"
 #include "choreoseg/cli_common.h"
+#include "choreoseg/quote_input.h"
 
 namespace choreoseg::cli::batch {
 
@@ -28,12 +29,10 @@ const std::vector<std::string>& known_columns() {
 }
 
 // A cell as an error message shows it: a quoted CSV field may hold line breaks, and an
-// error is one line (found by fuzzing), so control characters become '?'.
+// error is one line of UTF-8 (found by fuzzing), so such bytes are escaped.
 std::string shown(const std::string& cell) {
     constexpr std::size_t kMaxShown = 60;
-    std::string out;
-    for (unsigned char c : cell.substr(0, kMaxShown)) out += (c < 0x20 || c == 0x7f) ? '?' : static_cast<char>(c);
-    return cell.size() > kMaxShown ? out + "..." : out;
+    return printable_text(cell, kMaxShown);
 }
 
 std::string join(const std::vector<std::string>& v) {

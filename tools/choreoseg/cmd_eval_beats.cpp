@@ -14,6 +14,8 @@
 #include "choreoseg/commands.h"
 #include "choreoseg/fusion/beat_metrics.h"
 #include "choreoseg/fusion/time_list_reader.h"
+#include "number_checks.h"
+#include "json_rounding.h"
 
 namespace choreoseg::cli {
 
@@ -129,7 +131,7 @@ int run_eval_beats(const EvalBeatsOptions& opts) {
                       {"acc1", fu::tempo_accuracy1(*pred_bpm, *truth_bpm)},
                       {"acc2", fu::tempo_accuracy2(*pred_bpm, *truth_bpm)}};
 
-    write_output(opts.output, opts.format == "text" ? text_report(r) : r.dump(2) + "\n");
+    write_output(opts.output, opts.format == "text" ? text_report(r) : json_output_text(r));
     return kExitOk;
 }
 
@@ -146,7 +148,7 @@ void add_eval_beats_command(CLI::App& eval, CommandRunner& selected) {
         ->required();
     cmd->add_option("--pred", opts->pred, "Estimated beats, in any of the same formats")->required();
     cmd->add_option("--trim-s", opts->trim_s, "Ignore beats before this time (MIREX: 5 s)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(non_negative_number())
         ->capture_default_str();
     cmd->add_option("--format", opts->format, "json or text")
         ->check(CLI::IsMember({"json", "text"}))

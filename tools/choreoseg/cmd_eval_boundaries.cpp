@@ -8,6 +8,8 @@
 #include "choreoseg/commands.h"
 #include "choreoseg/fusion/boundary_metrics.h"
 #include "segment_json.h"
+#include "number_checks.h"
+#include "json_rounding.h"
 
 namespace choreoseg::cli {
 
@@ -72,7 +74,7 @@ int run(const EvalBoundariesOptions& o) {
                          {"truth_count", s.truth}, {"predicted_count", s.predicted},
                          {"matched", s.matched},   {"precision", s.precision},
                          {"recall", s.recall},     {"f1", s.f1}};
-        out = j.dump(2) + "\n";
+        out = json_output_text(j);
     }
     write_output(o.output, out);
     return kExitOk;
@@ -97,7 +99,7 @@ void add_eval_boundaries_command(CLI::App& eval, CommandRunner& selected) {
     tb->excludes(ts);
     cmd->add_option("--bpm", opts->bpm,
                     "Beat period for --tolerance-beats when neither file has a grid")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     cmd->add_option("--timeline", opts->timeline,
                     "Which times of segment JSON to compare: audio or mocap")
         ->check(CLI::IsMember({"audio", "mocap"}));

@@ -4,6 +4,8 @@
 
 #include "choreoseg/commands.h"
 #include "choreoseg/input_limits.h"
+#include "number_checks.h"
+#include "usage_errors.h"
 
 int main(int argc, char** argv) {
     using namespace choreoseg::cli;
@@ -16,7 +18,7 @@ int main(int argc, char** argv) {
     // subcommand, so subcommands hand options they do not know up to here.
     double max_mocap_mb = static_cast<double>(choreoseg::input_limits().max_mocap_file_bytes >> 20);
     app.add_option("--max-mocap-mb", max_mocap_mb, "Largest mocap text file read, in MiB (default 1024)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     app.fallthrough();
 
     CommandRunner selected;
@@ -34,18 +36,18 @@ int main(int argc, char** argv) {
     } catch (const CLI::Success& e) {  // --help, --version
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        app.exit(e);
-        return kExitUsageError;
+        return print_usage_error(app, e, argc, argv);
     }
     if (!selected) return kExitUsageError;
     choreoseg::input_limits().max_mocap_file_bytes = static_cast<std::uint64_t>(max_mocap_mb * 1048576.0);
+    const std::string prefix = command_prefix(app, argc, argv);
     try {
         return selected();
     } catch (const CLI::ParseError& e) {  // a subcommand's own late argument check
-        std::cerr << "choreoseg: " << e.what() << "\n";
+        print_run_error(prefix, e.what());
         return kExitUsageError;
     } catch (const std::exception& e) {
-        std::cerr << "choreoseg: " << e.what() << "\n";
+        print_run_error(prefix, e.what());
         return kExitInputError;
     }
 }
