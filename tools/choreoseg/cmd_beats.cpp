@@ -8,6 +8,9 @@
 #include "choreoseg/audio/bpm_check.h"
 #include "choreoseg/commands.h"
 #include "choreoseg/grid_json.h"
+#include "number_checks.h"
+#include "json_rounding.h"
+#include "text_format.h"
 
 namespace choreoseg::cli {
 
@@ -15,7 +18,7 @@ namespace {
 struct BeatsOptions {
     std::string song;
     std::string output;
-    std::string format = "json";
+    std::string format;  // empty: text on a terminal, json otherwise
     std::string tracker = "choreoseg";
     double min_bpm = 60, max_bpm = 200;
     std::optional<double> bpm, check_bpm, first_downbeat;
@@ -54,14 +57,17 @@ int run_beats(const BeatsOptions& o) {
         check = audio::check_bpm(*o.check_bpm, est, o.bpm_tolerance_pct);
     }
     std::string text;
-    if (o.format == "beats") {
+    const std::string format = o.format.empty() ? default_format(o.output) : o.format;
+    if (format == "text") {
+        text = grid_text(rounded_for_output(grid_to_json(a, o.tracker.c_str())));
+    } else if (format == "beats") {
         text = grid_to_beats_text(a.grid);
-    } else if (o.format == "labels") {
+    } else if (format == "labels") {
         text = grid_to_labels_text(a.grid);
     } else {
         auto j = grid_to_json(a, o.tracker.c_str());
         if (check) j["check_bpm"] = bpm_check_to_json(*check);
-        text = j.dump(2) + "\n";
+        text = json_output_text(j);
     }
     write_output(o.output, text);
     if (check && !check->agrees) {
@@ -84,29 +90,30 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
     cmd->add_option("-o,--output", opts->output, "Write the result here instead of stdout");
     cmd->add_option(
            "--format", opts->format,
-           "Output format: json (default), beats (time<TAB>bar position), labels (Audacity)")
-        ->check(CLI::IsMember({"json", "beats", "labels"}));
+           "Output format: json, text (a summary), beats (time<TAB>bar position), labels (Audacity); "
+           "default text on a terminal, json otherwise")
+        ->check(CLI::IsMember({"json", "text", "beats", "labels"}));
     cmd->add_option("--tracker", opts->tracker,
                     "Beat tracker: choreoseg (default) or aubio (reference)")
         ->check(CLI::IsMember({"choreoseg", "aubio"}));
     cmd->add_option("--min-bpm", opts->min_bpm, "Slowest tempo considered (default 60)")
-        ->check(CLI::Range(10.0, 1000.0));
+        ->check(number_in(10.0, 1000.0));
     cmd->add_option("--max-bpm", opts->max_bpm, "Fastest tempo considered (default 200)")
-        ->check(CLI::Range(10.0, 1000.0));
+        ->check(number_in(10.0, 1000.0));
     cmd->add_option("--bpm", opts->bpm, "Track beats with the tempo held near this BPM")
-        ->check(CLI::Range(10.0, 1000.0));
+        ->check(number_in(10.0, 1000.0));
     cmd->add_option("--check-bpm", opts->check_bpm,
                     "Compare this manual BPM with the heard one; exit 3 if they disagree")
-        ->check(CLI::Range(1.0, 10000.0));
+        ->check(number_in(1.0, 10000.0));
     cmd->add_option("--bpm-tolerance", opts->bpm_tolerance_pct,
                     "Tolerance of --check-bpm in percent (default 2)")
-        ->check(CLI::Range(0.0, 50.0));
+        ->check(number_in(0.0, 50.0));
     cmd->add_option("--meter", opts->meter,
                     "Beats per bar (default: decided from the music, 3 or 4)")
-        ->check(CLI::Range(1, 16));
+        ->check(number_in(1, 16));
     cmd->add_option("--first-downbeat", opts->first_downbeat,
                     "Time (s) of a downbeat that starts an 8-count")
-        ->check(CLI::NonNegativeNumber);
+        ->check(non_negative_number());
     cmd->callback([opts, &selected] { selected = [opts] { return run_beats(*opts); }; });
 }
 

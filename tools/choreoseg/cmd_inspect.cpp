@@ -12,6 +12,9 @@
 #include "choreoseg/motion/detectors.h"
 #include "choreoseg/motion/load.h"
 #include "choreoseg/motion/plausibility.h"
+#include "number_checks.h"
+#include "json_rounding.h"
+#include "text_format.h"
 
 namespace choreoseg::cli {
 
@@ -23,6 +26,7 @@ using json = nlohmann::ordered_json;
 struct InspectOptions {
     std::string mocap;
     std::string output;
+    std::string format;  // empty: text on a terminal, json otherwise
     std::string mocap_format = "auto";
     std::optional<double> fps;
     std::vector<std::string> joints;
@@ -133,16 +137,20 @@ void add_inspect_command(CLI::App& app, CommandRunner& selected) {
     auto* cmd = app.add_subcommand("inspect", "Show a mocap file's skeleton, body map and detector candidates");
     cmd->add_option("mocap", opts->mocap, "Mocap file (BVH, Dance-with-Melody JSON)")->required();
     cmd->add_option("-o,--output", opts->output, "Write the result here instead of stdout");
+    cmd->add_option("--format", opts->format, "json or text (a summary); default text on a terminal, json otherwise")
+        ->check(CLI::IsMember({"json", "text"}));
     cmd->add_option("--mocap-format", opts->mocap_format, "Input format (default: by extension, then content)")
         ->check(CLI::IsMember({"auto", "bvh", "dwm-json"}));
-    cmd->add_option("--fps", opts->fps, "Frame rate to use instead of the file's")->check(CLI::PositiveNumber);
+    cmd->add_option("--fps", opts->fps, "Frame rate to use instead of the file's")->check(positive_number());
     cmd->add_option("--joint", opts->joints, "Name a body role's joint: ROLE=JOINT (e.g. left_elbow=LeftForeArm)");
     cmd->add_option("--profile", opts->profile,
                     "JSON body profile {\"left_elbow\": \"NAME\", ...}, or the built-in dance-with-melody-23");
     cmd->callback([opts, &selected] {
         selected = [opts] {
             require_readable_file(opts->mocap);
-            write_output(opts->output, inspect(*opts).dump(2) + "\n");
+            const std::string format = opts->format.empty() ? default_format(opts->output) : opts->format;
+            const nlohmann::json result = rounded_for_output(inspect(*opts));
+            write_output(opts->output, format == "text" ? inspect_text(result) : result.dump(2) + "\n");
             return kExitOk;
         };
     });

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "json_rounding.h"
+
 namespace choreoseg::cli {
 
 namespace {
-double round_time(double t) { return std::round(t * 1e4) / 1e4; }
+double round_time(double t) { return round_time_s(t); }
 
 nlohmann::json times(const std::vector<double>& ts) {
     auto arr = nlohmann::json::array();
@@ -30,8 +32,7 @@ nlohmann::json grid_to_json(const audio::AudioAnalysis& a, const char* tracker_n
                   {"duration_s", round_time(a.info.duration_s)}};
     const auto& g = a.grid;
     if (g.tempo)
-        j["tempo"] = {{"bpm", std::round(g.tempo->bpm * 100) / 100},
-                      {"confidence", std::round(g.tempo->confidence * 1000) / 1000}};
+        j["tempo"] = {{"bpm", round_bpm(g.tempo->bpm)}, {"confidence", round_other(g.tempo->confidence)}};
     else
         j["tempo"] = nullptr;
     j["meter"] = g.meter;
@@ -46,8 +47,8 @@ nlohmann::json bpm_check_to_json(const audio::BpmCheck& c) {
     nlohmann::json j;
     j["manual_bpm"] = c.manual_bpm;
     if (c.estimated_bpm > 0) {
-        j["estimated_bpm"] = std::round(c.estimated_bpm * 100) / 100;
-        j["ratio"] = std::round(c.ratio * 10000) / 10000;
+        j["estimated_bpm"] = round_bpm(c.estimated_bpm);
+        j["ratio"] = round_other(c.ratio);
     } else {
         j["estimated_bpm"] = nullptr;
         j["ratio"] = nullptr;

@@ -9,6 +9,7 @@
 #include "choreoseg/report_builder.h"
 #include "json_document.h"
 #include "segment_json.h"
+#include "number_checks.h"
 
 namespace choreoseg::report {
 
@@ -23,13 +24,29 @@ void add_report_input_options(CLI::App* cmd, ReportInputs& in) {
                     "A JSON `choreoseg segment` wrote for this take (default: segment it now, with the segment flags given here)");
     cmd->add_option("--truth", in.truth, "Ground-truth boundaries on the audio timeline (times, CSV with time_s, or segment JSON)");
     cmd->add_option("--tolerance-beats", in.tolerance_beats, "Truth matching tolerance in beats")
-        ->check(CLI::NonNegativeNumber)
+        ->check(cli::non_negative_number())
         ->capture_default_str();
     cmd->add_option("--title", in.title, "Title shown on the page (default: the mocap file name)");
     cmd->add_option("-o,--output", in.output, "Output file (default stdout)");
     cli::add_segment_request_options(cmd, in.segment);
-    in.segment.warning_prefix = "choreoseg report";
+    in.segment.warning_prefix = "choreoseg " + cmd->get_name();
 }
+
+namespace {
+
+// The take's file name; a Dance-with-Melody take is always skeletons.json, so its folder
+// (the take's name in that database) tells one page from another.
+std::string default_title(const std::string& mocap) {
+    namespace fs = std::filesystem;
+    const fs::path p(mocap);
+    if (p.filename() == "skeletons.json") {
+        const std::string folder = fs::absolute(p).parent_path().filename().string();
+        if (!folder.empty()) return folder;
+    }
+    return p.filename().string();
+}
+
+}  // namespace
 
 ReportData gather_report_data(const ReportInputs& in) {
     cli::require_readable_file(in.mocap());
@@ -37,7 +54,7 @@ ReportData gather_report_data(const ReportInputs& in) {
     if (!in.truth.empty()) cli::require_readable_file(in.truth);
 
     ReportData d;
-    d.title = in.title.empty() ? std::filesystem::path(in.mocap()).filename().string() : in.title;
+    d.title = in.title.empty() ? default_title(in.mocap()) : in.title;
     std::optional<cli::SegmentRun> run;
     if (in.segments_file.empty()) {
         run = cli::run_segment_pipeline(in.segment);

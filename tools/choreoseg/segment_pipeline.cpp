@@ -15,6 +15,7 @@
 #include "grid_json.h"
 #include "segment_params_cli.h"
 #include "json_document.h"
+#include "number_checks.h"
 
 namespace choreoseg::cli {
 
@@ -31,6 +32,13 @@ std::string fmt(double v, int digits = 3) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", digits, v);
     return buf;
+}
+
+void warn(const SegmentRequest& r, const std::string& w) {
+    if (r.on_warning)
+        r.on_warning(w);
+    else
+        std::cerr << r.warning_prefix << ": " << w << "\n";
 }
 
 // Drops the beats before t_s (the backward extension only had to keep the 8-count phase).
@@ -74,7 +82,7 @@ HeardMusic hear_audio(const SegmentRequest& r) {
         throw InputError(r.audio +
                          ": no beats found in the music; build the grid by hand from the tempo "
                          "(segment --bpm N --first-beat S; batch columns bpm, first_beat_s)");
-    for (const auto& w : a.warnings) std::cerr << r.warning_prefix << ": " << w << "\n";
+    for (const auto& w : a.warnings) warn(r, w);
     HeardMusic m;
     m.grid_json = grid_to_json(a, r.tracker.c_str());
     m.audio = m.grid_json.contains("audio") ? m.grid_json["audio"] : nlohmann::json(nullptr);
@@ -91,7 +99,9 @@ HeardMusic build_hand_grid(const SegmentRequest& r, double take_s) {
     const int meter = r.meter.value_or(kDefaultMeter);
     const double period = 60.0 / *r.bpm;
     const double search = r.auto_offset ? r.offset_range_s : 0.0;
-    const double lo = std::min(r.first_beat_s, r.offset_s - search) - period;
+    // From audio time 0 (or earlier, where the take starts before it): beat indices then count
+    // from the first beat of the music, as they do on a heard grid.
+    const double lo = std::min(0.0, std::min(r.first_beat_s, r.offset_s - search) - period);
     const double hi = std::max(r.first_beat_s, r.offset_s + search + take_s) + period;
     const double eight_count_s = 2.0 * meter * period;
     const double back = std::ceil(std::max(0.0, r.first_beat_s - lo) / eight_count_s) * eight_count_s;
@@ -166,13 +176,11 @@ void check_overlap(const SegmentRequest& r, const HeardMusic& m, double offset, 
         throw InputError(src + ": offset " + fmt(offset) + " s puts the take (" + fmt(take_s) +
                          " s) outside the audio (" + fmt(audio_s) + " s long)");
     if (offset + take_s > audio_s + kOverhangWarnS)
-        std::cerr << r.warning_prefix << ": " << src << ": the audio (" << fmt(audio_s)
-                  << " s) ends before the take does (offset " << fmt(offset) << " s + " << fmt(take_s)
-                  << " s); its last " << fmt(offset + take_s - audio_s)
-                  << " s get no beat boundaries, only unsnapped footsteps\n";
+        warn(r, src + ": the audio (" + fmt(audio_s) + " s) ends before the take does (offset " + fmt(offset) +
+                    " s + " + fmt(take_s) + " s); its last " + fmt(offset + take_s - audio_s) +
+                    " s get no beat boundaries, only unsnapped footsteps");
     if (offset < -kOverhangWarnS)
-        std::cerr << r.warning_prefix << ": " << src << ": the take starts " << fmt(-offset)
-                  << " s before the audio; that part gets no beat boundaries\n";
+        warn(r, src + ": the take starts " + fmt(-offset) + " s before the audio; that part gets no beat boundaries");
 }
 
 void validate(const SegmentRequest& r) {
@@ -261,26 +269,26 @@ void add_segment_request_options(CLI::App* cmd, SegmentRequest& r) {
     cmd->add_option("--offset", r.offset_s, "Audio time (s) of mocap frame 0")->capture_default_str();
     cmd->add_flag("--auto-offset", r.auto_offset, "Estimate the offset by aligning motion beats with the beats");
     cmd->add_option("--offset-range", r.offset_range_s, "With --auto-offset: search within +-this many seconds")
-        ->check(CLI::NonNegativeNumber)
+        ->check(non_negative_number())
         ->capture_default_str();
     cmd->add_option("--bpm", r.bpm, "Tempo: without --audio builds the grid by hand; with it, holds the tracker there")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     cmd->add_option("--first-beat", r.first_beat_s,
                     "Hand-built grid: audio time (s) of a beat that starts an 8-count; the grid extends both ways")
         ->capture_default_str();
     cmd->add_option("--first-downbeat", r.first_downbeat_s,
                     "Audio time (s) of a count 1 that starts an 8-count: pins the heard 8-counts "
                     "to it (the heard beats stay), or places the hand-built grid's (default: the first beat)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(non_negative_number());
     cmd->add_option("--meter", r.meter, "Beats per bar (hand-built grid default 4; with --audio, heard)")
-        ->check(CLI::Range(1, 16));
+        ->check(number_in(1, 16));
     cmd->add_option("--tracker", r.tracker, "Beat tracker for --audio")
         ->check(CLI::IsMember({"choreoseg", "aubio"}))
         ->capture_default_str();
     cmd->add_option("--mocap-format", r.mocap.format, "Mocap format")
         ->check(CLI::IsMember({"auto", "bvh", "dwm-json"}))
         ->capture_default_str();
-    cmd->add_option("--fps", r.mocap.fps, "Override the mocap frame rate")->check(CLI::PositiveNumber);
+    cmd->add_option("--fps", r.mocap.fps, "Override the mocap frame rate")->check(positive_number());
     cmd->add_option("--joint", r.mocap.joints, "Name a body role's joint: ROLE=NAME (e.g. left_elbow=LArm2); repeatable");
     cmd->add_option("--profile,--body-profile", r.mocap.body_profile,
                     "Body map profile: JSON {\"left_elbow\": \"NAME\", ...} or the built-in dance-with-melody-23");

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,6 +50,9 @@ struct SegmentRequest {
     fusion::SegmentParams params;
     // Prefixes the warnings written to stderr (the audio ends early, ...).
     std::string warning_prefix = "choreoseg segment";
+    // When set, receives each warning (without the prefix) instead of stderr: batch collects
+    // them for its summary and prints them above its progress bar.
+    std::function<void(const std::string&)> on_warning;
 };
 
 // The grid the take is segmented on, and what was heard to make it.
