@@ -72,13 +72,14 @@ bool kill_after(const std::vector<std::string>& args, long delay_us) {
     return choreoseg::test::wait_process(pid) == 128 + SIGKILL;
 }
 
-// Result files of a clips directory (hidden temporaries left by a kill are not results).
+// Clip files of a clips directory (hidden temporaries left by a kill are not results).
 std::map<std::string, std::string> visible_files(const fs::path& dir) {
     std::map<std::string, std::string> out;
     if (!fs::exists(dir)) return out;
     for (const auto& e : fs::directory_iterator(dir)) {
         const std::string name = e.path().filename().string();
-        if (name.front() != '.') out[name] = read_file(e.path());
+        // The index (clips.csv) is written after the clips; this test is about the clips.
+        if (name.front() != '.' && name != "clips.csv") out[name] = read_file(e.path());
     }
     return out;
 }
