@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <set>
 
 namespace choreoseg::fusion {
 
@@ -104,7 +105,23 @@ SynthPlan trace(const std::vector<Node>& nodes, std::size_t last, const std::vec
 }
 }  // namespace
 
-SynthPlan plan_match(const std::vector<Primitive>& prims, const std::vector<Slot>& slots, const PlannerParams& params) {
+namespace {
+
+// barred[slot][take]: the take may place nothing in that slot (how max_take_share is held).
+using Bars = std::vector<std::vector<bool>>;
+
+bool barred_at(const Bars& barred, std::size_t slot, std::size_t take) {
+    return slot < barred.size() && take < barred[slot].size() && barred[slot][take];
+}
+
+struct MatchResult {
+    SynthPlan plan;
+    double cost = std::numeric_limits<double>::infinity();  // infinite: the bars leave a slot unfillable
+};
+
+// The programme itself.
+MatchResult plan_match_once(const std::vector<Primitive>& prims, const std::vector<Slot>& slots,
+                            const PlannerParams& params, const Bars& barred) {
     const auto ok = fillable_lengths(prims, longest_slot(slots));
     require_some_fillable(prims, slots, ok);
     const std::size_t np = prims.size();
@@ -137,6 +154,7 @@ SynthPlan plan_match(const std::vector<Primitive>& prims, const std::vector<Slot
                 for (std::size_t q = 0; q < np; ++q) {
                     const std::size_t len = prims[q].beats;
                     if (len > slot.beats - k || !ok[slot.beats - k - len]) continue;
+                    if (barred_at(barred, si, prims[q].dance)) continue;
                     double c = nodes[from].cost + (last == np ? 0.0 : trans[last * np + q]) + unary[q];
                     if (used_recently(nodes, from, q, beat, params.repeat_window_beats, prims))
                         c += params.repeat_penalty_h;
@@ -151,11 +169,60 @@ SynthPlan plan_match(const std::vector<Primitive>& prims, const std::vector<Slot
         frontier.clear();
         for (std::size_t q = 0; q < np; ++q)
             if (at[slot.beats][q] != kNone) frontier.push_back(at[slot.beats][q]);
+        if (frontier.empty()) return {};  // the bars left this slot unfillable
     }
     std::size_t best = kNone;
     for (std::size_t n : frontier)
         if (best == kNone || nodes[n].cost < nodes[best].cost) best = n;
-    return trace(nodes, best, prims, held, params);
+    return {trace(nodes, best, prims, held, params), nodes[best].cost};
+}
+
+}  // namespace
+
+std::vector<double> take_shares(const SynthPlan& plan, const std::vector<Primitive>& prims, std::size_t dances) {
+    std::vector<double> beats(dances, 0.0);
+    double total = 0.0;
+    for (const auto& p : plan.pieces) {
+        const std::size_t d = prims[p.primitive].dance;
+        if (d >= beats.size()) beats.resize(d + 1, 0.0);
+        beats[d] += static_cast<double>(p.beats);
+        total += static_cast<double>(p.beats);
+    }
+    if (total > 0.0)
+        for (double& b : beats) b /= total;
+    return beats;
+}
+
+SynthPlan plan_match(const std::vector<Primitive>& prims, const std::vector<Slot>& slots, const PlannerParams& params) {
+    std::size_t dances = 0;
+    for (const auto& p : prims) dances = std::max(dances, p.dance + 1);
+    Bars barred(slots.size(), std::vector<bool>(dances, false));
+    MatchResult current = plan_match_once(prims, slots, params, barred);
+    if (dances < 2 || params.max_take_share >= 1.0) return current.plan;
+    for (;;) {
+        const auto shares = take_shares(current.plan, prims, dances);
+        const auto over = static_cast<std::size_t>(std::max_element(shares.begin(), shares.end()) - shares.begin());
+        if (shares[over] <= params.max_take_share + 1e-9) break;
+        // Bar the over-share take from the slot whose loss raises the plan's cost least.
+        std::set<std::size_t> used;
+        for (const auto& piece : current.plan.pieces)
+            if (prims[piece.primitive].dance == over) used.insert(piece.slot);
+        MatchResult best;
+        std::size_t best_slot = slots.size();
+        for (std::size_t s : used) {
+            barred[s][over] = true;
+            MatchResult trial = plan_match_once(prims, slots, params, barred);
+            barred[s][over] = false;
+            if (trial.cost < best.cost) {
+                best = std::move(trial);
+                best_slot = s;
+            }
+        }
+        if (best_slot == slots.size()) break;  // no slot can do without this take
+        barred[best_slot][over] = true;
+        current = std::move(best);
+    }
+    return current.plan;
 }
 
 SynthPlan plan_random(const std::vector<Primitive>& prims, const std::vector<Slot>& slots, std::uint64_t seed,

@@ -62,7 +62,7 @@ RenderedDance render_plan(const PrimitiveLibrary& lib, const SynthPlan& plan, co
         out.join_times_s.push_back(pieces[i].start_s);
         out.join_blend_s.push_back(blend_s[i]);
     }
-    const double end_s = pieces.back().end_s;
+    const double end_s = std::max(pieces.back().end_s, params.hold_until_s.value_or(pieces.back().end_s));
     const double fps = lib.fps;
     const auto frames = static_cast<std::size_t>(std::max(0.0, std::floor((end_s - start_s) * fps + 1e-3))) + 1;
 

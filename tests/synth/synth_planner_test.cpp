@@ -154,5 +154,40 @@ TEST(Planner, UnfillableSlotsAreHeldAndNoFillableSlotIsAnError) {
     EXPECT_EQ(plan.held_slots, (std::vector<std::size_t>{1}));
 }
 
+// Two takes: take 0's primitives join each other perfectly, take 1's sit 0.3 body heights away.
+std::vector<Primitive> two_takes() {
+    auto prims = toy_library({{8, 0, 0}, {8, 0, 0}, {8, 0, 0}, {8, 0, 0},
+                              {8, 0.3, 0.3}, {8, 0.3, 0.3}, {8, 0.3, 0.3}, {8, 0.3, 0.3}});
+    for (std::size_t i = 0; i < prims.size(); ++i) {
+        prims[i].dance = i < 4 ? 0 : 1;
+        prims[i].start_beat = 100 * i;  // no two follow each other in their take
+    }
+    return prims;
+}
+
+TEST(Planner, NoTakeSuppliesMoreThanItsShareOfTheDance) {
+    const auto prims = two_takes();
+    const auto slots = slots_from_grid(grid_of(64), 0.0);
+    PlannerParams uncapped;
+    uncapped.max_take_share = 1.0;
+    const auto free = take_shares(plan_match(prims, slots, uncapped), prims, 2);
+    EXPECT_DOUBLE_EQ(free[0], 1.0) << "without the cap the smoother take fills the dance";
+    const SynthPlan capped = plan_match(prims, slots, {});
+    const auto shares = take_shares(capped, prims, 2);
+    EXPECT_LE(shares[0], PlannerParams{}.max_take_share + 1e-9);
+    EXPECT_LE(shares[1], PlannerParams{}.max_take_share + 1e-9);
+    EXPECT_NEAR(shares[0] + shares[1], 1.0, 1e-12);
+    std::size_t beats = 0;
+    for (const auto& p : capped.pieces) beats += p.beats;
+    EXPECT_EQ(beats, 64u) << "the cap changes which primitives, never how much is danced";
+}
+
+TEST(Planner, OneTakeIsNotCapped) {
+    auto prims = two_takes();
+    prims.resize(4);
+    const auto shares = take_shares(plan_match(prims, slots_from_grid(grid_of(32), 0.0), {}), prims, 1);
+    EXPECT_DOUBLE_EQ(shares[0], 1.0);
+}
+
 }  // namespace
 }  // namespace choreoseg::fusion

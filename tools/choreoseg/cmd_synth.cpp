@@ -19,6 +19,8 @@
 #include "segment_json.h"
 #include "synth_library.h"
 #include "synth_plan_json.h"
+#include "number_checks.h"
+#include "json_rounding.h"
 
 namespace choreoseg::cli {
 
@@ -82,6 +84,7 @@ nlohmann::json params_json(const SynthOptions& o) {
             {"repeat_window_beats", o.planner.repeat_window_beats},
             {"off_beat_cost_h_per_beat", o.planner.off_beat_cost_h_per_beat},
             {"continuation_penalty_h", o.planner.continuation_penalty_h},
+            {"max_take_share", o.planner.max_take_share},
             {"min_joint_speed_h_per_s", o.library_params.min_joint_speed_h_per_s},
             {"whole_beat_tolerance_beats", o.library_params.whole_beat_tolerance_beats},
             {"offset_s", o.offset_s}};
@@ -109,7 +112,9 @@ int run(const SynthOptions& o) {
     for (std::size_t h : plan.held_slots)
         std::cerr << "choreoseg synth: " << target.name << ": no combination of primitive lengths fills the "
                   << slots[h].beats << "-beat slot at " << slots[h].start_s << " s; the dancer holds still there\n";
-    const auto dance = fusion::render_plan(library, plan, target.grid, o.offset_s, o.render);
+    fusion::RenderParams render = o.render;
+    render.hold_until_s = slots.back().end_s;  // a held slot at the end is danced too (standing)
+    const auto dance = fusion::render_plan(library, plan, target.grid, o.offset_s, render);
     const auto quality = fusion::measure_synth(library, plan, dance, target.grid);
 
     std::ostringstream bvh;
@@ -127,7 +132,7 @@ int run(const SynthOptions& o) {
         r.dance = &dance;
         r.quality = &quality;
         r.grid = &target.grid;
-        write_output(o.plan, synth_report_to_json(r).dump(2) + "\n");
+        write_output(o.plan, json_output_text(synth_report_to_json(r)));
     }
     write_output(o.output, bvh.str());
     // With the dance on stdout (-o -), the figures go to stderr so the BVH stays clean.
@@ -143,41 +148,45 @@ void add_synth_command(CLI::App& app, CommandRunner& selected) {
                     "Folder of `segment` JSON outputs beside their BVH files, or a manifest listing them")
         ->required();
     cmd->add_option("--audio", o->audio, "The new song (WAV, FLAC, OGG, MP3)");
-    cmd->add_option("--bpm", o->bpm, "A silent target: tempo of a hand-built grid")->check(CLI::PositiveNumber);
-    cmd->add_option("--beats", o->beats, "A silent target: how many beats to dance")->check(CLI::Range(1, 4096));
+    cmd->add_option("--bpm", o->bpm, "A silent target: tempo of a hand-built grid")->check(positive_number());
+    cmd->add_option("--beats", o->beats, "A silent target: how many beats to dance")->check(number_in(1, 4096));
     cmd->add_option("--first-beat", o->first_beat_s, "A silent target: time (s) of its first beat (default 0)")
-        ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--meter", o->meter, "A silent target: beats per bar (default 4)")->check(CLI::Range(1, 16));
+        ->check(non_negative_number());
+    cmd->add_option("--meter", o->meter, "A silent target: beats per bar (default 4)")->check(number_in(1, 16));
     cmd->add_option("--order", o->order, "match (default: least join cost) or random (the paper's)")
         ->check(CLI::IsMember({"match", "random"}));
     cmd->add_option("--seed", o->seed, "Seed of --order random (default 1)");
     cmd->add_option("--offset", o->offset_s, "Audio time (s) of the output's frame 0 (default 0)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(non_negative_number());
     cmd->add_option("-o,--output", o->output, "The new dance (BVH)")->required();
     cmd->add_option("--plan", o->plan, "Write the plan (pieces, joins, quality) as JSON here");
     cmd->add_option("--join-blend-beats", o->render.join_blend_beats,
                     "Slerp blend centred on each join, beats (default 0.5; 0 = cut)")
-        ->check(CLI::Range(0.0, 2.0));
+        ->check(number_in(0.0, 2.0));
     cmd->add_option("--velocity-weight-beats", o->planner.velocity_weight_beats,
                     "Join cost: weight of the velocity mismatch, beats (default 0.25)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(non_negative_number());
     cmd->add_option("--repeat-penalty-h", o->planner.repeat_penalty_h,
                     "Join cost of reusing a primitive too soon, body heights (default 0.15)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(non_negative_number());
     cmd->add_option("--repeat-window-beats", o->planner.repeat_window_beats,
                     "A reuse within this many beats is too soon (default 32)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(non_negative_number());
     cmd->add_option("--off-beat-cost-h-per-beat", o->planner.off_beat_cost_h_per_beat,
                     "match: cost per beat of a primitive whose motion stops off its beats, body heights (default 0.02)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(non_negative_number());
     cmd->add_option("--continuation-penalty-h", o->planner.continuation_penalty_h,
                     "match: cost of a join that replays a take's own order, body heights (default 0.05; 0 = "
                     "free, 1 = new transitions only)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(non_negative_number());
+    cmd->add_option("--max-take-share", o->planner.max_take_share,
+                    "match: largest share (0-1) of the dance's beats one take may supply when the library has "
+                    "several (default 0.5; 1 = no cap)")
+        ->check(number_in(0.0, 1.0));
     cmd->add_option("--min-joint-speed-h-per-s", o->library_params.min_joint_speed_h_per_s,
                     "Segments moving slower than this (joints' mean speed, body heights/s) are standing, not "
                     "primitives (default 0.05)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(non_negative_number());
     cmd->callback([o, &selected] { selected = [o] { return run(*o); }; });
 }
 

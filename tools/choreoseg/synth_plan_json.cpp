@@ -39,6 +39,12 @@ json synth_report_to_json(const SynthReport& r) {
                           {"frames", d.motion.frame_count()},
                           {"fps", d.motion.fps}});
     j["library"]["dances"] = dances;
+    // How much of the new dance each take supplies, by placed beats.
+    const auto shares = fusion::take_shares(plan, lib.primitives, lib.dances.size());
+    json share_list = json::array();
+    for (std::size_t d = 0; d < lib.dances.size(); ++d)
+        share_list.push_back({{"dance", d}, {"bvh", lib.dances[d].source.bvh_path}, {"share", shares[d]}});
+    j["take_shares"] = share_list;
     json prims = json::array();
     for (const auto& p : lib.primitives) {
         const auto& d = lib.dances[p.dance].source;

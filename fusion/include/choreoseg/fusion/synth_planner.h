@@ -41,7 +41,13 @@ struct PlannerParams {
     // difference) the planner takes a new transition whenever one is nearly as smooth.
     // 1 h forbids replays in practice.
     double continuation_penalty_h = 0.05;
+    // Largest share (0-1) of the placed beats one take may supply, when the library holds
+    // several: the cheapest plan otherwise replays one dancer (Perfume: 10 of 12 joins
+    // replayed a take), which is no new dance. Half keeps every plan from at least two takes
+    // while leaving the joins free to choose. 1 = no cap. With one take there is nothing to mix.
+    double max_take_share = 0.5;
 };
+
 
 // True when `to` followed `from` in the same take.
 bool continues_take(const Primitive& from, const Primitive& to);
@@ -73,6 +79,10 @@ struct SynthPlan {
     std::vector<std::size_t> held_slots;  // slots no combination of lengths fills: the dancer holds
 };
 
+// Beats of the plan each take (by dance index) supplies, over all placed beats.
+std::vector<double> take_shares(const SynthPlan& plan, const std::vector<Primitive>& primitives,
+                                std::size_t dances);
+
 // No slot can be filled by any combination of the library's primitive lengths.
 class PlanError : public std::runtime_error {
 public:
@@ -84,7 +94,10 @@ double off_beat_cost(const Primitive& p, const PlannerParams& params);
 
 // Minimum total join cost (plus off-beat cost) over every way of filling each fillable slot exactly. The repeat
 // penalty is judged on each state's best path, so the programme is exact for the transition
-// costs and greedy for the repeat rule. Throws PlanError when no slot is fillable.
+// costs and greedy for the repeat rule. With several takes and a take over max_take_share,
+// that take is barred from one more slot at a time (the slot whose loss costs least) and the
+// programme runs again, until every take is within its share or no slot can be given up.
+// Throws PlanError when no slot is fillable.
 SynthPlan plan_match(const std::vector<Primitive>& primitives, const std::vector<Slot>& slots,
                      const PlannerParams& params = {});
 

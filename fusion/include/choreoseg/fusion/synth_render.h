@@ -4,6 +4,7 @@
 // previous one ended, and blended into it across the join.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "choreoseg/audio/beat_grid.h"
@@ -20,6 +21,10 @@ struct RenderParams {
     // long enough to hide a pose difference of a few centimetres per frame and short enough
     // that the primitive's first accent (on its first beat) is already its own motion.
     double join_blend_beats = 0.5;
+    // Audio time the dance lasts until (the end of the song's last slot), the last pose held
+    // after the last piece: a held slot at the end is still danced (standing), so the dance
+    // is as long as the song's beats. Unset: the dance stops with its last piece.
+    std::optional<double> hold_until_s;
 };
 
 struct RenderedDance {
@@ -31,7 +36,8 @@ struct RenderedDance {
     std::vector<motion::ContactInterval> contacts;  // the takes' foot contacts, on output frames
 };
 
-// Frames from audio time start_s to the end of the last piece, holding the first pose before
+// Frames from audio time start_s to the end of the last piece (or params.hold_until_s, when
+// later), holding the first pose before
 // the first piece and the previous piece's last pose through held slots.
 // Throws std::invalid_argument for a plan without pieces.
 RenderedDance render_plan(const PrimitiveLibrary& lib, const SynthPlan& plan, const audio::BeatGrid& target,
