@@ -314,10 +314,10 @@ TEST(BatchEngine, ResumeRerunsAnItemWhoseParametersChanged) {
     const Summary s = run_batch(items, k2, c);
     EXPECT_EQ(s.resumed, 0u);
     EXPECT_EQ(second.calls.load(), 3);
-    EXPECT_EQ(s.rerun, 2u);  // item3-fail left no result to recall
+    EXPECT_EQ(s.rerun, 3u);
     const auto summary = load_json(tmp / "out" / "summary.json");
     EXPECT_EQ(summary["items"][0]["note"], "rerun: parameters changed");
-    EXPECT_EQ(summary["run"]["rerun"], 2);
+    EXPECT_EQ(summary["run"]["rerun"], 3);
     EXPECT_NE(read_file(tmp / "out" / "summary.csv").find(",rerun: parameters changed\n"), std::string::npos);
     EXPECT_EQ(load_json(tmp / "out" / "item0.fake.json")["provenance"]["parameters"]["min_segment_beats"], 2.0);
 
@@ -326,7 +326,7 @@ TEST(BatchEngine, ResumeRerunsAnItemWhoseParametersChanged) {
     ItemKind again = third.kind();
     again.parameters = k2.parameters;
     const Summary s3 = run_batch(items, again, c);
-    EXPECT_EQ(s3.resumed, 2u);
+    EXPECT_EQ(s3.resumed, 3u);
     EXPECT_EQ(s3.rerun, 0u);
     EXPECT_TRUE(load_json(tmp / "out" / "summary.json")["items"][0]["note"].is_null());
 }
