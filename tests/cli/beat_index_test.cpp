@@ -23,12 +23,13 @@ TEST(BeatIndex, HandGridCountsFromTheFirstBeatOfTheMusic) {
     EXPECT_LT(beats[0].get<double>(), 0.5) << "the first beat of the music is within one period of 0";
     // Beat 20 is 10 s: the one given.
     EXPECT_NEAR(beats[20].get<double>(), 10.0, 1e-4);
-    for (const auto& b : j["boundaries"])
-        if (!b["beat"].is_null())
-            EXPECT_NEAR(beats[b["beat"].get<std::size_t>()].get<double>(), b["audio_time_s"].get<double>(), 0.02) << b;
-    for (const auto& s : j["segments"])
-        if (!s["start_beat"].is_null())
-            EXPECT_NEAR(beats[s["start_beat"].get<std::size_t>()].get<double>(), s["start_s"].get<double>() + 9.0,
-                        0.02)
-                << s;
+    for (const auto& b : j["boundaries"]) {
+        if (b["beat"].is_null()) continue;
+        EXPECT_NEAR(beats[b["beat"].get<std::size_t>()].get<double>(), b["audio_time_s"].get<double>(), 0.02) << b;
+    }
+    for (const auto& s : j["segments"]) {
+        if (s["start_beat"].is_null()) continue;
+        EXPECT_NEAR(beats[s["start_beat"].get<std::size_t>()].get<double>(), s["start_s"].get<double>() + 9.0, 0.02)
+            << s;
+    }
 }

@@ -106,7 +106,8 @@ TEST(TerminalOutput, JsonTimesAreRoundedToATenthOfAMillisecond) {
     for (const auto& s : j["segments"]) {
         const std::string start = s["start_s"].dump();
         const auto dot = start.find('.');
-        if (dot != std::string::npos) EXPECT_LE(start.size() - dot - 1, 4u) << start;
+        if (dot == std::string::npos) continue;
+        EXPECT_LE(start.size() - dot - 1, 4u) << start;
     }
     const std::string fps = j["mocap"]["fps"].dump();
     EXPECT_LE(fps.size(), 8u) << fps;
