@@ -8,6 +8,7 @@
 #include "body_scale.h"
 #include "choreoseg/motion/dwm_json_reader.h"
 #include "joint_names.h"
+#include "marker_body_map.h"
 
 namespace choreoseg::motion {
 
@@ -169,6 +170,7 @@ BodyMap resolve_body_map(const Motion& motion, const BodyMapOverrides& overrides
     BodyMap map;
     apply_overrides(motion, overrides, "override", map);
     if (is_dance_with_melody_layout(motion)) apply_overrides(motion, dance_with_melody_profile(), "profile", map);
+    resolve_by_marker_labels(motion, map);
     resolve_by_name(motion, map);
     resolve_by_topology(motion, map);
 

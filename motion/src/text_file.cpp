@@ -36,7 +36,11 @@ bool looks_like_json(const char* p, std::size_t n) {
 
 }  // namespace
 
-std::string read_text_file(const std::string& path) {
+std::string read_text_file(const std::string& path) { return read_mocap_file(path, true); }
+
+std::string read_binary_file(const std::string& path) { return read_mocap_file(path, false); }
+
+std::string read_mocap_file(const std::string& path, bool text) {
     const InputLimits& limits = input_limits();
     struct stat st {};
     if (::stat(path.c_str(), &st) != 0) throw ParseError(path, std::strerror(errno));
@@ -54,7 +58,7 @@ std::string read_text_file(const std::string& path) {
     bool check_lines = true, first_block = true;
     std::size_t line = 1, line_bytes = 0;
     while ((n = std::fread(buf, 1, sizeof buf, f.get())) > 0) {
-        if (first_block) check_lines = !looks_like_json(buf, n);
+        if (first_block) check_lines = text && !looks_like_json(buf, n);
         first_block = false;
         if (check_lines) {
             for (std::size_t i = 0; i < n;) {
@@ -76,6 +80,18 @@ std::string read_text_file(const std::string& path) {
     }
     if (std::ferror(f.get())) throw ParseError(path, std::string("read failed: ") + std::strerror(errno));
     return data;
+}
+
+std::string read_file_head(const std::string& path, std::size_t max_bytes) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) throw ParseError(path, std::strerror(errno));
+    if (S_ISDIR(st.st_mode)) throw ParseError(path, "is a directory, expected a file");
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+    if (!f) throw ParseError(path, std::strerror(errno));
+    std::string head(max_bytes, '\0');
+    head.resize(std::fread(head.data(), 1, max_bytes, f.get()));
+    if (std::ferror(f.get())) throw ParseError(path, std::string("read failed: ") + std::strerror(errno));
+    return head;
 }
 
 }  // namespace choreoseg::motion

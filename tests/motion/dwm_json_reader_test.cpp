@@ -95,7 +95,7 @@ TEST(LoadMocap, PicksTheFormatByExtensionThenContentAndHonoursFps) {
     const auto json_path = (tmp / "noext").string();
     choreoseg::test::write_file(json_path, two_frames());
     EXPECT_EQ(load_mocap(json_path).format, "dwm-json");
-    const LoadedMocap slow = load_mocap(json_path, MocapFormat::DwmJson, 6.0);
+    const LoadedMocap slow = load_mocap(json_path, "dwm-json", 6.0);
     EXPECT_DOUBLE_EQ(slow.motion.fps, 6.0);
 
     const auto bvh_path = (tmp / "x.txt").string();
@@ -106,19 +106,19 @@ TEST(LoadMocap, PicksTheFormatByExtensionThenContentAndHonoursFps) {
     EXPECT_EQ(b.format, "bvh");
     ASSERT_TRUE(b.bvh.has_value());
     EXPECT_DOUBLE_EQ(b.motion.fps, 2.0);
-    EXPECT_DOUBLE_EQ(load_mocap(bvh_path, MocapFormat::Auto, 50.0).motion.fps, 50.0);
+    EXPECT_DOUBLE_EQ(load_mocap(bvh_path, "auto", 50.0).motion.fps, 50.0);
 
     const auto junk = (tmp / "junk.dat").string();
     choreoseg::test::write_file(junk, "RIFF");
     EXPECT_THROW(load_mocap(junk), ParseError);
     // A forced format reads the file as that format, and reports its own errors.
     try {
-        load_mocap(json_path, MocapFormat::Bvh);
+        load_mocap(json_path, "bvh");
         FAIL();
     } catch (const ParseError& e) {
         EXPECT_EQ(std::string(e.what()).rfind(json_path + ":1: expected HIERARCHY", 0), 0u) << e.what();
     }
-    EXPECT_THROW(load_mocap(json_path, MocapFormat::DwmJson, -1.0), ParseError);
+    EXPECT_THROW(load_mocap(json_path, "dwm-json", -1.0), ParseError);
 }
 
 // Found by fuzzing (tests/fuzz/regressions/dwm_json/number_overflow): nlohmann reports a

@@ -109,3 +109,17 @@ TEST(BatchPairing, NotADirectoryIsAnError) {
         EXPECT_STREQ(e.what(), "/no/such/dir: not a directory");
     }
 }
+
+TEST(BatchPairing, C3dTakesPairLikeBvhButJsonDoesNot) {
+    TempDir d;
+    for (const char* f : {"x.c3d", "x.wav", "y.C3D", "y.mp3", "skeletons.json", "skeletons.wav"}) touch(d, f);
+    const auto r = pair_directory(d.path().string(), false, BatchMode::Segment);
+    ASSERT_EQ(r.items.size(), 2u);
+    EXPECT_EQ(r.items[0].mocap, (d / "x.c3d").string());
+    EXPECT_EQ(r.items[0].audio, (d / "x.wav").string());
+    EXPECT_EQ(r.items[1].mocap, (d / "y.C3D").string());
+    // Dance-with-Melody takes are not paired by stem (see MocapReader::pairs_by_stem).
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_NE(r.warnings[0].find("skeletons.wav: ignored, no .bvh/.c3d with the same stem"), std::string::npos)
+        << r.warnings[0];
+}

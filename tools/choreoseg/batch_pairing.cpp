@@ -8,6 +8,7 @@
 #include <map>
 
 #include "choreoseg/cli_common.h"
+#include "choreoseg/motion/mocap_formats.h"
 
 namespace choreoseg::cli::batch {
 
@@ -17,7 +18,6 @@ namespace fs = std::filesystem;
 
 // In order of preference when one stem has several songs: lossless first.
 constexpr std::array<const char*, 4> kAudioExtensions{".wav", ".flac", ".ogg", ".mp3"};
-constexpr const char* kMocapExtension = ".bvh";
 
 std::string lower(std::string s) {
     for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -29,6 +29,17 @@ int audio_rank(const std::string& ext) {
     for (std::size_t i = 0; i < kAudioExtensions.size(); ++i)
         if (ext == kAudioExtensions[i]) return static_cast<int>(i);
     return -1;
+}
+
+bool is_mocap(const std::string& ext) {
+    static const std::vector<std::string> kMocap = motion::batch_mocap_extensions();
+    return std::find(kMocap.begin(), kMocap.end(), ext) != kMocap.end();
+}
+
+std::string mocap_extension_list() {
+    std::string out;
+    for (const auto& e : motion::batch_mocap_extensions()) out += (out.empty() ? "" : "/") + e;
+    return out;
 }
 
 bool hidden(const fs::path& rel) {
@@ -57,7 +68,7 @@ void add_file(std::map<std::string, Stem>& stems, const fs::path& root, const fs
     const fs::path rel = file.lexically_relative(root);
     if (hidden(rel)) return;
     const std::string ext = lower(file.extension().string());
-    if (ext == kMocapExtension) {
+    if (is_mocap(ext)) {
         stems[id_of(rel)].mocap.push_back(file);
     } else if (const int rank = audio_rank(ext); rank >= 0) {
         stems[id_of(rel)].audio.emplace_back(rank, file);
@@ -103,7 +114,7 @@ PairingResult pair_directory(const std::string& dir, bool recursive, BatchMode m
             item.audio = stem.audio[0].second.string();
         } else {
             if (stem.mocap.empty()) {
-                out.warnings.push_back(stem.audio[0].second.string() + ": ignored, no " + kMocapExtension +
+                out.warnings.push_back(stem.audio[0].second.string() + ": ignored, no " + mocap_extension_list() +
                                        " with the same stem");
                 continue;
             }

@@ -11,6 +11,7 @@
 #include "choreoseg/motion/body_map.h"
 #include "choreoseg/motion/detectors.h"
 #include "choreoseg/motion/load.h"
+#include "choreoseg/motion/mocap_formats.h"
 #include "choreoseg/motion/plausibility.h"
 
 namespace choreoseg::cli {
@@ -56,8 +57,18 @@ json params_json(const mo::DetectorParams& p) {
             {"feature_smoothing_s", p.features.smoothing_s}};
 }
 
+// Frames the file had no position for, per joint that had any (marker gaps the reader filled).
+json gaps_json(const mo::Motion& m, const std::vector<std::size_t>& gap_frames) {
+    json per_joint = json::object();
+    std::size_t total = 0;
+    for (std::size_t j = 0; j < gap_frames.size() && j < m.joint_count(); ++j) {
+        if (gap_frames[j] > 0) per_joint[m.joint_names[j]] = gap_frames[j];
+        total += gap_frames[j];
+    }
+    return {{"filled_frames", total}, {"by_joint", per_joint}};
+}
+
 json inspect(const InspectOptions& o) {
-    const auto format = mo::parse_mocap_format(o.mocap_format);
     mo::BodyMapOverrides overrides;
     if (!o.profile.empty()) overrides = mo::read_body_profile(o.profile);
     for (const auto& spec : o.joints) {
@@ -67,7 +78,7 @@ json inspect(const InspectOptions& o) {
             throw CLI::ValidationError("--joint", e.what());
         }
     }
-    const mo::LoadedMocap in = mo::load_mocap(o.mocap, format.value_or(mo::MocapFormat::Auto), o.fps);
+    const mo::LoadedMocap in = mo::load_mocap(o.mocap, o.mocap_format, o.fps);
     const mo::Motion& m = in.motion;
     mo::BodyMap map;
     try {
@@ -105,7 +116,7 @@ json inspect(const InspectOptions& o) {
     for (const auto& b : c.motion_beats)
         beats.push_back({{"frame", b.frame}, {"time_s", t(b.frame)}, {"weight_effort", rounded(b.weight_effort, 3)}});
 
-    return {{"file", in.path},
+    json out = {{"file", in.path},
             {"format", in.format},
             {"frames", m.frame_count()},
             {"fps", rounded(m.fps, 6)},
@@ -124,6 +135,8 @@ json inspect(const InspectOptions& o) {
               {"footsteps", {{"candidates", steps}, {"contacts", contacts}}},
               {"motion_beats", {{"candidates", beats}}}}},
             {"warnings", mo::plausibility_warnings(features, map, params)}};
+    if (!in.gap_frames.empty()) out["gaps"] = gaps_json(m, in.gap_frames);
+    return out;
 }
 
 }  // namespace
@@ -131,10 +144,10 @@ json inspect(const InspectOptions& o) {
 void add_inspect_command(CLI::App& app, CommandRunner& selected) {
     auto opts = std::make_shared<InspectOptions>();
     auto* cmd = app.add_subcommand("inspect", "Show a mocap file's skeleton, body map and detector candidates");
-    cmd->add_option("mocap", opts->mocap, "Mocap file (BVH, Dance-with-Melody JSON)")->required();
+    cmd->add_option("mocap", opts->mocap, "Mocap file (" + mo::mocap_format_descriptions() + ")")->required();
     cmd->add_option("-o,--output", opts->output, "Write the result here instead of stdout");
-    cmd->add_option("--mocap-format", opts->mocap_format, "Input format (default: by extension, then content)")
-        ->check(CLI::IsMember({"auto", "bvh", "dwm-json"}));
+    cmd->add_option("--mocap-format", opts->mocap_format, "Input format: " + mo::mocap_format_help())
+        ->check(CLI::IsMember(mo::mocap_format_choices()));
     cmd->add_option("--fps", opts->fps, "Frame rate to use instead of the file's")->check(CLI::PositiveNumber);
     cmd->add_option("--joint", opts->joints, "Name a body role's joint: ROLE=JOINT (e.g. left_elbow=LeftForeArm)");
     cmd->add_option("--profile", opts->profile,

@@ -8,6 +8,7 @@
 
 #include "choreoseg/commands.h"
 #include "choreoseg/motion/bvh_writer.h"
+#include "choreoseg/motion/mocap_formats.h"
 #include "segment_json.h"
 #include "segment_pipeline.h"
 
@@ -62,7 +63,7 @@ int run(const SegmentOptions& o) {
 void add_segment_command(CLI::App& app, CommandRunner& selected) {
     auto o = std::make_shared<SegmentOptions>();
     auto* cmd = app.add_subcommand("segment", "Segment a dance into choreographic primitives");
-    cmd->add_option("mocap", o->request.mocap.path, "Mocap file (BVH, Dance-with-Melody JSON)")->required();
+    cmd->add_option("mocap", o->request.mocap.path, "Mocap file (" + motion::mocap_format_descriptions() + ")")->required();
     cmd->add_option("-o,--output", o->output, "Write the result here instead of stdout");
     cmd->add_option("--format", o->format, "json, csv (one segment a row), labels (Audacity regions)")
         ->check(CLI::IsMember({"json", "csv", "labels"}))

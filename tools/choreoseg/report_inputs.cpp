@@ -6,6 +6,7 @@
 
 #include "choreoseg/cli_common.h"
 #include "choreoseg/report_audio.h"
+#include "choreoseg/motion/mocap_formats.h"
 #include "choreoseg/report_builder.h"
 #include "json_document.h"
 #include "segment_json.h"
@@ -18,7 +19,7 @@ using json = nlohmann::json;
 }  // namespace
 
 void add_report_input_options(CLI::App* cmd, ReportInputs& in) {
-    cmd->add_option("mocap", in.segment.mocap.path, "Mocap file (BVH, Dance-with-Melody JSON)")->required();
+    cmd->add_option("mocap", in.segment.mocap.path, "Mocap file (" + motion::mocap_format_descriptions() + ")")->required();
     cmd->add_option("--segments", in.segments_file,
                     "A JSON `choreoseg segment` wrote for this take (default: segment it now, with the segment flags given here)");
     cmd->add_option("--truth", in.truth, "Ground-truth boundaries on the audio timeline (times, CSV with time_s, or segment JSON)");

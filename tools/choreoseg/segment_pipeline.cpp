@@ -12,6 +12,7 @@
 #include "choreoseg/cli_common.h"
 #include "choreoseg/fusion/offset_estimation.h"
 #include "choreoseg/fusion/segmenter.h"
+#include "choreoseg/motion/mocap_formats.h"
 #include "grid_json.h"
 #include "segment_params_cli.h"
 #include "json_document.h"
@@ -190,9 +191,9 @@ void validate(const SegmentRequest& r) {
 }  // namespace
 
 motion::LoadedMocap load_take(const MocapSource& s) {
-    const auto format = motion::parse_mocap_format(s.format);
-    if (!format) throw CLI::ValidationError("--mocap-format", "unknown format " + s.format);
-    auto m = motion::load_mocap(s.path, *format, s.fps);
+    if (s.format != motion::kAutoMocapFormat && !motion::find_mocap_reader(s.format))
+        throw CLI::ValidationError("--mocap-format", "unknown format " + s.format);
+    auto m = motion::load_mocap(s.path, s.format, s.fps);
     if (m.motion.frame_count() < 2)
         throw InputError(s.path + ": the take has " + std::to_string(m.motion.frame_count()) +
                          " frame(s); segmentation needs at least 2");
@@ -277,8 +278,8 @@ void add_segment_request_options(CLI::App* cmd, SegmentRequest& r) {
     cmd->add_option("--tracker", r.tracker, "Beat tracker for --audio")
         ->check(CLI::IsMember({"choreoseg", "aubio"}))
         ->capture_default_str();
-    cmd->add_option("--mocap-format", r.mocap.format, "Mocap format")
-        ->check(CLI::IsMember({"auto", "bvh", "dwm-json"}))
+    cmd->add_option("--mocap-format", r.mocap.format, "Mocap format: " + motion::mocap_format_help())
+        ->check(CLI::IsMember(motion::mocap_format_choices()))
         ->capture_default_str();
     cmd->add_option("--fps", r.mocap.fps, "Override the mocap frame rate")->check(CLI::PositiveNumber);
     cmd->add_option("--joint", r.mocap.joints, "Name a body role's joint: ROLE=NAME (e.g. left_elbow=LArm2); repeatable");

@@ -24,7 +24,7 @@ namespace choreoseg::cli {
 // Where the take comes from and how to read its body.
 struct MocapSource {
     std::string path;
-    std::string format = "auto";  // auto, bvh, dwm-json
+    std::string format = "auto";  // "auto" or a name from motion::mocap_readers()
     std::optional<double> fps;    // overrides the file's frame rate
     std::vector<std::string> joints;  // ROLE=NAME overrides
     std::string body_profile;         // JSON file or a built-in profile name

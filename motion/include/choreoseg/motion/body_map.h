@@ -54,7 +54,7 @@ BodyMapOverrides dance_with_melody_profile();
 
 struct BodyMap {
     std::array<std::optional<std::size_t>, kRoleCount> joints{};  // joint index per role
-    std::array<std::string, kRoleCount> found_by{};  // "name", "override", "profile", "topology"
+    std::array<std::string, kRoleCount> found_by{};  // "name", "marker", "override", "profile", "topology"
     Axis up_axis = Axis::Y;
     double up_sign = 1.0;       // -1 when the skeleton stands along the negative axis
     double height = 0.0;        // typical head-to-floor extent, in source units
@@ -73,7 +73,8 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// Resolves every role: overrides first, then joint names across conventions (Perfume,
+// Resolves every role: overrides first, then optical marker labels (Vicon LSHO, LELB, LWRA...,
+// marker_body_map.cpp), then joint names across conventions (Perfume,
 // CMU/cgspeed, Mixamo `mixamorig:`, ASF `lhumerus`/`lradius`, Rokoko, LaFAN `LeftToe`,
 // Unreal `upperarm_l`), then the skeleton's topology (the parent of a wrist is an elbow...).
 // A motion with the Dance-with-Melody joint names gets that built-in profile. Also

@@ -1,31 +1,36 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// One entry point for every mocap format the tool reads.
+// One entry point for every mocap format the tool reads (the formats: mocap_formats.h).
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "choreoseg/motion/bvh_document.h"
 #include "choreoseg/motion/motion.h"
 
 namespace choreoseg::motion {
 
-enum class MocapFormat { Auto, Bvh, DwmJson };
-
-// "bvh" -> Bvh, "dwm-json" -> DwmJson, "auto" -> Auto; nullopt otherwise.
-std::optional<MocapFormat> parse_mocap_format(const std::string& name);
+// The --mocap-format value that picks the format from the file.
+inline constexpr std::string_view kAutoMocapFormat = "auto";
 
 struct LoadedMocap {
     Motion motion;
     std::optional<BvhDocument> bvh;  // the raw document when the input was BVH
-    std::string format;              // "bvh" | "dwm-json"
+    std::string format;              // the reader's name: "bvh", "dwm-json", "c3d"
     std::string path;
+    // Per joint, how many frames the file had no position for (marker gaps, filled by the
+    // reader); empty for formats that cannot have gaps.
+    std::vector<std::size_t> gap_frames;
 };
 
-// Auto picks by extension (.bvh, .json), then by content (a leading "HIERARCHY" or '{').
-// fps_override replaces the file's frame rate (BVH Frame Time, or the 25 fps Dance-with-Melody
-// default). Throws ParseError naming the file (and line, where one applies).
-LoadedMocap load_mocap(const std::string& path, MocapFormat format = MocapFormat::Auto,
+// `format` is a reader's name or "auto", which picks by extension (.bvh, .json, .c3d), then
+// by content (a leading "HIERARCHY", '{', or a C3D header). fps_override replaces the file's
+// frame rate (BVH Frame Time, the 25 fps Dance-with-Melody default, C3D POINT:RATE). Throws
+// ParseError naming the file (and line, where one applies), also for an unknown format name.
+LoadedMocap load_mocap(const std::string& path, std::string_view format = kAutoMocapFormat,
                        std::optional<double> fps_override = {});
 
 }  // namespace choreoseg::motion

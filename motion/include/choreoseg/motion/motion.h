@@ -17,7 +17,7 @@ struct Motion {
     // frames x (3 * joints): x, y, z of joint j in columns 3j, 3j+1, 3j+2, in source units.
     Eigen::MatrixXd positions;
     Axis up_axis = Axis::Y;
-    std::string units = "unknown";  // "cm", "m", "in", or "unknown"
+    std::string units = "unknown";  // "mm", "cm", "m", "in", or "unknown"
 
     std::size_t frame_count() const { return static_cast<std::size_t>(positions.rows()); }
     std::size_t joint_count() const { return joint_names.size(); }

@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The C3D entry of the mocap reader table.
+#include "choreoseg/motion/c3d_reader.h"
+#include "choreoseg/motion/mocap_formats.h"
+#include "text_file.h"
+
+namespace choreoseg::motion {
+
+namespace {
+
+LoadedMocap read_c3d_take(const std::string& path, std::optional<double> fps_override) {
+    LoadedMocap out;
+    const C3dDocument doc = parse_c3d(read_binary_file(path), path);
+    out.motion = c3d_motion(doc, out.gap_frames);
+    if (fps_override) out.motion.fps = *fps_override;
+    return out;
+}
+
+}  // namespace
+
+MocapReader c3d_mocap_reader() { return {"c3d", "C3D (binary, C3D.org)", {"c3d"}, true, looks_like_c3d, read_c3d_take}; }
+
+}  // namespace choreoseg::motion
