@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <map>
 #include <optional>
+#include <utility>
 
 #include "choreoseg/motion/parse_error.h"
 
@@ -319,11 +320,11 @@ C3dDocument parse_c3d(std::string_view bytes, const std::string& name) {
     return doc;
 }
 
-Motion c3d_motion(const C3dDocument& doc, std::vector<std::size_t>& gap_frames) {
+Motion c3d_motion(C3dDocument doc, std::vector<std::size_t>& gap_frames) {
     Motion m;
     m.fps = doc.rate_hz;
     m.joint_names = doc.labels;
-    m.positions = doc.positions;
+    m.positions = std::move(doc.positions);
     // C3D systems put Z up by convention; resolve_body_map measures it from the body anyway.
     m.up_axis = Axis::Z;
     const std::string u = upper(doc.units);

@@ -10,8 +10,9 @@ namespace {
 
 LoadedMocap read_c3d_take(const std::string& path, std::optional<double> fps_override) {
     LoadedMocap out;
-    const C3dDocument doc = parse_c3d(read_binary_file(path), path);
-    out.motion = c3d_motion(doc, out.gap_frames);
+    // The file's bytes are freed once parsed and the positions moved, not copied: at peak
+    // the reader holds the file and the positions (3x the file at most), as docs/limits.md says.
+    out.motion = c3d_motion(parse_c3d(read_binary_file(path), path), out.gap_frames);
     if (fps_override) out.motion.fps = *fps_override;
     return out;
 }

@@ -9,16 +9,23 @@ interval's start and end (an end within kMergeFrames of the next start is one bo
 `NIL` (unlabelled lead-in) intervals are left out. Only boundaries inside the annotated span
 (first start to last end) are scored, predictions too (`eval boundaries --from/--to`).
 
-The takes were recorded to a count, not to their mp3, so there is no audio to hear. The grid
-is built by hand from the annotation (an oracle grid, as the paper had): tempo
-bpm = 60 * 80 * beats / frames over the take's intervals that carry a beat count, first beat
-at the first interval's start, 4/4. The figures measure which beats each method cuts at, not
-tempo finding. No parameter is tuned here: every method runs with its defaults, so there
-is nothing to cross-validate.
+The takes were recorded to a count, not to their mp3, so there is no audio to hear. Two grids,
+both taken from the annotation (oracle grids: the figures measure which beats each method
+cuts at, not tempo finding), reported separately:
+  count  what a user who knows the count gives by hand: `--bpm B --first-beat T` with
+         B = 60 * 80 * beats / frames over the take's intervals that carry a beat count and
+         T the first interval's start; one tempo for the whole take;
+  units  the beats of each annotated unit spread evenly over it (start + k * length / beats),
+         extended before the first and after the last unit with their periods (`--grid`):
+         the dancers' count drifts within a take (cha-cha take 15's units run from 96 to 133
+         bpm), which a single tempo cannot follow.
+8-counts start at the first unit's start, 4/4. No parameter is tuned here: every method runs
+with its defaults, so there is nothing to cross-validate.
 
 Precision / recall / F1 with one-to-one matching at +-0.5 beat (`choreoseg eval boundaries`).
 
-Usage: /usr/bin/python3 tools/accuracy/c3d_table.py [--bin build/choreoseg] [--data DIR] [--markdown]
+Usage: /usr/bin/python3 tools/accuracy/c3d_table.py [--grid count|units] [--bin build/choreoseg]
+       [--data DIR (default: ../shared/data beside the checkout)] [--markdown]
 """
 import argparse
 import csv
@@ -69,6 +76,41 @@ def grid_of(intervals):
     return 60.0 * FPS * beats / frames, min(s for s, _, _ in intervals) / FPS
 
 
+def unit_grid(intervals, take_s):
+    """Beats spread evenly over each unit; gaps between units and the take's ends use the
+    neighbouring unit's period."""
+    beats, period = [], None
+    for s, e, b in sorted(intervals):
+        s, e = s / FPS, e / FPS
+        if period is None and not b:
+            continue
+        if beats and s > beats[-1] + 1e-6:  # a gap between units: keep the last period
+            t = beats[-1] + period
+            while t < s - 0.5 * period:
+                beats.append(t)
+                t += period
+        n = int(b) if b else max(1, round((e - s) / period))
+        period = (e - s) / n
+        if not beats:  # before the first unit, back to the take's start
+            t = s - period
+            while t > 0:
+                beats.insert(0, t)
+                t -= period
+        beats += [s + k * period for k in range(n)]
+        last_end = e
+    t = last_end
+    while t <= take_s + period:
+        beats.append(t)
+        t += period
+    beats = [round(x, 6) for x in beats]
+    first = min(range(len(beats)), key=lambda i: abs(beats[i] - min(iv[0] for iv in intervals) / FPS))
+    bpm = 60.0 * (len(beats) - 1) / (beats[-1] - beats[0])
+    downs = beats[first % 4::4]
+    eights = beats[first % 8::8]
+    return {"tempo": {"bpm": bpm, "confidence": 1.0}, "meter": 4, "beats": beats, "downbeats": downs,
+            "eight_counts": eights, "tracker": "annotation"}
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     root = os.path.dirname(os.path.dirname(here))
@@ -76,6 +118,7 @@ def main():
     ap.add_argument("--bin", default=os.path.join(root, "build", "choreoseg"))
     ap.add_argument("--data", default=os.path.join(os.path.dirname(root), "shared", "data"))
     ap.add_argument("--markdown", action="store_true")
+    ap.add_argument("--grid", choices=["count", "units"], default="count")
     args = ap.parse_args()
     cn = os.path.join(args.data, "choreonet")
     takes = read_intervals(os.path.join(cn, "movement_interval.csv"))
@@ -92,10 +135,17 @@ def main():
             with open(tpath, "w") as f:
                 f.write("".join(f"{t:.4f}\n" for t in truth))
             cells = []
+            if args.grid == "units":
+                frames = json.loads(run([args.bin, "inspect", c3d]).stdout)["frames"]
+                gpath = os.path.join(tmp, take + ".grid.json")
+                with open(gpath, "w") as f:
+                    json.dump(unit_grid(iv, frames / FPS), f)
+                src = ["--grid", gpath]
+            else:
+                src = ["--bpm", f"{bpm:.4f}", "--first-beat", f"{first:.4f}"]
             for m in METHODS:
                 seg = os.path.join(tmp, f"{take}.{m}.json")
-                run([args.bin, "segment", c3d, "--bpm", f"{bpm:.4f}", "--first-beat", f"{first:.4f}",
-                     "--method", m, "-o", seg])
+                run([args.bin, "segment", c3d] + src + ["--method", m, "-o", seg])
                 r = run([args.bin, "eval", "boundaries", "--truth", tpath, "--pred", seg,
                          "--from", f"{truth[0] - 1e-6:.6f}", "--to", f"{truth[-1] + 1e-6:.6f}"])
                 s = json.loads(r.stdout)
@@ -106,7 +156,7 @@ def main():
             rows.append((take, len(truth), bpm, cells))
     if not rows:
         sys.exit(f"no C3D takes found under {cn}")
-    head = ["take", "boundaries", "bpm"] + [f"{m} P/R/F1" for m in METHODS]
+    head = ["take", "boundaries", "count bpm"] + [f"{m} P/R/F1" for m in METHODS]
     lines = [head]
     for take, n, bpm, cells in rows:
         lines.append([take, str(n), f"{bpm:.1f}"] + [f"{p:.2f} / {r:.2f} / {f:.2f}" for p, r, f in cells])

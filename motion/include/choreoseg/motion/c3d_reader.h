@@ -44,8 +44,9 @@ C3dDocument parse_c3d(std::string_view bytes, const std::string& name_for_errors
 // Every frame and point of `doc` as a Motion (joint names are the labels). A missing
 // position is filled by linear interpolation between that point's nearest valid frames,
 // held constant before its first and after its last, 0 for a point never seen;
-// gap_frames[j] counts the frames filled for point j.
-Motion c3d_motion(const C3dDocument& doc, std::vector<std::size_t>& gap_frames);
+// gap_frames[j] counts the frames filled for point j. Takes `doc` by value so a caller done
+// with it can move its positions in instead of copying them.
+Motion c3d_motion(C3dDocument doc, std::vector<std::size_t>& gap_frames);
 
 // True when `head` (the file's first bytes) looks like a C3D header: the 0x50 key in byte 2
 // and a parameter block number of at least 2.
