@@ -11,6 +11,7 @@
 #include "flag_rules.h"
 #include "help_layout.h"
 #include "segment_clips.h"
+#include "choreoseg/motion/mocap_formats.h"
 #include "segment_json.h"
 #include "segment_pipeline.h"
 #include "json_rounding.h"
@@ -47,7 +48,7 @@ int run(const SegmentOptions& o) {
 void add_segment_command(CLI::App& app, CommandRunner& selected) {
     auto o = std::make_shared<SegmentOptions>();
     auto* cmd = app.add_subcommand("segment", "Segment a dance into choreographic primitives");
-    cmd->add_option("mocap", o->request.mocap.path, "Mocap file (BVH, Dance-with-Melody JSON)")->required();
+    cmd->add_option("mocap", o->request.mocap.path, "Mocap file (" + motion::mocap_format_descriptions() + ")")->required();
     cmd->add_option("-o,--output", o->output, "Write the result here instead of stdout");
     cmd->add_option("--format", o->format,
                     "json, text (a table), csv (one segment a row), labels (Audacity regions); "
