@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The beat heard from the dancer: tempo, beats, meter and 8-count phase from the motion alone,
+// as the same BeatGrid the audio module produces (tracker "motion"), on the mocap clock.
+//
+// A dancer's body is periodic at the beat and at the bar: weight effort falls to a minimum
+// where a move stops on the beat (Shiratori et al. 2004), the feet swing between footfalls,
+// the pelvis bounces. The grid is the constant tempo that best explains those periodicities
+// over the whole danced part of the take (a Fourier tempogram of three body signals), with
+// the tempo level chosen under a prior, the meter from the bar-level periodicities, the beat
+// phase from weight effort and count one where the dancing starts (dances start on "one").
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/motion/body_map.h"
+#include "choreoseg/motion/features.h"
+#include "choreoseg/motion/motion.h"
+
+namespace choreoseg::motion {
+
+struct MotionGridParams {
+    // Tempo range searched (beats per minute), as `choreoseg beats --min-bpm/--max-bpm`.
+    double min_bpm = 60.0;
+    double max_bpm = 200.0;
+    // Beats per bar when known; otherwise 3 or 4 from the motion.
+    std::optional<int> meter;
+    // Tempo level prior: a log-normal weight centred here, in octaves. The body is as periodic
+    // at half and double the beat as at the beat (left-right alternation, eighth-note steps);
+    // among those levels a listener's tactus sits near 110 BPM. Both chosen leave-one-dance-out
+    // on the Dance-with-Melody, Perfume and generated takes (docs/motion-grid.md).
+    double prior_center_bpm = 110.0;
+    double prior_width_octaves = 0.5;
+    // Coarse tempogram step, then the refinement's half-width and step around the best (with a
+    // parabola through the top three): 0.2 BPM is finer than the spectral resolution of a 70 s
+    // take (0.9 BPM); the refinement sums every harmonic of the bar, which pins the period far
+    // better than the beat-rate peak alone.
+    double coarse_step_bpm = 0.2;
+    double refine_half_width_bpm = 0.4;
+    double refine_step_bpm = 0.02;
+    // Beat phase. In duple meter weight effort has its minima on the beat (Shiratori et al.):
+    // beats sit half a period after the peak of its beat-rate component. In triple meter (the
+    // waltzes, whose bar is one rise-and-fall) the beat-rate component is weak and the bar's
+    // is strong: beats follow the bar-rate component's peak by this many beats (learned
+    // leave-one-dance-out on the ten Dance-with-Melody waltzes, docs/motion-grid.md).
+    double duple_phase_after_peak_beats = 0.5;
+    double triple_phase_after_bar_peak_beats = 1.6;
+    // "No beat" honesty. The peak of the tempogram is compared with what the largest of its
+    // independent bins would reach on noise; the confidence is 1 - noise / peak, and below
+    // min_confidence the take has no beat (a non-rhythmic take scores about 0.15).
+    double min_confidence = 0.2;
+    // A body whose median weight effort is below this (rad/s summed over 14 bones, as the
+    // motion-beat detector's prominence) is standing, not dancing: no beat at all.
+    double min_active_effort_rad_s = 1.0;
+    // The danced part: from the first to the last frame whose weight effort, averaged over
+    // activity_window_s, reaches this fraction of the take's median (a dancer who stands still
+    // before the music starts is not counted in).
+    double activity_fraction = 0.3;
+    double activity_window_s = 0.5;
+    // A tempo needs this many beats of the slowest tempo searched inside the danced part.
+    double min_danced_beats = 8.0;
+};
+
+struct MotionGrid {
+    audio::BeatGrid grid;  // mocap time: seconds from frame 0; tempo nullopt = no beat
+    double confidence = 0.0;          // of the tempo (0..1), also in grid.tempo
+    double meter_confidence = 0.0;    // |triple - duple| / (triple + duple) bar evidence, 0..1
+    double active_start_s = 0.0;      // the danced part, where the grid's beats lie
+    double active_end_s = 0.0;
+    std::string no_beat_reason;       // why tempo is nullopt ("" when there is a beat)
+};
+
+// Throws std::invalid_argument for an empty range (min_bpm >= max_bpm) or a non-positive fps.
+MotionGrid motion_beat_grid(const Motion& motion, const BodyMap& map, const MotionFeatures& features,
+                            const MotionGridParams& params = {});
+
+}  // namespace choreoseg::motion

@@ -1,0 +1,195 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "choreoseg/motion/motion_beat_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "pulse_spectrum.h"
+
+namespace choreoseg::motion {
+
+namespace {
+
+// Which of the spectrum's signals carries the beat phase: weight effort (Shiratori et al.).
+constexpr std::size_t kEffortSignal = 0;
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    const auto mid = v.begin() + static_cast<long>(v.size() / 2);
+    std::nth_element(v.begin(), mid, v.end());
+    return *mid;
+}
+
+Eigen::VectorXd moving_average(const Eigen::VectorXd& x, Eigen::Index half) {
+    const Eigen::Index n = x.size();
+    Eigen::VectorXd prefix(n + 1);
+    prefix[0] = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + x[i];
+    Eigen::VectorXd out(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const Eigen::Index lo = std::max<Eigen::Index>(0, i - half), hi = std::min<Eigen::Index>(n, i + half + 1);
+        out[i] = (prefix[hi] - prefix[lo]) / static_cast<double>(hi - lo);
+    }
+    return out;
+}
+
+// Vertical speed of the root (source units / s, up positive): the pelvis bounce.
+Eigen::VectorXd root_vertical_velocity(const Motion& m, const BodyMap& map) {
+    const Eigen::Index n = m.positions.rows();
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(n);
+    if (n < 3) return v;
+    const auto col = static_cast<Eigen::Index>(3 * map.at(Role::Root) + static_cast<std::size_t>(map.up_axis));
+    const Eigen::VectorXd y = m.positions.col(col) * map.up_sign;
+    for (Eigen::Index i = 1; i + 1 < n; ++i) v[i] = (y[i + 1] - y[i - 1]) * m.fps / 2.0;
+    v[0] = v[1];
+    v[n - 1] = v[n - 2];
+    return v;
+}
+
+double log_prior(double bpm, const MotionGridParams& p) {
+    const double z = std::log2(bpm / p.prior_center_bpm) / p.prior_width_octaves;
+    return -0.5 * z * z;
+}
+
+// Sum of the strengths at every harmonic of the bar up to twice the beat rate: the beat, its
+// subdivisions and the bar together fix the period far better than any one peak.
+double bar_harmonics(const PulseSpectrum& s, double bpm, int meter) {
+    double h = 0.0;
+    for (int k = 1; k <= 2 * meter; ++k) h += s.strength(bpm / 60.0 * k / meter);
+    return h;
+}
+
+// Position of the maximum of a parabola through (-1, a), (0, b), (1, c), in [-1, 1].
+double parabola_peak(double a, double b, double c) {
+    const double d = a - 2.0 * b + c;
+    if (!(d < 0.0)) return 0.0;
+    return std::clamp(0.5 * (a - c) / d, -1.0, 1.0);
+}
+
+// Peak phase (in cycles, relative to the spectrum's centre) of the component at f:
+// x ~ cos(2 pi f (t - centre) - phi) has coefficient (1/2) e^{-i phi}.
+double peak_cycles(std::complex<double> c) { return -std::arg(c) / (2.0 * std::numbers::pi); }
+
+}  // namespace
+
+MotionGrid motion_beat_grid(const Motion& motion, const BodyMap& map, const MotionFeatures& f,
+                            const MotionGridParams& p) {
+    if (!(p.min_bpm > 0.0) || !(p.min_bpm < p.max_bpm))
+        throw std::invalid_argument("motion grid: min_bpm must be positive and below max_bpm");
+    if (!(motion.fps > 0.0)) throw std::invalid_argument("motion grid: fps must be positive");
+    MotionGrid out;
+    out.grid.meter = p.meter.value_or(4);
+    const double fps = motion.fps;
+    const auto n = static_cast<Eigen::Index>(f.frame_count());
+    if (n < 3 || motion.positions.rows() != n) {
+        out.no_beat_reason = "the take is too short";
+        return out;
+    }
+    const Eigen::VectorXd& effort = f.weight_effort;
+    const double median_effort = median({effort.data(), effort.data() + n});
+    if (median_effort < p.min_active_effort_rad_s) {
+        out.no_beat_reason = "the body is still";
+        return out;
+    }
+
+    // The danced part.
+    const auto half = static_cast<Eigen::Index>(std::lround(p.activity_window_s * fps / 2.0));
+    const Eigen::VectorXd activity = moving_average(effort, half);
+    const double active_level = p.activity_fraction * median_effort;
+    Eigen::Index first = 0, last = n - 1;
+    while (first < n - 1 && activity[first] < active_level) ++first;
+    while (last > first && activity[last] < active_level) --last;
+    out.active_start_s = static_cast<double>(first) / fps;
+    out.active_end_s = static_cast<double>(last) / fps;
+    const double danced_s = static_cast<double>(last - first) / fps;
+    if (danced_s < p.min_danced_beats * 60.0 / p.min_bpm) {
+        out.no_beat_reason = "the danced part is too short for a tempo";
+        return out;
+    }
+
+    const Eigen::VectorXd speed = f.left_foot.speed + f.right_foot.speed;
+    const PulseSpectrum spectrum({effort, speed, root_vertical_velocity(motion, map)}, first, last, fps);
+
+    // Coarse tempogram under the tempo prior.
+    std::vector<double> strengths;
+    double best_bpm = p.min_bpm, best_score = -1e300, best_strength = 0.0;
+    for (double bpm = p.min_bpm; bpm <= p.max_bpm + 1e-9; bpm += p.coarse_step_bpm) {
+        const double s = spectrum.strength(bpm / 60.0);
+        strengths.push_back(s);
+        const double score = std::log(std::max(s, 1e-300)) + log_prior(bpm, p);
+        if (score > best_score) {
+            best_score = score;
+            best_bpm = bpm;
+            best_strength = s;
+        }
+    }
+    // Rayleigh noise: the median of |coefficient| is sigma sqrt(2 ln 2), the largest of n
+    // independent bins about sigma sqrt(2 ln n); bins are 1/duration apart.
+    const double bins = std::max(2.0, (p.max_bpm - p.min_bpm) / 60.0 * spectrum.duration_s());
+    const double noise_peak = median(strengths) * std::sqrt(std::log(bins) / std::log(2.0));
+    out.confidence = best_strength > 0.0 ? std::clamp(1.0 - noise_peak / best_strength, 0.0, 1.0) : 0.0;
+    if (out.confidence < p.min_confidence) {
+        out.no_beat_reason = "no periodic motion stands out of the noise";
+        return out;
+    }
+
+    // Meter from the bar-level periodicities at this beat.
+    const double fb = best_bpm / 60.0;
+    const double triple = spectrum.strength(fb / 3.0) + spectrum.strength(2.0 * fb / 3.0);
+    const double duple = spectrum.strength(fb / 4.0) + spectrum.strength(fb / 2.0);
+    out.meter_confidence = triple + duple > 0.0 ? std::fabs(triple - duple) / (triple + duple) : 0.0;
+    const int meter = p.meter.value_or(triple > duple ? 3 : 4);
+    out.grid.meter = meter;
+
+    // Refine the period on every harmonic of the bar.
+    std::vector<double> grid_bpm, h;
+    for (double d = -p.refine_half_width_bpm; d <= p.refine_half_width_bpm + 1e-9; d += p.refine_step_bpm) {
+        grid_bpm.push_back(best_bpm + d);
+        h.push_back(bar_harmonics(spectrum, best_bpm + d, meter));
+    }
+    const auto top = static_cast<std::size_t>(std::max_element(h.begin(), h.end()) - h.begin());
+    double bpm = grid_bpm[top];
+    if (top > 0 && top + 1 < h.size()) bpm += p.refine_step_bpm * parabola_peak(h[top - 1], h[top], h[top + 1]);
+    const double period = 60.0 / bpm;
+
+    // Beat phase.
+    double anchor_s;  // the time of some beat
+    if (meter == 3) {
+        const double bar_peak_beats = 3.0 * peak_cycles(spectrum.coefficient(kEffortSignal, bpm / 180.0));
+        anchor_s = spectrum.centre_s() + (bar_peak_beats + p.triple_phase_after_bar_peak_beats) * period;
+    } else {
+        const double peak_beats = peak_cycles(spectrum.coefficient(kEffortSignal, bpm / 60.0));
+        anchor_s = spectrum.centre_s() + (peak_beats + p.duple_phase_after_peak_beats) * period;
+    }
+
+    // Beats over the danced part (none before frame 0 or after the last frame).
+    const double duration = motion.duration_s();
+    const double lo = std::max(0.0, out.active_start_s - 0.5 * period);
+    const double hi = std::min(duration, out.active_end_s + 0.5 * period);
+    const long k_first = static_cast<long>(std::ceil((lo - anchor_s) / period - 1e-9));
+    for (long k = k_first;; ++k) {
+        const double t = anchor_s + static_cast<double>(k) * period;
+        if (t > hi + 1e-9) break;
+        out.grid.beats.push_back(t);
+    }
+    if (out.grid.beats.size() < 2) {
+        out.grid.beats.clear();
+        out.no_beat_reason = "the danced part is too short for a tempo";
+        return out;
+    }
+    out.grid.tempo = audio::Tempo{bpm, out.confidence};
+    // Count one is the beat nearest where the dancing starts (a dance starts on "one"); it may
+    // lie just before frame 0, so the counting is done on beat numbers, not list positions.
+    const long one = std::lround((out.active_start_s - anchor_s) / period) - k_first;
+    const long cycle = 2L * meter;
+    for (std::size_t i = 0; i < out.grid.beats.size(); ++i) {
+        const long from_one = static_cast<long>(i) - one;
+        if (((from_one % meter) + meter) % meter == 0) out.grid.downbeat_indices.push_back(i);
+        if (((from_one % cycle) + cycle) % cycle == 0) out.grid.eight_count_indices.push_back(i);
+    }
+    return out;
+}
+
+}  // namespace choreoseg::motion
