@@ -15,6 +15,14 @@ namespace {
 // Which of the spectrum's signals carries the beat phase: weight effort (Shiratori et al.).
 constexpr std::size_t kEffortSignal = 0;
 
+// The levels a beat can have relative to the body's strongest periodicity: that periodicity
+// may be the bar (of 3 or 4), the half bar, the beat or one of its subdivisions. Tempi in
+// other ratios (5/4 of the beat, say) are never a beat, only a neighbour of the prior's peak.
+constexpr double kMetricalRatios[] = {1.0 / 4, 1.0 / 3, 1.0 / 2, 2.0 / 3, 1.0, 3.0 / 2, 2.0, 3.0, 4.0};
+// A metrical relative is looked for within this fraction of its nominal tempo: the strongest
+// periodicity's own bin is 1/duration wide, a few percent at the slow end.
+constexpr double kCandidateSearch = 0.02;
+
 double median(std::vector<double> v) {
     if (v.empty()) return 0.0;
     const auto mid = v.begin() + static_cast<long>(v.size() / 2);
@@ -112,25 +120,46 @@ MotionGrid motion_beat_grid(const Motion& motion, const BodyMap& map, const Moti
     const Eigen::VectorXd speed = f.left_foot.speed + f.right_foot.speed;
     const PulseSpectrum spectrum({effort, speed, root_vertical_velocity(motion, map)}, first, last, fps);
 
-    // Coarse tempogram under the tempo prior.
-    std::vector<double> strengths;
-    double best_bpm = p.min_bpm, best_score = -1e300, best_strength = 0.0;
-    for (double bpm = p.min_bpm; bpm <= p.max_bpm + 1e-9; bpm += p.coarse_step_bpm) {
-        const double s = spectrum.strength(bpm / 60.0);
-        strengths.push_back(s);
-        const double score = std::log(std::max(s, 1e-300)) + log_prior(bpm, p);
+    // The strongest periodicity of the body, from a quarter of the slowest tempo up (a bar of
+    // four at the slowest tempo) ...
+    std::vector<double> bpms, strengths;
+    for (double bpm = p.min_bpm / 4.0; bpm <= p.max_bpm + 1e-9; bpm += p.coarse_step_bpm) {
+        bpms.push_back(bpm);
+        strengths.push_back(spectrum.strength(bpm / 60.0));
+    }
+    const auto strongest = static_cast<std::size_t>(std::max_element(strengths.begin(), strengths.end()) - strengths.begin());
+    // ... then the beat is one of its metrical relatives in range (the bar, the half bar, the
+    // beat, its subdivisions), each moved to the strongest periodicity within
+    // kCandidateSearch of it, and chosen under the tempo prior.
+    double best_bpm = 0.0, best_score = -1e300, best_strength = 0.0;
+    for (double r : kMetricalRatios) {
+        const double c = bpms[strongest] * r;
+        if (c < p.min_bpm || c > p.max_bpm) continue;
+        std::size_t top = 0;
+        bool any = false;
+        for (std::size_t i = 0; i < bpms.size(); ++i) {
+            if (bpms[i] < p.min_bpm || std::fabs(bpms[i] / c - 1.0) > kCandidateSearch) continue;
+            if (!any || strengths[i] > strengths[top]) top = i;
+            any = true;
+        }
+        if (!any) continue;
+        const double score = std::log(std::max(strengths[top], 1e-300)) + log_prior(bpms[top], p);
         if (score > best_score) {
             best_score = score;
-            best_bpm = bpm;
-            best_strength = s;
+            best_bpm = bpms[top];
+            best_strength = strengths[top];
         }
     }
     // Rayleigh noise: the median of |coefficient| is sigma sqrt(2 ln 2), the largest of n
-    // independent bins about sigma sqrt(2 ln n); bins are 1/duration apart.
+    // independent bins about sigma sqrt(2 ln n); bins are 1/duration apart. Over the tempo
+    // range only: below it the body's slow drift lifts every bin.
+    std::vector<double> in_range;
+    for (std::size_t i = 0; i < bpms.size(); ++i)
+        if (bpms[i] >= p.min_bpm) in_range.push_back(strengths[i]);
     const double bins = std::max(2.0, (p.max_bpm - p.min_bpm) / 60.0 * spectrum.duration_s());
-    const double noise_peak = median(strengths) * std::sqrt(std::log(bins) / std::log(2.0));
+    const double noise_peak = median(in_range) * std::sqrt(std::log(bins) / std::log(2.0));
     out.confidence = best_strength > 0.0 ? std::clamp(1.0 - noise_peak / best_strength, 0.0, 1.0) : 0.0;
-    if (out.confidence < p.min_confidence) {
+    if (best_bpm <= 0.0 || out.confidence < p.min_confidence) {
         out.no_beat_reason = "no periodic motion stands out of the noise";
         return out;
     }
