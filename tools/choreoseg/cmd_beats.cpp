@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `choreoseg beats SONG`: the beat grid heard from the music (issue 3).
+// `choreoseg beats SONG`: the beat grid heard from the music (issue 3); `beats --mocap TAKE`:
+// the beat grid seen in the dancer (motion/motion_beat_grid.h).
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -8,6 +9,9 @@
 #include "choreoseg/audio/bpm_check.h"
 #include "choreoseg/commands.h"
 #include "choreoseg/grid_json.h"
+#include "choreoseg/motion/motion_beat_grid.h"
+#include "motion_grid_json.h"
+#include "segment_pipeline.h"
 
 namespace choreoseg::cli {
 
@@ -21,9 +25,53 @@ struct BeatsOptions {
     std::optional<double> bpm, check_bpm, first_downbeat;
     std::optional<int> meter;
     double bpm_tolerance_pct = 2.0;  // a manual BPM within 2% of the heard one agrees
+    MocapSource mocap;               // --mocap: the grid from the dancer instead of the song
 };
 
+// The grid seen in the dancer; --check-bpm and --first-downbeat apply as to a song.
+int run_motion_beats(const BeatsOptions& o) {
+    if (!o.song.empty()) throw CLI::ValidationError("--mocap", "give a song or --mocap, not both");
+    if (o.bpm) throw CLI::ValidationError("--bpm", "not available with --mocap (use --min-bpm/--max-bpm)");
+    if (o.tracker != "choreoseg") throw CLI::ValidationError("--tracker", "not available with --mocap");
+    if (o.min_bpm >= o.max_bpm) throw CLI::ValidationError("--min-bpm", "must be below --max-bpm");
+    require_readable_file(o.mocap.path);
+    const auto take = load_take(o.mocap);
+    const auto map = resolve_take_body_map(o.mocap, take.motion);
+    const auto features = motion::compute_features(take.motion, map);
+    motion::MotionGridParams mp;
+    mp.min_bpm = o.min_bpm;
+    mp.max_bpm = o.max_bpm;
+    mp.meter = o.meter;
+    auto mg = motion::motion_beat_grid(take.motion, map, features, mp);
+    if (!mg.grid.tempo)
+        std::cerr << "choreoseg beats: " << o.mocap.path << ": no beat in the motion (" << mg.no_beat_reason << ")\n";
+    if (o.first_downbeat && !mg.grid.empty()) audio::pin_eight_count(mg.grid, *o.first_downbeat);
+    std::optional<audio::BpmCheck> check;
+    if (o.check_bpm)
+        check = audio::check_bpm(*o.check_bpm, mg.grid.tempo ? mg.grid.tempo->bpm : 0.0, o.bpm_tolerance_pct);
+    std::string text;
+    if (o.format == "beats") {
+        text = grid_to_beats_text(mg.grid);
+    } else if (o.format == "labels") {
+        text = grid_to_labels_text(mg.grid);
+    } else {
+        const MocapDescription desc{o.mocap.path, take.format, take.motion.frame_count(), take.motion.fps};
+        auto j = motion_grid_to_json(mg, desc);
+        if (check) j["check_bpm"] = bpm_check_to_json(*check);
+        text = j.dump(2) + "\n";
+    }
+    write_output(o.output, text);
+    if (check && !check->agrees) {
+        std::cerr << "choreoseg beats: " << o.mocap.path << ": manual BPM " << check->manual_bpm
+                  << " does not agree with the motion's (" << audio::to_string(check->relation) << ")\n";
+        return kExitCheckFailed;
+    }
+    return kExitOk;
+}
+
 int run_beats(const BeatsOptions& o) {
+    if (!o.mocap.path.empty()) return run_motion_beats(o);
+    if (o.song.empty()) throw CLI::ValidationError("song", "give a song (or --mocap TAKE)");
     require_readable_file(o.song);
     audio::AnalysisOptions ao;
     ao.min_bpm = o.min_bpm;
@@ -80,7 +128,11 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
     auto opts = std::make_shared<BeatsOptions>();
     auto* cmd =
         app.add_subcommand("beats", "Estimate tempo, beats, downbeats and 8-counts of a song");
-    cmd->add_option("song", opts->song, "Audio file (WAV, FLAC, OGG, MP3)")->required();
+    cmd->add_option("song", opts->song, "Audio file (WAV, FLAC, OGG, MP3)");
+    cmd->add_option("--mocap", opts->mocap.path,
+                    "The grid from a dancer instead of a song: mocap file (BVH, Dance-with-Melody JSON)");
+    cmd->add_option("--fps", opts->mocap.fps, "With --mocap: override the take's frame rate")
+        ->check(CLI::PositiveNumber);
     cmd->add_option("-o,--output", opts->output, "Write the result here instead of stdout");
     cmd->add_option(
            "--format", opts->format,

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "motion_grid_json.h"
+
+#include <cmath>
+
+namespace choreoseg::cli {
+
+namespace {
+double round_time(double t) { return std::round(t * 1e4) / 1e4; }
+
+nlohmann::json times(const std::vector<double>& ts, double shift) {
+    auto arr = nlohmann::json::array();
+    for (double t : ts) arr.push_back(round_time(t + shift));
+    return arr;
+}
+}  // namespace
+
+nlohmann::json motion_grid_to_json(const motion::MotionGrid& m, const MocapDescription& mocap, double shift) {
+    nlohmann::json j;
+    j["mocap"] = {{"path", mocap.path},
+                  {"format", mocap.format},
+                  {"frames", mocap.frames},
+                  {"fps", mocap.fps},
+                  {"danced_s", {round_time(m.active_start_s), round_time(m.active_end_s)}}};
+    const auto& g = m.grid;
+    if (g.tempo)
+        j["tempo"] = {{"bpm", std::round(g.tempo->bpm * 100) / 100},
+                      {"confidence", std::round(g.tempo->confidence * 1000) / 1000}};
+    else
+        j["tempo"] = nullptr;
+    j["meter"] = g.meter;
+    j["meter_confidence"] = std::round(m.meter_confidence * 1000) / 1000;
+    j["beats"] = times(g.beats, shift);
+    j["downbeats"] = times(g.downbeat_times(), shift);
+    j["eight_counts"] = times(g.eight_count_times(), shift);
+    j["tracker"] = "motion";
+    if (!g.tempo) j["no_beat_reason"] = m.no_beat_reason;
+    return j;
+}
+
+}  // namespace choreoseg::cli
