@@ -60,7 +60,13 @@ LoadedMocap load_mocap(const std::string& path, MocapFormat format, std::optiona
     } else {
         out.motion = parse_dwm_json(text, path, fps_override.value_or(kDwmDefaultFps));
         out.format = "dwm-json";
+        out.dwm_config = read_dwm_config_beside(path);
+        if (out.dwm_config && !fps_override && out.motion.frame_count() > 0) {
+            out.motion.fps = out.dwm_config->span_fps(out.motion.frame_count());
+            out.fps_source = "config.json";
+        }
     }
+    if (fps_override) out.fps_source = "--fps";
     return out;
 }
 

@@ -168,7 +168,8 @@ TEST(InspectCli, ForcedFormatReadsThatFormat) {
 
 TEST(InspectCli, DanceWithMelodyWaltzWarnsAboutTheFrameRate) {
     CHOREOSEG_REQUIRE_SHARED_DATA(path, "dance_with_melody/DANCE_W_1/skeletons.json");
-    const auto r = run_cli({"inspect", path.string()});
+    // At the upstream README's 25 fps; the config.json beside it gives the real clock (5.9 fps).
+    const auto r = run_cli({"inspect", path.string(), "--fps", "25"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["format"], "dwm-json");
@@ -176,7 +177,10 @@ TEST(InspectCli, DanceWithMelodyWaltzWarnsAboutTheFrameRate) {
     EXPECT_EQ(j["body_map"]["left_elbow"], "left_elbow");
     ASSERT_EQ(j["warnings"].size(), 1u);
     EXPECT_NE(j["warnings"][0].get<std::string>().find("frame rate"), std::string::npos);
-    // The cha-cha at its true 25 fps raises no warning.
+    const auto own_clock = run_cli({"inspect", path.string()});
+    ASSERT_EQ(own_clock.exit_code, 0) << own_clock.err;
+    EXPECT_TRUE(nlohmann::json::parse(own_clock.out)["warnings"].empty()) << own_clock.out;
+    // The cha-cha on its own clock (26.3 fps) raises no warning.
     const auto c = run_cli({"inspect", (path.parent_path().parent_path() / "DANCE_C_2" / "skeletons.json").string()});
     ASSERT_EQ(c.exit_code, 0);
     EXPECT_TRUE(nlohmann::json::parse(c.out)["warnings"].empty());

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "choreoseg/motion/bvh_document.h"
+#include "choreoseg/motion/dwm_config.h"
 #include "choreoseg/motion/motion.h"
 
 namespace choreoseg::motion {
@@ -20,11 +21,18 @@ struct LoadedMocap {
     std::optional<BvhDocument> bvh;  // the raw document when the input was BVH
     std::string format;              // "bvh" | "dwm-json"
     std::string path;
+    // Where motion.fps came from: "file" (BVH Frame Time, or the Dance-with-Melody 25 fps
+    // default), "--fps" (the caller's override) or "config.json" (the span of a Dance-with-
+    // Melody config.json beside the skeletons, which also gives the take's offset).
+    std::string fps_source = "file";
+    std::optional<DwmConfig> dwm_config;
 };
 
 // Auto picks by extension (.bvh, .json), then by content (a leading "HIERARCHY" or '{').
 // fps_override replaces the file's frame rate (BVH Frame Time, or the 25 fps Dance-with-Melody
-// default). Throws ParseError naming the file (and line, where one applies).
+// default). A Dance-with-Melody take with a config.json beside it runs on that config's clock
+// unless fps_override says otherwise. Throws ParseError naming the file (and line, where one
+// applies; config.json when that is the broken one).
 LoadedMocap load_mocap(const std::string& path, MocapFormat format = MocapFormat::Auto,
                        std::optional<double> fps_override = {});
 

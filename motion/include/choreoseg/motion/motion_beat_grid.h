@@ -40,12 +40,14 @@ struct MotionGridParams {
     double refine_half_width_bpm = 0.4;
     double refine_step_bpm = 0.02;
     // Beat phase. In duple meter weight effort has its minima on the beat (Shiratori et al.):
-    // beats sit half a period after the peak of its beat-rate component. In triple meter (the
-    // waltzes, whose bar is one rise-and-fall) the beat-rate component is weak and the bar's
-    // is strong: beats follow the bar-rate component's peak by this many beats (learned
-    // leave-one-dance-out on the ten Dance-with-Melody waltzes, docs/motion-grid.md).
-    double duple_phase_after_peak_beats = 0.5;
-    double triple_phase_after_bar_peak_beats = 1.6;
+    // beats sit about half a period after the peak of its beat-rate component; a little less,
+    // because the body is still slowing as the foot lands. In triple meter (the waltzes, whose
+    // bar is one rise-and-fall) the beat-rate component is weak and the bar's strong: beats
+    // follow the bar-rate component's peak by this many beats (modulo one). Both chosen
+    // leave-one-dance-out for beat F (docs/motion-grid.md): every fold's optimum for the
+    // duple value lies on the plateau 0.40-0.45.
+    double duple_phase_after_peak_beats = 0.44;
+    double triple_phase_after_bar_peak_beats = 0.8;
     // "No beat" honesty. The peak of the tempogram is compared with what the largest of its
     // independent bins would reach on noise; the confidence is 1 - noise / peak, and below
     // min_confidence the take has no beat (a non-rhythmic take scores about 0.15).
