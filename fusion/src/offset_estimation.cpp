@@ -108,7 +108,75 @@ std::vector<double> correlations(const ActivityEnvelope& audio, const ActivityEn
         out.push_back(a.empty() || m.empty() ? 0.0 : correlation_at(a, m, l));
     return out;
 }
+
+// The best offset of a scan, its runner-up at least half a beat away, and the confidences.
+OffsetEstimate summarise(const std::vector<double>& offsets, const std::vector<double>& scores,
+                         const std::vector<double>& phase_scores, const std::vector<double>& beats,
+                         const OffsetSearch& s) {
+    // Best score; among (near-)equal scores the offset nearest the centre, which is what a
+    // caller who gives a centre expects when whole-beat shifts cannot be told apart.
+    constexpr double kTieScore = 1e-9;
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < scores.size(); ++i) {
+        if (scores[i] > scores[best] + kTieScore ||
+            (std::fabs(scores[i] - scores[best]) <= kTieScore &&
+             std::fabs(offsets[i] - s.center_s) < std::fabs(offsets[best] - s.center_s)))
+            best = i;
+    }
+    OffsetEstimate out;
+    out.offset_s = offsets[best];
+    out.score = scores[best];
+    // Median beat period: "half a beat away" for the runner-up.
+    std::vector<double> periods;
+    for (std::size_t i = 1; i < beats.size(); ++i) periods.push_back(beats[i] - beats[i - 1]);
+    std::nth_element(periods.begin(), periods.begin() + static_cast<long>(periods.size() / 2),
+                     periods.end());
+    const double half_beat = 0.5 * periods[periods.size() / 2];
+    bool any = false;
+    for (std::size_t i = 0; i < scores.size(); ++i) {
+        if (std::fabs(offsets[i] - out.offset_s) < half_beat) continue;
+        if (!any || scores[i] > out.runner_up_score) {
+            out.runner_up_score = scores[i];
+            out.runner_up_offset_s = offsets[i];
+            any = true;
+        }
+    }
+    out.whole_beat_margin =
+        out.score > 0.0 ? std::clamp((out.score - out.runner_up_score) / out.score, 0.0, 1.0)
+                        : 0.0;
+    // Chance: the mean kernel value for a uniformly random beat phase in [-0.5, 0.5] beats.
+    const double chance = s.kernel_beats * std::sqrt(2.0 * std::numbers::pi) *
+                          std::erf(0.5 / (s.kernel_beats * std::numbers::sqrt2));
+    out.confidence = std::clamp((phase_scores[best] - chance) / (1.0 - chance), 0.0, 1.0);
+    return out;
+}
 }  // namespace
+
+OffsetEstimate estimate_offset_from_grids(const audio::BeatGrid& heard, const audio::BeatGrid& motion,
+                                          const OffsetSearch& s, const GridAlignmentWeights& w) {
+    if (heard.beats.size() < 2) throw std::invalid_argument("offset estimation needs at least two heard beats");
+    if (motion.beats.empty()) throw std::invalid_argument("offset estimation needs motion beats");
+    if (!(s.step_s > 0.0) || !(s.range_s >= 0.0) || !(s.kernel_beats > 0.0))
+        throw std::invalid_argument("offset search: step, range and kernel must be positive");
+    const auto heard_eights = heard.eight_count_times();
+    const auto motion_eights = motion.eight_count_times();
+    const bool eights = heard_eights.size() >= 2 && !motion_eights.empty() && w.eight_count_weight > 0.0;
+    // The same width in beats for the 8-count kernel, whose unit is one 8-count.
+    const double eight_kernel = s.kernel_beats / (2.0 * std::max(1, heard.meter));
+
+    const auto steps = static_cast<long>(std::floor(s.range_s / s.step_s + 1e-9));
+    std::vector<double> offsets, scores, phase_scores;
+    for (long k = -steps; k <= steps; ++k) {
+        const double o = s.center_s + static_cast<double>(k) * s.step_s;
+        const double phase = alignment_score(heard.beats, motion.beats, o, s.kernel_beats);
+        double score = phase;
+        if (eights) score += w.eight_count_weight * alignment_score(heard_eights, motion_eights, o, eight_kernel);
+        offsets.push_back(o);
+        scores.push_back(score);
+        phase_scores.push_back(phase);
+    }
+    return summarise(offsets, scores, phase_scores, heard.beats, s);
+}
 
 double envelope_correlation(const ActivityEnvelope& audio, const ActivityEnvelope& motion,
                             double offset_s, double rate_hz) {
@@ -164,42 +232,7 @@ OffsetEstimate estimate_offset(const std::vector<double>& beats,
         }
         scores.push_back(score);
     }
-    // Best score; among (near-)equal scores the offset nearest the centre, which is what a
-    // caller who gives a centre expects when whole-beat shifts cannot be told apart.
-    constexpr double kTieScore = 1e-9;
-    std::size_t best = 0;
-    for (std::size_t i = 1; i < scores.size(); ++i) {
-        if (scores[i] > scores[best] + kTieScore ||
-            (std::fabs(scores[i] - scores[best]) <= kTieScore &&
-             std::fabs(offsets[i] - s.center_s) < std::fabs(offsets[best] - s.center_s)))
-            best = i;
-    }
-    OffsetEstimate out;
-    out.offset_s = offsets[best];
-    out.score = scores[best];
-    // Median beat period: "half a beat away" for the runner-up.
-    std::vector<double> periods;
-    for (std::size_t i = 1; i < beats.size(); ++i) periods.push_back(beats[i] - beats[i - 1]);
-    std::nth_element(periods.begin(), periods.begin() + static_cast<long>(periods.size() / 2),
-                     periods.end());
-    const double half_beat = 0.5 * periods[periods.size() / 2];
-    bool any = false;
-    for (std::size_t i = 0; i < scores.size(); ++i) {
-        if (std::fabs(offsets[i] - out.offset_s) < half_beat) continue;
-        if (!any || scores[i] > out.runner_up_score) {
-            out.runner_up_score = scores[i];
-            out.runner_up_offset_s = offsets[i];
-            any = true;
-        }
-    }
-    out.whole_beat_margin =
-        out.score > 0.0 ? std::clamp((out.score - out.runner_up_score) / out.score, 0.0, 1.0)
-                        : 0.0;
-    // Chance: the mean kernel value for a uniformly random beat phase in [-0.5, 0.5] beats.
-    const double chance = s.kernel_beats * std::sqrt(2.0 * std::numbers::pi) *
-                          std::erf(0.5 / (s.kernel_beats * std::numbers::sqrt2));
-    out.confidence = std::clamp((phase_scores[best] - chance) / (1.0 - chance), 0.0, 1.0);
-    return out;
+    return summarise(offsets, scores, phase_scores, beats, s);
 }
 
 }  // namespace choreoseg::fusion

@@ -16,7 +16,9 @@ Three beat grids, reported separately:
   pinned      the same heard beats with the 8-counts pinned to the first unit's start
               (`--first-downbeat`), as a user who knows where "one" is would run it;
   annotation  the uniform grid the truth itself was laid on (start_pos/25 + k * beat_period,
-              8-counts from the first unit's start): a perfect grid, as the paper had.
+              8-counts from the first unit's start): a perfect grid, as the paper had;
+  motion      the grid `choreoseg beats --mocap` sees in the dancer (on the skeleton clock,
+              moved to the music's by the offset); only with --grids ...,motion.
 Precision / recall / F1 with one-to-one matching at +-0.5 beat (of the annotation period).
 
 The waltz (W_1) is 3/4 and is reported apart from the 4/4 mean.
@@ -270,7 +272,8 @@ def main():
     ap.add_argument("--markdown", action="store_true")
     ap.add_argument("--extra", default="", help="extra flags for every segment run")
     ap.add_argument("--grids", default="annotation,audio,pinned",
-                    help="annotation, audio (heard), pinned (heard, 8-counts pinned to the first unit)")
+                    help="annotation, audio (heard), pinned (heard, 8-counts pinned to the first unit), "
+                         "motion (seen in the dancer)")
     ap.add_argument("--no-auto-offset", action="store_true")
     ap.add_argument("--diagnose", action="store_true",
                     help="print how mocap, truth grid and heard beats line up, instead of the table")
@@ -310,9 +313,17 @@ def main():
             g = os.path.join(tmp, dance + ".audio.json")
             run([args.bin, "beats", mp3, "-o", g])
             grids["audio"] = g
+        if "motion" in args.grids:
+            g = os.path.join(tmp, dance + ".motion.json")
+            mj = json.loads(run([args.bin, "beats", "--mocap", skel, "--fps", str(fps or 25.0)]).stdout)
+            for key in ("beats", "downbeats", "eight_counts"):
+                mj[key] = [round(t + offset, 6) for t in mj[key]]
+            json.dump(mj, open(g, "w"))
+            grids["motion"] = g
         if "audio" in grids and "pinned" in args.grids:
             grids["pinned"] = grids["audio"]
-        base = [args.bin, "segment", skel] + (["--fps", str(fps)] if fps else []) + args.extra.split()
+        # --fps always: a config.json beside the skeletons would otherwise set the span clock.
+        base = [args.bin, "segment", skel, "--fps", str(fps or 25.0)] + args.extra.split()
         for gname, g in grids.items():
             # pinned: the heard beats, with the 8-counts pinned to the choreography's first count
             # (`--first-downbeat`), as a user who knows where "one" is would run it.
@@ -322,7 +333,7 @@ def main():
                 run(base + ["--grid", g, "--offset", str(offset), "--method", m, "-o", out] + pin)
                 pred = [b["audio_time_s"] for b in json.load(open(out))["boundaries"]]
                 results[(gname, dance, m)] = score(truth, pred, 0.5 * period)
-            if not args.no_auto_offset and gname != "pinned":
+            if not args.no_auto_offset and gname not in ("pinned", "motion"):
                 out = os.path.join(tmp, f"{dance}.{gname}.auto.json")
                 src = ["--audio", mp3] if gname == "audio" else ["--grid", g]
                 run(base + src + ["--auto-offset", "-o", out])
@@ -334,7 +345,7 @@ def main():
               f"beat {period:.3f} s", file=sys.stderr)
 
     sep = " | " if args.markdown else "  "
-    for gname in [g for g in ["annotation", "audio", "pinned"] if g in args.grids]:
+    for gname in [g for g in ["annotation", "audio", "pinned", "motion"] if g in args.grids]:
         print(f"\n{'### ' if args.markdown else ''}grid: {gname}\n")
         cols = ["method"] + [f"{d[0][6:]} P/R/F" for d in DANCES] + ["4/4 mean F"]
         if args.markdown:

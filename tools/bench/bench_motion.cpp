@@ -17,6 +17,7 @@
 #include "choreoseg/motion/dwm_json_reader.h"
 #include "choreoseg/motion/features.h"
 #include "choreoseg/motion/forward_kinematics.h"
+#include "choreoseg/motion/motion_beat_grid.h"
 #include "choreoseg/motion/repetition.h"
 
 namespace mo = choreoseg::motion;
@@ -120,6 +121,18 @@ void BM_AachanEverything(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_AachanEverything)->Unit(benchmark::kMillisecond);
+
+// The beat grid seen in the dancer on a 70 s, 40 fps take (features already computed, as the
+// segment pipeline has them): target under 50 ms.
+void BM_AachanMotionBeatGrid(benchmark::State& state) {
+    const auto text = shared_file("perfume/aachan.bvh");
+    if (!text) return state.SkipWithError("shared/data/perfume/aachan.bvh not found");
+    const mo::Motion m = mo::forward_kinematics(mo::parse_bvh(*text, "aachan.bvh"));
+    const mo::BodyMap map = mo::resolve_body_map(m);
+    const mo::MotionFeatures f = mo::compute_features(m, map);
+    for (auto _ : state) benchmark::DoNotOptimize(mo::motion_beat_grid(m, map, f).grid.beats.data());
+}
+BENCHMARK(BM_AachanMotionBeatGrid)->Unit(benchmark::kMillisecond);
 
 void BM_DanceWithMelodyCha(benchmark::State& state) {
     const auto text = shared_file("dance_with_melody/DANCE_C_2/skeletons.json");

@@ -47,6 +47,7 @@ ItemResult run_segment(const BatchItem& item, const KindOptions& options) {
         request.first_beat_s = *item.first_beat_s;
     }
     request.offset_s = item.offset_s.value_or(0.0);
+    request.offset_set = item.offset_s.has_value();
     request.auto_offset = options.auto_offset;
     request.offset_range_s = options.offset_range_s;
     request.method = options.method;

@@ -26,6 +26,7 @@ struct BeatsOptions {
     std::optional<int> meter;
     double bpm_tolerance_pct = 2.0;  // a manual BPM within 2% of the heard one agrees
     MocapSource mocap;               // --mocap: the grid from the dancer instead of the song
+    motion::MotionGridParams motion;  // --tempo-prior, --tempo-prior-width
 };
 
 // The grid seen in the dancer; --check-bpm and --first-downbeat apply as to a song.
@@ -38,7 +39,7 @@ int run_motion_beats(const BeatsOptions& o) {
     const auto take = load_take(o.mocap);
     const auto map = resolve_take_body_map(o.mocap, take.motion);
     const auto features = motion::compute_features(take.motion, map);
-    motion::MotionGridParams mp;
+    motion::MotionGridParams mp = o.motion;
     mp.min_bpm = o.min_bpm;
     mp.max_bpm = o.max_bpm;
     mp.meter = o.meter;
@@ -55,8 +56,7 @@ int run_motion_beats(const BeatsOptions& o) {
     } else if (o.format == "labels") {
         text = grid_to_labels_text(mg.grid);
     } else {
-        const MocapDescription desc{o.mocap.path, take.format, take.motion.frame_count(), take.motion.fps};
-        auto j = motion_grid_to_json(mg, desc);
+        auto j = motion_grid_to_json(mg, describe_take(o.mocap.path, take));
         if (check) j["check_bpm"] = bpm_check_to_json(*check);
         text = j.dump(2) + "\n";
     }
@@ -133,6 +133,14 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
                     "The grid from a dancer instead of a song: mocap file (BVH, Dance-with-Melody JSON)");
     cmd->add_option("--fps", opts->mocap.fps, "With --mocap: override the take's frame rate")
         ->check(CLI::PositiveNumber);
+    cmd->add_option("--tempo-prior", opts->motion.prior_center_bpm,
+                    "With --mocap: centre (BPM) of the tempo-level prior")
+        ->check(CLI::Range(10.0, 1000.0))
+        ->capture_default_str();
+    cmd->add_option("--tempo-prior-width", opts->motion.prior_width_octaves,
+                    "With --mocap: width (octaves) of the tempo-level prior")
+        ->check(CLI::Range(0.05, 10.0))
+        ->capture_default_str();
     cmd->add_option("-o,--output", opts->output, "Write the result here instead of stdout");
     cmd->add_option(
            "--format", opts->format,

@@ -22,6 +22,8 @@ nlohmann::json motion_grid_to_json(const motion::MotionGrid& m, const MocapDescr
                   {"frames", mocap.frames},
                   {"fps", mocap.fps},
                   {"danced_s", {round_time(m.active_start_s), round_time(m.active_end_s)}}};
+    if (!mocap.fps_source.empty()) j["mocap"]["fps_source"] = mocap.fps_source;
+    if (!mocap.config.empty()) j["mocap"]["config"] = mocap.config;
     const auto& g = m.grid;
     if (g.tempo)
         j["tempo"] = {{"bpm", std::round(g.tempo->bpm * 100) / 100},

@@ -39,8 +39,13 @@ json report_to_json(const SegmentReport& r) {
                   {"format", r.mocap.format},
                   {"frames", r.mocap.frames},
                   {"fps", r.mocap.fps}};
+    if (!r.mocap.fps_source.empty()) j["mocap"]["fps_source"] = r.mocap.fps_source;
+    if (!r.mocap.offset_source.empty()) j["mocap"]["offset_source"] = r.mocap.offset_source;
+    if (!r.mocap.config.empty()) j["mocap"]["config"] = r.mocap.config;
     j["audio"] = r.audio;
     j["grid"] = r.grid;
+    if (!r.grid_source.empty()) j["grid_source"] = r.grid_source;
+    if (r.sync) j["sync"] = *r.sync;
     j["offset_s"] = r.offset_s;
     if (r.offset_estimate) j["offset_estimate"] = *r.offset_estimate;
     j["method"] = r.method;

@@ -17,6 +17,11 @@ struct MocapDescription {
     std::string format;
     std::size_t frames = 0;
     double fps = 0.0;
+    // Where fps and offset_s came from: "file" / "--fps" / "config.json", and "--offset" /
+    // "config.json" / "default"; config: the Dance-with-Melody config.json read, if any.
+    std::string fps_source;
+    std::string offset_source;
+    std::string config;
 };
 
 // Everything the JSON output contract of issue 5 holds.
@@ -26,6 +31,8 @@ struct SegmentReport {
     nlohmann::json grid;   // the beats JSON
     double offset_s = 0.0;
     std::optional<nlohmann::json> offset_estimate;  // with --auto-offset
+    std::optional<nlohmann::json> sync;             // the motion's grid against the heard one
+    std::string grid_source;                        // "audio", "grid", "hand", "motion"
     std::string method;
     nlohmann::json parameters;
     fusion::Segmentation segmentation;

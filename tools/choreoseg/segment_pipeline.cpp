@@ -10,9 +10,11 @@
 
 #include "choreoseg/audio/analyze.h"
 #include "choreoseg/cli_common.h"
+#include "choreoseg/fusion/grid_sync.h"
 #include "choreoseg/fusion/offset_estimation.h"
 #include "choreoseg/fusion/segmenter.h"
 #include "grid_json.h"
+#include "motion_grid_json.h"
 #include "segment_params_cli.h"
 #include "json_document.h"
 
@@ -26,6 +28,14 @@ constexpr double kOverhangWarnS = 0.1;
 
 // A hand-built grid without --meter counts in 4: the paper's dances and most dance music.
 constexpr int kDefaultMeter = 4;
+
+// --auto-offset keeps the given offset unless the beats line up this far above chance at the
+// best offset (confidence; the generated sample scores 1.0, Dance with Melody's cha-cha against
+// its mp3 0.48) and the best beats every alignment at least half a beat away by this share of
+// its score (whole_beat_margin): a shift by whole 8-counts that still fits the music scores
+// within a few percent of the truth (the sample: 9%), so the margin only has to rule out a tie.
+constexpr double kMinOffsetConfidence = 0.6;
+constexpr double kMinWholeBeatMargin = 0.05;
 
 std::string fmt(double v, int digits = 3) {
     char buf[64];
@@ -122,38 +132,60 @@ HeardMusic hear(const SegmentRequest& r, double take_s) {
     return build_hand_grid(r, take_s);
 }
 
-// Motion events that should fall on beats: weight-effort minima and footfalls (mocap time).
-std::vector<double> motion_events_s(const motion::MotionCandidates& mc) {
-    std::vector<double> t;
-    for (const auto& b : mc.motion_beats) t.push_back(static_cast<double>(b.frame) / mc.fps);
-    for (const auto& f : mc.footsteps) t.push_back(static_cast<double>(f.frame) / mc.fps);
-    return t;
+// Beats against beats: the offset that lays the dancer's grid on the heard one, kept only when
+// it is trusted; otherwise the given offset stays and one line says why.
+nlohmann::json estimate_offset(const SegmentRequest& r, const SegmentRun& run, double& offset_s) {
+    nlohmann::json j = {{"method", "beats"},
+                        {"min_confidence", kMinOffsetConfidence},
+                        {"min_whole_beat_margin", kMinWholeBeatMargin}};
+    if (!run.motion_grid.grid.tempo) {
+        std::cerr << r.warning_prefix << ": --auto-offset: no beat in the motion ("
+                  << run.motion_grid.no_beat_reason << "); keeping the offset " << fmt(offset_s) << " s\n";
+        j["accepted"] = false;
+        return j;
+    }
+    fusion::OffsetSearch search;
+    search.center_s = offset_s;
+    search.range_s = r.offset_range_s;
+    const auto e = fusion::estimate_offset_from_grids(run.music.grid, run.motion_grid.grid, search);
+    const bool accepted = e.confidence >= kMinOffsetConfidence && e.whole_beat_margin >= kMinWholeBeatMargin;
+    j["offset_s"] = e.offset_s;
+    j["confidence"] = e.confidence;
+    j["score"] = e.score;
+    j["runner_up_offset_s"] = e.runner_up_offset_s;
+    j["runner_up_score"] = e.runner_up_score;
+    j["whole_beat_margin"] = e.whole_beat_margin;
+    j["accepted"] = accepted;
+    if (accepted) {
+        offset_s = e.offset_s;
+    } else {
+        std::cerr << r.warning_prefix << ": --auto-offset: the best offset " << fmt(e.offset_s) << " s (confidence "
+                  << fmt(e.confidence, 2) << ", runner-up " << fmt(e.runner_up_offset_s) << " s, whole-beat margin "
+                  << fmt(e.whole_beat_margin, 2) << ") is below confidence " << kMinOffsetConfidence << " or margin "
+                  << kMinWholeBeatMargin << "; keeping the offset " << fmt(offset_s) << " s\n";
+    }
+    return j;
 }
 
-// The offset that best puts the dancer's beats on the music's, with how sure that is.
-nlohmann::json estimate_offset(const SegmentRequest& r, const SegmentRun& run, double& offset_s) {
-    fusion::OffsetSearch search;
-    search.center_s = r.offset_s;
-    search.range_s = r.offset_range_s;
-    const auto events = motion_events_s(run.candidates);
-    if (events.empty()) throw InputError(r.mocap.path + ": no motion beats or footsteps to align with the music");
-    // The music's onset novelty and the dancer's weight effort: activity on both clocks.
-    const auto& novelty = run.music.novelty;
-    const auto& effort = run.features.weight_effort;
-    fusion::ActivityEnvelope audio_env{{novelty.begin(), novelty.end()}, run.music.novelty_rate_hz, 0.0};
-    fusion::ActivityEnvelope motion_env{
-        {effort.data(), effort.data() + effort.size()}, run.mocap.motion.fps, 0.0};
-    const bool envelopes = !audio_env.values.empty() && audio_env.rate_hz > 0.0;
-    const auto e = fusion::estimate_offset(run.music.grid.beats, events, search, envelopes ? &audio_env : nullptr,
-                                           envelopes ? &motion_env : nullptr);
-    offset_s = e.offset_s;
-    return {{"offset_s", e.offset_s},
-            {"confidence", e.confidence},
-            {"score", e.score},
-            {"runner_up_offset_s", e.runner_up_offset_s},
-            {"runner_up_score", e.runner_up_score},
-            {"whole_beat_margin", e.whole_beat_margin},
-            {"used_envelopes", envelopes}};
+// The grid seen in the dancer, laid on the audio clock at the offset.
+HeardMusic motion_music(const SegmentRun& run, const SegmentRequest& r, double offset_s) {
+    HeardMusic m;
+    m.grid = run.motion_grid.grid;
+    for (double& t : m.grid.beats) t += offset_s;
+    m.grid_json = motion_grid_to_json(run.motion_grid, describe_take(r.mocap.path, run.mocap), offset_s);
+    return m;
+}
+
+nlohmann::json sync_to_json(const fusion::GridSync& s) {
+    return {{"motion_bpm", std::round(s.motion_bpm * 100) / 100},
+            {"audio_bpm", std::round(s.audio_bpm * 100) / 100},
+            {"ratio", std::round(s.ratio * 10000) / 10000},
+            {"offset_s", std::round(s.offset_s * 1e4) / 1e4},
+            {"confidence", std::round(s.confidence * 1000) / 1000},
+            {"on_beat_fraction", std::round(s.on_beat_fraction * 1000) / 1000},
+            {"drift_beats", std::round(s.drift_beats * 1000) / 1000},
+            {"follows_audio", s.follows_audio},
+            {"reason", s.reason}};
 }
 
 // Fails when the offset leaves no overlap between the take and the music; warns when part of
@@ -181,13 +213,24 @@ void validate(const SegmentRequest& r) {
     if (!r.grid_file.empty()) require_readable_file(r.grid_file);
     if (!r.audio.empty() && !r.grid_file.empty())
         throw CLI::ValidationError("--grid", "give either --audio or --grid, not both");
-    if (r.audio.empty() && r.grid_file.empty() && !(r.bpm && *r.bpm > 0.0))
-        throw CLI::ValidationError("segment",
-                                   "no beat grid: give the soundtrack (--audio SONG) or the tempo by hand "
-                                   "(--bpm N --first-beat S [--meter 4])");
+    if (!r.grid_from.empty() && r.grid_from != "audio" && r.grid_from != "motion")
+        throw CLI::ValidationError("--grid-from", "audio or motion");
+    if (r.grid_from == "audio" && r.audio.empty() && r.grid_file.empty())
+        throw CLI::ValidationError("--grid-from", "audio needs the soundtrack (--audio SONG) or a beats JSON (--grid)");
 }
 
 }  // namespace
+
+MocapDescription describe_take(const std::string& path, const motion::LoadedMocap& take) {
+    MocapDescription d;
+    d.path = path;
+    d.format = take.format;
+    d.frames = take.motion.frame_count();
+    d.fps = take.motion.fps;
+    d.fps_source = take.fps_source;
+    if (take.dwm_config) d.config = take.dwm_config->path;
+    return d;
+}
 
 motion::LoadedMocap load_take(const MocapSource& s) {
     const auto format = motion::parse_mocap_format(s.format);
@@ -217,23 +260,68 @@ motion::BodyMap resolve_take_body_map(const MocapSource& s, const motion::Motion
     }
 }
 
-SegmentRun run_segment_pipeline(const SegmentRequest& r) {
-    validate(r);
-    const auto method = fusion::parse_method(r.method);
-    if (!method) throw CLI::ValidationError("--method", "unknown method " + r.method);
+SegmentRun run_segment_pipeline(const SegmentRequest& request) {
+    validate(request);
+    const auto method = fusion::parse_method(request.method);
+    if (!method) throw CLI::ValidationError("--method", "unknown method " + request.method);
 
     SegmentRun run;
-    run.mocap = load_take(r.mocap);
-    run.body_map = resolve_take_body_map(r.mocap, run.mocap.motion);
+    run.mocap = load_take(request.mocap);
+    run.body_map = resolve_take_body_map(request.mocap, run.mocap.motion);
     const double take_s = run.mocap.motion.duration_s();
-    run.music = hear(r, take_s);
     run.features = motion::compute_features(run.mocap.motion, run.body_map);
     run.candidates = motion::detect_candidates(run.features, run.body_map);
+    run.motion_grid = motion::motion_beat_grid(run.mocap.motion, run.body_map, run.features);
+
+    // The offset: the caller's, else the Dance-with-Melody config.json's, else 0.
+    SegmentRequest r = request;
+    std::string offset_source = r.offset_set ? "--offset" : "default";
+    if (!r.offset_set && run.mocap.dwm_config) {
+        r.offset_s = run.mocap.dwm_config->offset_s();
+        offset_source = "config.json";
+    }
+    const bool heard = !r.audio.empty() || !r.grid_file.empty();
+    const bool hand = !heard && r.bpm && *r.bpm > 0.0;
+    const bool use_motion = r.grid_from == "motion" || (r.grid_from.empty() && !heard && !hand);
+    if (use_motion && !run.motion_grid.grid.tempo)
+        throw InputError(r.mocap.path + ": no beat in the motion (" + run.motion_grid.no_beat_reason +
+                         "); give the soundtrack (--audio SONG), a grid (--grid) or the tempo by hand "
+                         "(--bpm N --first-beat S)");
+    if (heard || hand) run.music = hear(r, take_s);
 
     SegmentReport& rep = run.report;
     rep.offset_s = r.offset_s;
-    if (r.auto_offset) rep.offset_estimate = estimate_offset(r, run, rep.offset_s);
-    check_overlap(r, run.music, rep.offset_s, take_s);
+    if (r.auto_offset) {
+        if (heard || hand)
+            rep.offset_estimate = estimate_offset(r, run, rep.offset_s);
+        else
+            std::cerr << r.warning_prefix << ": --auto-offset: no soundtrack or grid to align the motion with; "
+                      << "keeping the offset " << fmt(rep.offset_s) << " s\n";
+    }
+    if (heard) {
+        fusion::OffsetSearch search;
+        search.center_s = rep.offset_s;
+        search.range_s = r.offset_range_s;
+        const auto sync = fusion::compare_grids(run.music.grid, run.motion_grid.grid, search);
+        rep.sync = sync_to_json(sync);
+        if (!sync.follows_audio)
+            std::cerr << r.warning_prefix << ": the dancer does not follow the music (" << sync.reason << "; motion "
+                      << (sync.motion_bpm > 0 ? fmt(sync.motion_bpm, 1) + " BPM" : std::string("no beat")) << ", heard "
+                      << fmt(sync.audio_bpm, 1) << " BPM): segmenting on the "
+                      << (use_motion ? "motion's grid" : "heard grid (--grid-from motion uses the dancer's)") << "\n";
+    }
+    if (use_motion) {
+        const double heard_offset = rep.offset_s;
+        run.music = motion_music(run, r, heard_offset);
+        if (r.grid_from.empty())
+            std::cerr << r.warning_prefix << ": no soundtrack or grid given: segmenting on the beat seen in the motion ("
+                      << fmt(run.motion_grid.grid.tempo->bpm, 2) << " BPM, " << run.motion_grid.grid.meter
+                      << " beats a bar, confidence " << fmt(run.motion_grid.confidence, 2) << ")\n";
+        rep.grid_source = "motion";
+    } else {
+        rep.grid_source = !r.audio.empty() ? "audio" : !r.grid_file.empty() ? "grid" : "hand";
+        check_overlap(r, run.music, rep.offset_s, take_s);
+    }
 
     const fusion::Timeline tl{run.mocap.motion.fps, run.mocap.motion.frame_count(), rep.offset_s};
     const auto params = *method == fusion::Method::OkadaPaper ? fusion::paper_params(r.params) : r.params;
@@ -242,7 +330,8 @@ SegmentRun run_segment_pipeline(const SegmentRequest& r) {
     } catch (const std::invalid_argument& e) {
         throw InputError(r.mocap.path + ": " + e.what());
     }
-    rep.mocap = {r.mocap.path, run.mocap.format, run.mocap.motion.frame_count(), run.mocap.motion.fps};
+    rep.mocap = describe_take(r.mocap.path, run.mocap);
+    rep.mocap.offset_source = offset_source;
     rep.audio = run.music.audio;
     rep.grid = run.music.grid_json;
     rep.method = fusion::method_name(*method);
@@ -258,7 +347,15 @@ void add_segment_request_options(CLI::App* cmd, SegmentRequest& r) {
     cmd->add_option("--method", r.method, "Segmentation method")
         ->check(CLI::IsMember({"okada", "okada-paper", "beats8", "beats4", "symmetry", "footsteps", "shiratori"}))
         ->capture_default_str();
-    cmd->add_option("--offset", r.offset_s, "Audio time (s) of mocap frame 0")->capture_default_str();
+    cmd->add_option("--offset", r.offset_s,
+                    "Audio time (s) of mocap frame 0 (default 0, or start_position/25 from a Dance-with-Melody "
+                    "config.json beside the take)")
+        ->each([&r](const std::string&) { r.offset_set = true; })
+        ->capture_default_str();
+    cmd->add_option("--grid-from", r.grid_from,
+                    "Segment on the heard grid (audio: --audio or --grid) or the dancer's (motion); default: "
+                    "the heard or hand-built grid when given, else the motion's")
+        ->check(CLI::IsMember({"audio", "motion"}));
     cmd->add_flag("--auto-offset", r.auto_offset, "Estimate the offset by aligning motion beats with the beats");
     cmd->add_option("--offset-range", r.offset_range_s, "With --auto-offset: search within +-this many seconds")
         ->check(CLI::NonNegativeNumber)

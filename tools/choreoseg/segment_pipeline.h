@@ -17,6 +17,7 @@
 #include "choreoseg/motion/detectors.h"
 #include "choreoseg/motion/features.h"
 #include "choreoseg/motion/load.h"
+#include "choreoseg/motion/motion_beat_grid.h"
 #include "segment_json.h"
 
 namespace choreoseg::cli {
@@ -41,8 +42,14 @@ struct SegmentRequest {
     double first_beat_s = 0.0;          // hand grid: a beat that starts an 8-count
     std::optional<double> first_downbeat_s;
     std::optional<int> meter;  // beats per bar; the hand grid takes 4 when absent
-    // Clocks: the audio time of mocap frame 0, or the centre of its search.
+    // Which grid the take is segmented on: "" (the heard or hand-built one when given, else
+    // the one seen in the motion), "audio" (the heard one; --audio or --grid required) or
+    // "motion" (the dancer's, laid on the audio clock at the offset).
+    std::string grid_from;
+    // Clocks: the audio time of mocap frame 0, or the centre of its search. offset_set: the
+    // caller gave it; otherwise a Dance-with-Melody config.json beside the take gives it.
     double offset_s = 0.0;
+    bool offset_set = false;
     bool auto_offset = false;
     double offset_range_s = 30.0;  // issue 5 default: a take rarely starts later than that
     std::string method = "okada";
@@ -68,6 +75,7 @@ struct SegmentRun {
     motion::MotionFeatures features;
     motion::MotionCandidates candidates;
     HeardMusic music;
+    motion::MotionGrid motion_grid;  // the beat seen in the dancer (mocap time)
     SegmentReport report;
 };
 
@@ -80,6 +88,9 @@ void add_segment_request_options(CLI::App* cmd, SegmentRequest& request);
 // --audio and --grid, an unknown method) and InputError, naming the file, for inputs that
 // cannot be processed.
 SegmentRun run_segment_pipeline(const SegmentRequest& request);
+
+// What the JSON outputs say about the take: path, format, frames, fps and where fps came from.
+MocapDescription describe_take(const std::string& path, const motion::LoadedMocap& take);
 
 // The take and its body map alone, read the way the pipeline reads them.
 motion::LoadedMocap load_take(const MocapSource& source);

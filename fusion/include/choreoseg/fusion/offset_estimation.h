@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include "choreoseg/audio/beat_grid.h"
+
 namespace choreoseg::fusion {
 
 struct OffsetSearch {
@@ -60,6 +62,22 @@ OffsetEstimate estimate_offset(const std::vector<double>& audio_beats_s,
                                const OffsetSearch& search = {},
                                const ActivityEnvelope* audio_activity = nullptr,
                                const ActivityEnvelope* motion_activity = nullptr);
+
+// Beats against beats: the offset that lays the dancer's beat grid (motion/motion_beat_grid.h,
+// mocap time) on the heard one (audio time). Each offset scores the mean kernel value of the
+// motion beats against the heard beats, plus eight_count_weight times that of the motion's
+// 8-count starts against the heard 8-count starts (kernel narrowed to the same width in beats):
+// beats repeat, so only the 8-counts tell whole-beat shifts apart. `confidence` is the beat
+// phase's rise above chance as in estimate_offset; `whole_beat_margin` how clearly the best
+// beats the runner-up at least half a beat away. Throws std::invalid_argument with fewer than
+// two heard beats or no motion beats.
+struct GridAlignmentWeights {
+    // The 8-count term weighs half the beat term: it only has to break the whole-beat tie, and a
+    // heard 8-count phase is wrong more often than a heard beat.
+    double eight_count_weight = 0.5;
+};
+OffsetEstimate estimate_offset_from_grids(const audio::BeatGrid& heard, const audio::BeatGrid& motion,
+                                          const OffsetSearch& search = {}, const GridAlignmentWeights& weights = {});
 
 // Correlation (Pearson, over the overlap) of the motion envelope shifted by offset_s against
 // the audio envelope, both resampled to rate_hz; 0 when they overlap by less than half the take.

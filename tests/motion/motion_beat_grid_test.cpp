@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The beat grid seen in the dancer: on the generated sample (truth.json, exact), on stick-figure
+// dancers whose steps the test chooses, and on takes that have no beat (still, arrhythmic).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "choreoseg/motion/features.h"
+#include "choreoseg/motion/load.h"
+#include "choreoseg/motion/motion_beat_grid.h"
+#include "procedural_dancer.h"
+#include "support/test_support.h"
+
+using namespace choreoseg::motion;
+
+namespace {
+
+MotionGrid grid_of(const Motion& m, const MotionGridParams& p = {}) {
+    const BodyMap map = resolve_body_map(m);
+    return motion_beat_grid(m, map, compute_features(m, map), p);
+}
+
+// Feet alternate on every beat from start_s to end_s; the arms bend and straighten once a bar.
+choreoseg::test::DancerScript stepping(double bpm, double start_s, double end_s, double duration_s) {
+    choreoseg::test::DancerScript s;
+    s.duration_s = duration_s;
+    const double period = 60.0 / bpm;
+    s.swing_s = 0.6 * period;
+    int k = 0;
+    for (double t = start_s + period; t <= end_s + 1e-9; t += period, ++k)
+        (k % 2 == 0 ? s.left_touchdowns_s : s.right_touchdowns_s).push_back(t);
+    auto arm = [=](double t) {
+        if (t < start_s || t > end_s) return 170.0;
+        return 120.0 + 50.0 * std::cos(2.0 * M_PI * (t - start_s) / (4.0 * period));
+    };
+    s.left_elbow_deg = arm;
+    s.right_elbow_deg = arm;
+    return s;
+}
+
+// Beat F-measure at +-tol (one-to-one, greedy in time order, as mir_eval for sorted lists).
+double beat_f(const std::vector<double>& found, const std::vector<double>& truth, double tol) {
+    std::size_t hit = 0, j = 0;
+    for (double t : truth) {
+        while (j < found.size() && found[j] < t - tol) ++j;
+        if (j < found.size() && std::fabs(found[j] - t) <= tol) {
+            ++hit;
+            ++j;
+        }
+    }
+    if (found.empty() || truth.empty()) return 0.0;
+    const double p = static_cast<double>(hit) / found.size(), r = static_cast<double>(hit) / truth.size();
+    return p + r > 0 ? 2 * p * r / (p + r) : 0.0;
+}
+
+}  // namespace
+
+// The sample's dancer follows its song exactly: tempo, meter, beats and count one from truth.json.
+TEST(MotionBeatGrid, GeneratedSampleGivesItsSongsGrid) {
+    const auto dir = choreoseg::test::source_dir() / "data" / "sample";
+    if (!std::filesystem::exists(dir / "truth.json")) GTEST_SKIP() << "data/sample not generated";
+    const auto truth = nlohmann::json::parse(choreoseg::test::read_file(dir / "truth.json"));
+    const LoadedMocap take = load_mocap((dir / "dance.bvh").string());
+    const MotionGrid g = grid_of(take.motion);
+    ASSERT_TRUE(g.grid.tempo);
+    g.grid.validate();
+    const double bpm = truth["tempo"]["bpm"].get<double>();
+    EXPECT_NEAR(g.grid.tempo->bpm, bpm, 0.002 * bpm);
+    EXPECT_EQ(g.grid.meter, 4);
+    EXPECT_GT(g.confidence, 0.5);
+    // Truth beats on the mocap clock, inside the danced part.
+    const double offset = truth["offset_s"].get<double>();
+    std::vector<double> want;
+    for (const auto& b : truth["beats"]) {
+        const double t = b.get<double>() - offset;
+        if (t >= g.active_start_s - 0.1 && t <= g.active_end_s + 0.1) want.push_back(t);
+    }
+    ASSERT_GT(want.size(), 40u);
+    EXPECT_GE(beat_f(g.grid.beats, want, 0.03), 0.95);
+    // The dance starts on an 8-count: the first 8-count start is the song's first beat.
+    ASSERT_FALSE(g.grid.eight_count_indices.empty());
+    const double first_eight = g.grid.beats[g.grid.eight_count_indices.front()];
+    const double want_eight = truth["eight_counts"][0].get<double>() - offset;
+    EXPECT_NEAR(first_eight, want_eight, 0.05);
+}
+
+TEST(MotionBeatGrid, SteppingDancerAtAnyTempoAndFrameRate) {
+    for (const auto& [bpm, fps] : {std::pair{96.0, 40.0}, std::pair{128.0, 120.0}, std::pair{75.0, 25.0}}) {
+        auto s = stepping(bpm, 0.0, 40.0, 40.0);
+        s.fps = fps;
+        const MotionGrid g = grid_of(choreoseg::test::build_dancer(s));
+        ASSERT_TRUE(g.grid.tempo) << bpm << ": " << g.no_beat_reason;
+        EXPECT_NEAR(g.grid.tempo->bpm, bpm, 0.01 * bpm) << fps;
+        const double period = 60.0 / g.grid.tempo->bpm;
+        for (std::size_t i = 1; i < g.grid.beats.size(); ++i)
+            EXPECT_NEAR(g.grid.beats[i] - g.grid.beats[i - 1], period, 1e-9);
+        EXPECT_EQ(g.grid.downbeat_indices.size(), (g.grid.beats.size() + 3) / 4);
+    }
+}
+
+// Standing still before and after: the grid covers the danced part only, and count one is
+// where the dancing starts.
+TEST(MotionBeatGrid, BeatsCoverTheDancedPartAndCountOneIsItsStart) {
+    const double bpm = 110.0, period = 60.0 / bpm;
+    const MotionGrid g = grid_of(choreoseg::test::build_dancer(stepping(bpm, 3.0, 33.0, 38.0)));
+    ASSERT_TRUE(g.grid.tempo) << g.no_beat_reason;
+    EXPECT_NEAR(g.active_start_s, 3.0, 0.5);
+    EXPECT_NEAR(g.active_end_s, 33.0 + period, 0.6);
+    EXPECT_GE(g.grid.beats.front(), g.active_start_s - 0.5 * period - 1e-9);
+    EXPECT_LE(g.grid.beats.back(), g.active_end_s + 0.5 * period + 1e-9);
+    ASSERT_FALSE(g.grid.eight_count_indices.empty());
+    EXPECT_NEAR(g.grid.beats[g.grid.eight_count_indices.front()], g.active_start_s, 0.5 * period + 1e-9);
+}
+
+TEST(MotionBeatGrid, GivenMeterIsKept) {
+    MotionGridParams p;
+    p.meter = 3;
+    const MotionGrid g = grid_of(choreoseg::test::build_dancer(stepping(100.0, 0.0, 30.0, 30.0)), p);
+    ASSERT_TRUE(g.grid.tempo);
+    EXPECT_EQ(g.grid.meter, 3);
+    for (std::size_t k = 1; k < g.grid.downbeat_indices.size(); ++k)
+        EXPECT_EQ(g.grid.downbeat_indices[k] - g.grid.downbeat_indices[k - 1], 3u);
+    for (std::size_t k = 1; k < g.grid.eight_count_indices.size(); ++k)
+        EXPECT_EQ(g.grid.eight_count_indices[k] - g.grid.eight_count_indices[k - 1], 6u);
+}
+
+TEST(MotionBeatGrid, AStillBodyHasNoBeat) {
+    choreoseg::test::DancerScript s;
+    s.duration_s = 30.0;
+    const MotionGrid g = grid_of(choreoseg::test::build_dancer(s));
+    EXPECT_FALSE(g.grid.tempo);
+    EXPECT_TRUE(g.grid.beats.empty());
+    EXPECT_EQ(g.no_beat_reason, "the body is still");
+}
+
+// Steps at random intervals and arms that wander: motion, but no beat.
+TEST(MotionBeatGrid, AnArrhythmicDancerHasNoBeat) {
+    for (unsigned seed : {1u, 2u, 3u}) {
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<double> gap(0.35, 1.6), level(80.0, 175.0);
+        choreoseg::test::DancerScript s;
+        s.duration_s = 40.0;
+        int k = 0;
+        for (double t = gap(rng); t < 40.0; t += gap(rng), ++k)
+            (k % 2 == 0 ? s.left_touchdowns_s : s.right_touchdowns_s).push_back(t);
+        // Elbows move between random angles at random moments, smoothly.
+        std::vector<std::pair<double, double>> keys;
+        for (double t = 0.0; t < 41.0; t += gap(rng)) keys.emplace_back(t, level(rng));
+        auto wander = [keys](double t) {
+            for (std::size_t i = 1; i < keys.size(); ++i)
+                if (t <= keys[i].first) {
+                    const double u = (t - keys[i - 1].first) / (keys[i].first - keys[i - 1].first);
+                    return keys[i - 1].second + (keys[i].second - keys[i - 1].second) * (1 - std::cos(M_PI * u)) / 2;
+                }
+            return keys.back().second;
+        };
+        s.left_elbow_deg = wander;
+        s.right_elbow_deg = [wander](double t) { return wander(t + 7.3); };
+        const MotionGrid g = grid_of(choreoseg::test::build_dancer(s));
+        EXPECT_FALSE(g.grid.tempo) << "seed " << seed << ": " << (g.grid.tempo ? g.grid.tempo->bpm : 0.0)
+                                   << " BPM, confidence " << g.confidence;
+        EXPECT_LT(g.confidence, MotionGridParams{}.min_confidence) << seed;
+    }
+}
+
+TEST(MotionBeatGrid, RejectsAnEmptyTempoRange) {
+    const Motion m = choreoseg::test::build_dancer(stepping(100.0, 0.0, 10.0, 10.0));
+    MotionGridParams p;
+    p.min_bpm = 150.0;
+    p.max_bpm = 100.0;
+    EXPECT_THROW(grid_of(m, p), std::invalid_argument);
+}

@@ -1,0 +1,266 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Accuracy of the beat grid seen in the dancer (`choreoseg beats --mocap`), and of the sync
+between the dancer and the soundtrack (`choreoseg segment --audio`).
+
+Truth:
+  Dance with Melody (17 dances, ../shared/data/dance_with_melody): the takes are beat-normalised,
+    so with --fps frames*25/(end-start) the true tempo is the annotation BPM and the exact grid
+    is one beat every frames/total_beats frames from frame 0 (SOURCES.md); the first annotated
+    unit starts an 8-count. Beat F at +-70 ms against that grid. For the waltzes the script
+    also scores a grid of exactly 4 frames a beat from frame 0 (see docs/motion-grid.md).
+  Perfume (six clips, no audio): 130 BPM, first beat 0.42 s.
+  The generated sample (data/sample, choreoseg-gen): truth.json.
+Leave-one-dance-out: the two beat-phase constants are re-chosen on the other dances of the same
+meter for each held-out dance (a change of the constant shifts every beat by the same fraction
+of a beat, so it is applied to the printed grid); the tempo prior is re-chosen over a grid of
+centres and widths with --tempo-prior/--tempo-prior-width.
+
+Usage: /usr/bin/python3 tools/accuracy/motion_grid_table.py [--bin build/choreoseg]
+       [--data DIR] [--markdown] [--no-lodo-prior]
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+
+import numpy as np
+
+DWM = ["DANCE_C_2", "DANCE_C_6", "DANCE_C_7", "DANCE_R_2", "DANCE_R_4", "DANCE_R_5", "DANCE_R_6"] + \
+      [f"DANCE_W_{i}" for i in range(1, 11)]
+PERFUME = ["aachan", "kashiyuka", "nocchi", "A_test", "B_test", "C_test"]
+TOL_S = 0.07
+DUPLE_DEFAULT, TRIPLE_DEFAULT = 0.44, 0.8   # motion_beat_grid.h
+DUPLE_GRID = [round(0.30 + 0.01 * i, 2) for i in range(26)]
+TRIPLE_GRID = [round(0.05 * i, 2) for i in range(20)]
+PRIOR_GRID = [(c, w) for c in (90, 100, 110, 120) for w in (0.5, 0.75, 1.0)]
+
+
+def run(cmd):
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("failed: " + " ".join(cmd) + "\n" + r.stderr)
+    return r
+
+
+def beat_f(found, truth, tol=TOL_S):
+    """One-to-one matching of sorted beat lists at +-tol -> F-measure."""
+    if not found or not truth:
+        return 0.0
+    hit, j = 0, 0
+    for t in truth:
+        while j < len(found) and found[j] < t - tol:
+            j += 1
+        if j < len(found) and abs(found[j] - t) <= tol:
+            hit += 1
+            j += 1
+    p, r = hit / len(found), hit / len(truth)
+    return 2 * p * r / (p + r) if p + r else 0.0
+
+
+def dwm_case(data, name):
+    d = os.path.join(data, "dance_with_melody")
+    cfg = json.load(open(os.path.join(d, name, "config.json")))
+    frames = json.load(open(os.path.join(d, name, "skeletons.json")))["length"]
+    text = open(os.path.join(d, "derived_cau_boundaries", name + ".cau.csv")).read()
+    total = int(re.search(r"total_beats=(\d+)", text).group(1))
+    fps = frames * 25.0 / (cfg["end_position"] - cfg["start_position"])
+    meter = 3 if "_W_" in name else 4
+    period = frames / total / fps
+    take_s = (frames - 1) / fps
+    case = {"name": name, "path": os.path.join(d, name, "skeletons.json"), "fps": fps, "meter": meter,
+            "bpm": 60.0 / period, "period": period, "one": 0.0,
+            "truth": [k * period for k in range(int(take_s / period) + 1)]}
+    if meter == 3:  # exactly four frames a beat
+        case["truth4"] = [k * 4 / fps for k in range(int(take_s * fps / 4) + 1)]
+    return case
+
+
+def grid(args, path, fps=None, prior=None):
+    cmd = [args.bin, "beats", "--mocap", path] + (["--fps", repr(fps)] if fps else [])
+    if prior:
+        cmd += ["--tempo-prior", str(prior[0]), "--tempo-prior-width", str(prior[1])]
+    return json.loads(run(cmd).stdout)
+
+
+def shifted(g, delta_beats):
+    if not g["tempo"]:
+        return []
+    p = 60.0 / g["tempo"]["bpm"]
+    return [t + delta_beats * p for t in g["beats"]]
+
+
+def eight_phase_right(g, case):
+    """The first printed 8-count start lies a whole number of 8-counts from the first unit."""
+    if not g["tempo"] or not g["eight_counts"]:
+        return False
+    k = (g["eight_counts"][0] - case["one"]) / case["period"]
+    return round(k) % (2 * case["meter"]) == 0 and abs(k - round(k)) < 0.25
+
+
+def lodo_phase(cases, grids, default, values):
+    """Per held-out case: the value that maximises the mean F over the others (ties: the middle
+    of the maximising values), and the held-out F at it."""
+    f = np.array([[beat_f(shifted(grids[c["name"]], v - default), c["truth"]) for v in values] for c in cases])
+    out = {}
+    for i, c in enumerate(cases):
+        others = np.delete(f, i, 0).mean(0)
+        best = np.flatnonzero(others >= others.max() - 1e-12)
+        j = best[len(best) // 2]
+        out[c["name"]] = (values[j], f[i, j])
+    return out, f.mean(0)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    here = os.path.dirname(os.path.abspath(__file__))
+    ap.add_argument("--bin", default=os.path.join(here, "..", "..", "build", "choreoseg"))
+    ap.add_argument("--data", default=os.path.join(here, "..", "..", "..", "shared", "data"))
+    ap.add_argument("--markdown", action="store_true")
+    ap.add_argument("--no-lodo-prior", action="store_true", help="skip the tempo-prior LODO (12 runs per take)")
+    args = ap.parse_args()
+    md = args.markdown
+    row = (lambda cells: print("| " + " | ".join(cells) + " |")) if md else (lambda cells: print("  ".join(cells)))
+
+    cases = []
+    if os.path.isdir(os.path.join(args.data, "dance_with_melody")):
+        cases += [dwm_case(args.data, n) for n in DWM]
+    else:
+        print("# no Dance-with-Melody data: skipped", file=sys.stderr)
+    pf = os.path.join(args.data, "perfume")
+    for n in PERFUME:
+        if os.path.exists(os.path.join(pf, n + ".bvh")):
+            take_s = 70.5 if "_test" not in n else 32.5
+            period = 60.0 / 130
+            cases.append({"name": n, "path": os.path.join(pf, n + ".bvh"), "fps": None, "meter": 4, "bpm": 130.0,
+                          "period": period, "one": None,
+                          "truth": [0.42 + k * period for k in range(int((take_s - 0.42) / period) + 1)]})
+    sample = os.path.join(here, "..", "..", "data", "sample")
+    tj = json.load(open(os.path.join(sample, "truth.json")))
+    st = [b - tj["offset_s"] for b in tj["beats"]]
+    cases.append({"name": "sample", "path": os.path.join(sample, "dance.bvh"), "fps": None, "meter": 4,
+                  "bpm": tj["tempo"]["bpm"], "period": 60.0 / tj["tempo"]["bpm"],
+                  "one": tj["eight_counts"][0] - tj["offset_s"], "truth": st})
+
+    grids = {c["name"]: grid(args, c["path"], c["fps"]) for c in cases}
+    for c in cases:  # the sample's truth grid runs over the whole song; score the danced part
+        if c["name"] == "sample":
+            lo, hi = grids["sample"]["mocap"]["danced_s"]
+            c["truth"] = [t for t in c["truth"] if lo - c["period"] / 2 <= t <= hi + c["period"] / 2]
+
+    # Leave-one-dance-out for the phase constants (beat F), on the takes with a known phase.
+    phased = [c for c in cases if not c["name"].endswith("_test")]
+    duple = [c for c in phased if c["meter"] == 4]
+    triple = [c for c in phased if c["meter"] == 3]
+    lodo = {}
+    if duple:
+        l, _ = lodo_phase(duple, grids, DUPLE_DEFAULT, DUPLE_GRID)
+        lodo.update(l)
+    if triple:
+        l, _ = lodo_phase(triple, grids, TRIPLE_DEFAULT, TRIPLE_GRID)
+        lodo.update(l)
+
+    # Leave-one-dance-out for the tempo prior (tempo within 2%).
+    prior_lodo = {}
+    if not args.no_lodo_prior:
+        ok = np.array([[bool(g["tempo"]) and abs(g["tempo"]["bpm"] / c["bpm"] - 1) <= 0.02
+                        for g in (grid(args, c["path"], c["fps"], p) for p in PRIOR_GRID)] for c in phased])
+        for i, c in enumerate(phased):
+            others = np.delete(ok, i, 0).sum(0)
+            best = np.flatnonzero(others == others.max())
+            j = best[len(best) // 2]
+            prior_lodo[c["name"]] = (PRIOR_GRID[j], bool(ok[i, j]))
+
+    title = "### " if md else "# "
+    print(f"{title}motion grid per take (beat F at +-{int(TOL_S * 1000)} ms; LODO = phase constants chosen "
+          "without the take)\n")
+    cols = ["take", "true BPM", "BPM", "error %", "meter", "8-count phase", "beat F (LODO)", "beat F (in-fold)",
+            "first beat - truth (beats)", "confidence"]
+    row(cols)
+    if md:
+        print("|" + "---|" * len(cols))
+    for c in cases:
+        g = grids[c["name"]]
+        bpm = g["tempo"]["bpm"] if g["tempo"] else None
+        err = f"{(bpm / c['bpm'] - 1) * 100:+.2f}" if bpm else "no beat"
+        meter_ok = "" if not bpm else (f"{g['meter']}" + ("" if g["meter"] == c["meter"] else " (wrong)"))
+        phase = "-" if c["one"] is None else ("right" if eight_phase_right(g, c) else "wrong")
+        f_in = beat_f(g["beats"], c["truth"]) if bpm else 0.0
+        if c["name"] in lodo:
+            v, f_lodo = lodo[c["name"]]
+            f_lodo = f"{f_lodo:.2f} ({v})"
+        else:
+            f_lodo = "-"
+        if bpm:
+            first = [t for t in c["truth"] if t >= g["beats"][0] - c["period"] / 2][0]
+            ph = f"{(g['beats'][0] - first) / c['period']:+.2f}"
+        else:
+            ph = "-"
+        extra = ""
+        if "truth4" in c and bpm:
+            extra = f" [4 frames/beat grid: F {beat_f(g['beats'], c['truth4']):.2f}]"
+        row([c["name"], f"{c['bpm']:.2f}", f"{bpm:.2f}" if bpm else "-", err, meter_ok, phase, f_lodo,
+             f"{f_in:.2f}{extra}", ph, f"{g['tempo']['confidence'] if bpm else 0:.2f}"])
+
+    def summary(label, sel):
+        if not sel:
+            return
+        n = len(sel)
+        tempo = sum(1 for c in sel if grids[c["name"]]["tempo"] and abs(grids[c["name"]]["tempo"]["bpm"] / c["bpm"] - 1) <= 0.02)
+        meter = sum(1 for c in sel if grids[c["name"]]["tempo"] and grids[c["name"]]["meter"] == c["meter"])
+        fl = [lodo[c["name"]][1] for c in sel if c["name"] in lodo]
+        fi = [beat_f(grids[c["name"]]["beats"], c["truth"]) for c in sel]
+        ph = [eight_phase_right(grids[c["name"]], c) for c in sel if c["one"] is not None]
+        pl = [prior_lodo[c["name"]][1] for c in sel if c["name"] in prior_lodo]
+        print(f"{label}: tempo within 2% {tempo}/{n}" + (f" (prior LODO {sum(pl)}/{len(pl)})" if pl else "") +
+              f", meter {meter}/{n}, beat F >= 0.90 LODO {sum(f >= 0.9 for f in fl)}/{len(fl)} "
+              f"(mean {np.mean(fl) if fl else 0:.2f}; in-fold mean {np.mean(fi):.2f}), 8-count phase right "
+              f"{sum(ph)}/{len(ph)}")
+
+    print()
+    summary("Dance with Melody 4/4", [c for c in cases if c["name"].startswith("DANCE") and c["meter"] == 4])
+    summary("Dance with Melody waltz", [c for c in cases if c["name"].startswith("DANCE") and c["meter"] == 3])
+    summary("Perfume", [c for c in cases if c["name"] in PERFUME])
+    summary("generated sample", [c for c in cases if c["name"] == "sample"])
+    if prior_lodo:
+        chosen = sorted({v for v, _ in prior_lodo.values()})
+        print(f"tempo prior chosen per fold (centre BPM, width octaves): {chosen}")
+
+    # Sync: the three Dance-with-Melody takes with their mp3, and the sample with its song.
+    print(f"\n{title}sync (segment --audio; offset from config.json for Dance with Melody)\n")
+    cols = ["take", "motion BPM", "audio BPM", "ratio", "on-beat share", "drift (beats)", "follows_audio"]
+    row(cols)
+    if md:
+        print("|" + "---|" * len(cols))
+    pairs = []
+    for n in ("DANCE_C_2", "DANCE_R_2", "DANCE_W_1"):
+        mp3 = os.path.join(args.data, "dance_with_melody", n, "audio.mp3")
+        if os.path.exists(mp3):
+            pairs.append((n, os.path.join(args.data, "dance_with_melody", n, "skeletons.json"), mp3, []))
+    pairs.append(("sample", os.path.join(sample, "dance.bvh"), os.path.join(sample, "song.wav"),
+                  ["--offset", str(tj["offset_s"])]))
+    for n, mocap, song, extra in pairs:
+        s = json.loads(run([args.bin, "segment", mocap, "--audio", song] + extra).stdout)["sync"]
+        row([n, f"{s['motion_bpm']:.2f}", f"{s['audio_bpm']:.2f}", f"{s['ratio']:.4f}", f"{s['on_beat_fraction']:.2f}",
+             f"{s['drift_beats']:.2f}", str(s["follows_audio"]).lower()])
+    j = json.loads(run([args.bin, "segment", os.path.join(sample, "dance.bvh"), "--audio",
+                        os.path.join(sample, "song.wav"), "--auto-offset"]).stdout)
+    e = j["offset_estimate"]
+    print(f"\nsample --auto-offset: {j['offset_s']:.4f} s (truth {tj['offset_s']} s, error "
+          f"{(j['offset_s'] - tj['offset_s']) * 1000:+.1f} ms), confidence {e['confidence']:.2f}, runner-up "
+          f"{e['runner_up_offset_s']:.3f} s, whole-beat margin {e['whole_beat_margin']:.2f}, accepted {e['accepted']}")
+    c2 = os.path.join(args.data, "dance_with_melody", "DANCE_C_2")
+    if os.path.isdir(c2):
+        r = run([args.bin, "segment", os.path.join(c2, "skeletons.json"), "--audio", os.path.join(c2, "audio.mp3"),
+                 "--auto-offset"])
+        j = json.loads(r.stdout)
+        e = j["offset_estimate"]
+        print(f"DANCE_C_2 --auto-offset: best {e['offset_s']:.3f} s, confidence {e['confidence']:.2f}, margin "
+              f"{e['whole_beat_margin']:.2f}, accepted {e['accepted']}; offset used {j['offset_s']:.3f} s "
+              f"(config.json {156 / 25:.2f} s)")
+
+
+if __name__ == "__main__":
+    main()
