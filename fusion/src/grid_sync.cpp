@@ -109,8 +109,8 @@ GridSync compare_grids(const audio::BeatGrid& heard, const audio::BeatGrid& moti
     if (!same_tempo)
         out.reason = "different tempo (ratio " + fmt("%.3f", out.ratio) + ")";
     else if (!out.follows_audio)
-        out.reason = "only " + fmt("%.0f", 100.0 * out.on_beat_fraction) + "% of the beats land together (drift " +
-                     fmt("%.2f", out.drift_beats) + " beats)";
+        out.reason = "only " + fmt("%.0f", 100.0 * out.on_beat_fraction) + "% of the beats land together, drift " +
+                     fmt("%.2f", out.drift_beats) + " beats";
     return out;
 }
 

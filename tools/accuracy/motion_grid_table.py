@@ -193,9 +193,8 @@ def main():
             f_lodo = f"{f_lodo:.2f} ({v})"
         else:
             f_lodo = "-"
-        if bpm:
-            first = [t for t in c["truth"] if t >= g["beats"][0] - c["period"] / 2][0]
-            ph = f"{(g['beats'][0] - first) / c['period']:+.2f}"
+        if bpm:  # phase of the first beat against the truth grid, in beats, in [-0.5, 0.5)
+            ph = f"{((g['beats'][0] - c['truth'][0]) / c['period'] + 0.5) % 1 - 0.5:+.2f}"
         else:
             ph = "-"
         extra = ""
@@ -222,7 +221,8 @@ def main():
     print()
     summary("Dance with Melody 4/4", [c for c in cases if c["name"].startswith("DANCE") and c["meter"] == 4])
     summary("Dance with Melody waltz", [c for c in cases if c["name"].startswith("DANCE") and c["meter"] == 3])
-    summary("Perfume", [c for c in cases if c["name"] in PERFUME])
+    summary("Perfume, full dances", [c for c in cases if c["name"] in PERFUME and not c["name"].endswith("_test")])
+    summary("Perfume, test clips", [c for c in cases if c["name"].endswith("_test")])
     summary("generated sample", [c for c in cases if c["name"] == "sample"])
     if prior_lodo:
         chosen = sorted({v for v, _ in prior_lodo.values()})
