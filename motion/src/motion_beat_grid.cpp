@@ -61,13 +61,8 @@ double log_prior(double bpm, const MotionGridParams& p) {
     return -0.5 * z * z;
 }
 
-// Sum of the strengths at every harmonic of the bar up to twice the beat rate: the beat, its
-// subdivisions and the bar together fix the period far better than any one peak.
-double bar_harmonics(const PulseSpectrum& s, double bpm, int meter) {
-    double h = 0.0;
-    for (int k = 1; k <= 2 * meter; ++k) h += s.strength(bpm / 60.0 * k / meter);
-    return h;
-}
+// The refinement sums the strengths at every harmonic of the bar up to twice the beat rate:
+// the beat, its subdivisions and the bar together fix the period far better than any one peak.
 
 // Position of the maximum of a parabola through (-1, a), (0, b), (1, c), in [-1, 1].
 double parabola_peak(double a, double b, double c) {
@@ -123,10 +118,12 @@ MotionGrid motion_beat_grid(const Motion& motion, const BodyMap& map, const Moti
     // The strongest periodicity of the body, from a quarter of the slowest tempo up (a bar of
     // four at the slowest tempo) ...
     std::vector<double> bpms, strengths;
+    std::vector<double> hz;
     for (double bpm = p.min_bpm / 4.0; bpm <= p.max_bpm + 1e-9; bpm += p.coarse_step_bpm) {
         bpms.push_back(bpm);
-        strengths.push_back(spectrum.strength(bpm / 60.0));
+        hz.push_back(bpm / 60.0);
     }
+    strengths = spectrum.strengths(hz);
     const auto strongest = static_cast<std::size_t>(std::max_element(strengths.begin(), strengths.end()) - strengths.begin());
     // ... then the beat is one of its metrical relatives in range (the bar, the half bar, the
     // beat, its subdivisions), each moved to the strongest periodicity within
@@ -173,11 +170,15 @@ MotionGrid motion_beat_grid(const Motion& motion, const BodyMap& map, const Moti
     out.grid.meter = meter;
 
     // Refine the period on every harmonic of the bar.
-    std::vector<double> grid_bpm, h;
+    std::vector<double> grid_bpm, harmonics_hz;
     for (double d = -p.refine_half_width_bpm; d <= p.refine_half_width_bpm + 1e-9; d += p.refine_step_bpm) {
         grid_bpm.push_back(best_bpm + d);
-        h.push_back(bar_harmonics(spectrum, best_bpm + d, meter));
+        for (int k = 1; k <= 2 * meter; ++k) harmonics_hz.push_back((best_bpm + d) / 60.0 * k / meter);
     }
+    const std::vector<double> at = spectrum.strengths(harmonics_hz);
+    std::vector<double> h(grid_bpm.size(), 0.0);
+    for (std::size_t i = 0; i < grid_bpm.size(); ++i)
+        for (int k = 0; k < 2 * meter; ++k) h[i] += at[i * static_cast<std::size_t>(2 * meter) + static_cast<std::size_t>(k)];
     const auto top = static_cast<std::size_t>(std::max_element(h.begin(), h.end()) - h.begin());
     double bpm = grid_bpm[top];
     if (top > 0 && top + 1 < h.size()) bpm += p.refine_step_bpm * parabola_peak(h[top - 1], h[top], h[top + 1]);

@@ -42,4 +42,39 @@ double PulseSpectrum::strength(double f_hz) const {
     return s / static_cast<double>(signals_.size());
 }
 
+std::vector<double> PulseSpectrum::strengths(const std::vector<double>& f_hz) const {
+    const std::size_t nf = f_hz.size(), ns = signals_.size();
+    std::vector<double> zr(nf), zi(nf), cr(nf), ci(nf), sr(nf * ns, 0.0), si(nf * ns, 0.0);
+    for (std::size_t k = 0; k < nf; ++k) {
+        const double w = -2.0 * std::numbers::pi * f_hz[k];
+        const std::complex<double> z0 = std::polar(1.0, w * (start_s_ - centre_s_)), c = std::polar(1.0, w / fps_);
+        zr[k] = z0.real();
+        zi[k] = z0.imag();
+        cr[k] = c.real();
+        ci[k] = c.imag();
+    }
+    for (Eigen::Index i = 0; i < length_; ++i) {
+        for (std::size_t j = 0; j < ns; ++j) {
+            const double x = signals_[j][i];
+            double* r = sr.data() + j * nf;
+            double* m = si.data() + j * nf;
+            for (std::size_t k = 0; k < nf; ++k) {
+                r[k] += x * zr[k];
+                m[k] += x * zi[k];
+            }
+        }
+        for (std::size_t k = 0; k < nf; ++k) {
+            const double a = zr[k] * cr[k] - zi[k] * ci[k];
+            zi[k] = zr[k] * ci[k] + zi[k] * cr[k];
+            zr[k] = a;
+        }
+    }
+    std::vector<double> out(nf, 0.0);
+    if (ns == 0) return out;
+    const double norm = 1.0 / (static_cast<double>(length_) * static_cast<double>(ns));
+    for (std::size_t j = 0; j < ns; ++j)
+        for (std::size_t k = 0; k < nf; ++k) out[k] += std::hypot(sr[j * nf + k], si[j * nf + k]) * norm;
+    return out;
+}
+
 }  // namespace choreoseg::motion

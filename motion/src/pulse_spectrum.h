@@ -24,6 +24,9 @@ public:
     std::complex<double> coefficient(std::size_t j, double f_hz) const;
     // Mean over the signals of |coefficient|: how periodic the body is at f.
     double strength(double f_hz) const;
+    // strength() at many frequencies in one pass over the frames (the frequencies in the inner
+    // loop, every signal sharing one phasor per frequency): the coarse tempogram's cost.
+    std::vector<double> strengths(const std::vector<double>& f_hz) const;
 
 private:
     std::vector<Eigen::VectorXd> signals_;  // standardised, frames [first, last] only
