@@ -32,6 +32,14 @@ LoadedMocap load_mocap(const std::string& path, std::string_view format, std::op
     LoadedMocap out = reader->read(path, fps_override);
     out.path = path;
     out.format = reader->name;
+    if (out.format == "dwm-json") {
+        out.dwm_config = read_dwm_config_beside(path);
+        if (out.dwm_config && !fps_override && out.motion.frame_count() > 0) {
+            out.motion.fps = out.dwm_config->span_fps(out.motion.frame_count());
+            out.fps_source = "config.json";
+        }
+    }
+    if (fps_override) out.fps_source = "--fps";
     return out;
 }
 
