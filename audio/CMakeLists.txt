@@ -12,3 +12,6 @@ target_link_libraries(choreoseg_audio PUBLIC PkgConfig::FFTW3F)
 # keeps it off the programs' load list so every run does not pay ~0.1 s to load it.
 target_link_libraries(choreoseg_audio PUBLIC ${CMAKE_DL_LIBS})
 target_link_options(choreoseg_audio INTERFACE "LINKER:--as-needed")
+# The learned beat activation runs its network with Eigen; its shipped weights are embedded.
+target_link_libraries(choreoseg_audio PUBLIC Eigen3::Eigen)
+include(${CMAKE_CURRENT_SOURCE_DIR}/embed_beat_model.cmake)

@@ -6,9 +6,11 @@
 #include <cmath>
 
 #include "aubio_tracker.h"
+#include "beat_activation_tracker.h"
 #include "bar_analyzer.h"
 #include "beat_tracker.h"
 #include "decoder.h"
+#include "log_filterbank.h"
 #include "novelty.h"
 #include "onset_features.h"
 #include "tempo.h"
@@ -107,6 +109,17 @@ AudioAnalysis analyse_aubio(AudioAnalysis a, BeatGrid g, const AnalysisOptions& 
 }  // namespace
 
 namespace {
+BeatActivationModel load_beat_model(const AnalysisOptions& opts) {
+    return opts.beat_model.empty() ? BeatActivationModel::shipped()
+                                   : BeatActivationModel::from_file(opts.beat_model);
+}
+
+AudioAnalysis analyse_net(AudioAnalysis a, const BeatActivationModel& model, OnsetFeatures f,
+                          const Spectrogram& s, const AnalysisOptions& opts) {
+    analyse_activations(a, model.run(s), f, opts);
+    return a;
+}
+
 // Runs the chosen tracker on whatever `decode(rate, sink, warnings)` delivers.
 template <class Decode>
 AudioAnalysis analyse_decoded(const std::string& name, const AnalysisOptions& opts, Decode decode) {
@@ -119,6 +132,17 @@ AudioAnalysis analyse_decoded(const std::string& name, const AnalysisOptions& op
                 AubioTrackerParams{}.sample_rate_hz,
                 [&](const float* s, std::size_t n) { tracker.push(s, n); }, a.warnings);
             return analyse_aubio(std::move(a), tracker.finish(), opts);
+        }
+        if (opts.tracker == Tracker::Net) {
+            // The model loads first: a bad weights file fails before any decoding.
+            const auto model = load_beat_model(opts);
+            OnsetAnalyzer onsets;
+            LogFilterbank fb;
+            a.info = decode(
+                onsets.params().sample_rate_hz,
+                [&](const float* s, std::size_t n) { onsets.push(s, n), fb.push(s, n); },
+                a.warnings);
+            return analyse_net(std::move(a), model, onsets.finish(), fb.finish(), opts);
         }
         OnsetAnalyzer onsets;
         a.info = decode(
@@ -168,6 +192,18 @@ AudioAnalysis analyze_samples(const float* samples, std::size_t n, int sample_ra
         rs.push(samples, n, sink);
         rs.finish(sink);
         return analyse_aubio(std::move(a), tracker.finish(), opts);
+    }
+    if (opts.tracker == Tracker::Net) {
+        const auto model = load_beat_model(opts);
+        OnsetAnalyzer onsets;
+        LogFilterbank fb;
+        StreamResampler rs(sample_rate, onsets.params().sample_rate_hz);
+        const SampleSink sink = [&](const float* s, std::size_t k) {
+            onsets.push(s, k), fb.push(s, k);
+        };
+        rs.push(samples, n, sink);
+        rs.finish(sink);
+        return analyse_net(std::move(a), model, onsets.finish(), fb.finish(), opts);
     }
     OnsetAnalyzer onsets;
     StreamResampler rs(sample_rate, onsets.params().sample_rate_hz);

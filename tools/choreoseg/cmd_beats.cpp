@@ -17,6 +17,7 @@ struct BeatsOptions {
     std::string output;
     std::string format = "json";
     std::string tracker = "choreoseg";
+    std::string beat_model;  // --tracker net: weights file instead of the shipped ones
     double min_bpm = 60, max_bpm = 200;
     std::optional<double> bpm, check_bpm, first_downbeat;
     std::optional<int> meter;
@@ -31,7 +32,12 @@ int run_beats(const BeatsOptions& o) {
     ao.bpm = o.bpm;
     ao.meter = o.meter;
     ao.first_downbeat_s = o.first_downbeat;
-    ao.tracker = o.tracker == "aubio" ? audio::Tracker::Aubio : audio::Tracker::Choreoseg;
+    ao.tracker = o.tracker == "aubio" ? audio::Tracker::Aubio
+                 : o.tracker == "net" ? audio::Tracker::Net
+                                      : audio::Tracker::Choreoseg;
+    ao.beat_model = o.beat_model;
+    if (!o.beat_model.empty() && o.tracker != "net")
+        throw CLI::ValidationError("--beat-model", "needs --tracker net");
     if (o.min_bpm >= o.max_bpm) throw CLI::ValidationError("--min-bpm", "must be below --max-bpm");
     audio::AudioAnalysis a;
     try {
@@ -87,8 +93,11 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
            "Output format: json (default), beats (time<TAB>bar position), labels (Audacity)")
         ->check(CLI::IsMember({"json", "beats", "labels"}));
     cmd->add_option("--tracker", opts->tracker,
-                    "Beat tracker: choreoseg (default) or aubio (reference)")
-        ->check(CLI::IsMember({"choreoseg", "aubio"}));
+                    "Beat tracker: choreoseg (default), net (learned activation) or aubio "
+                    "(reference)")
+        ->check(CLI::IsMember({"choreoseg", "net", "aubio"}));
+    cmd->add_option("--beat-model", opts->beat_model,
+                    "--tracker net: weights file to use instead of the shipped model");
     cmd->add_option("--min-bpm", opts->min_bpm, "Slowest tempo considered (default 60)")
         ->check(CLI::Range(10.0, 1000.0));
     cmd->add_option("--max-bpm", opts->max_bpm, "Fastest tempo considered (default 200)")

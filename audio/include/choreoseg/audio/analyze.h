@@ -18,7 +18,7 @@ struct AudioInfo {
     double duration_s = 0;
 };
 
-enum class Tracker { Choreoseg, Aubio };
+enum class Tracker { Choreoseg, Aubio, Net };  // Net: learned activation (beat_activation.h)
 
 struct AnalysisOptions {
     double min_bpm = 60, max_bpm = 200;
@@ -26,6 +26,8 @@ struct AnalysisOptions {
     std::optional<int> meter;   // beats per bar; decided from the music when absent
     std::optional<double> first_downbeat_s;
     Tracker tracker = Tracker::Choreoseg;
+    // Tracker::Net only: weights file to use instead of the shipped ones (empty: shipped).
+    std::string beat_model;
 };
 
 struct AudioAnalysis {

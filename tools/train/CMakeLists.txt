@@ -1,0 +1,7 @@
+# choreoseg-features: dumps the learned beat activation's input features (the exact C++
+# log filterbank) for a list of audio files, so training sees what the binary computes.
+add_executable(choreoseg-features dump_features.cpp)
+target_include_directories(choreoseg-features PRIVATE ${PROJECT_SOURCE_DIR}/audio/src)
+target_link_libraries(choreoseg-features PRIVATE choreoseg_audio)
+choreoseg_target_defaults(choreoseg-features)
+set_target_properties(choreoseg-features PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
