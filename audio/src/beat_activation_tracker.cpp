@@ -86,7 +86,10 @@ void analyse_activations(AudioAnalysis& a, const BeatActivations& act, const Ons
     a.novelty.resize(act.beat.size());
     for (std::size_t i = 0; i < act.beat.size(); ++i)
         a.novelty[i] = static_cast<float>(act.beat[i] * p.novelty_mean / mean);
-    const TempoEstimator tempo(fps, opts.min_bpm, opts.max_bpm);
+    TempoParams tp;
+    tp.subdivision_weight = p.subdivision_weight;
+    tp.min_periodicity = p.min_periodicity;
+    const TempoEstimator tempo(fps, opts.min_bpm, opts.max_bpm, tp);
     const auto est = tempo.global(a.novelty, opts.bpm, p.hold_bpm_pct);
     if (!est) {
         a.warnings.push_back(a.info.path +
@@ -115,11 +118,15 @@ void analyse_activations(AudioAnalysis& a, const BeatActivations& act, const Ons
     g.tempo = Tempo{est->bpm, est->confidence};
     std::optional<std::size_t> fd;
     if (opts.first_downbeat_s) fd = *g.nearest_beat(*opts.first_downbeat_s);
-    auto choice = choose_downbeats(kept, act.downbeat, opts.meter, p);
-    if (fd) choice.first_downbeat = *fd % static_cast<std::size_t>(choice.meter);
-    // The bar analyser keeps this meter and phase and picks the 8-count phase from its cues.
-    const auto bars = analyse_bars(kept, f, combine_novelty(f), choice.meter,
-                                   fd ? fd : std::optional<std::size_t>(choice.first_downbeat));
+    // Bars: the DSP bar analyser's cues on the network's beats, unless the downbeat output
+    // is asked for (see downbeats_from_network); it keeps a given meter and phase either way.
+    std::optional<int> meter = opts.meter;
+    if (p.downbeats_from_network && !fd) {
+        const auto choice = choose_downbeats(kept, act.downbeat, opts.meter, p);
+        meter = choice.meter;
+        fd = choice.first_downbeat;
+    }
+    const auto bars = analyse_bars(kept, f, combine_novelty(f), meter, fd);
     g.meter = bars.meter;
     assign_downbeats(g, bars.first_downbeat);
     assign_eight_counts(g, bars.eight_count_phase);

@@ -7,10 +7,13 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
+#include <random>
 #include <sstream>
 
 #include "beat_activation_tracker.h"
 #include "choreoseg/audio/analyze.h"
+#include "audio/test_signals.h"
 #include "support/test_support.h"
 
 using namespace choreoseg;
@@ -141,5 +144,51 @@ TEST(NetTracker, BadBeatModelFileFailsBeforeDecodingAndNamesIt) {
         FAIL() << "accepted a corrupt model";
     } catch (const audio::DecodeError& e) {
         EXPECT_NE(std::string(e.what()).find("bad.bin"), std::string::npos) << e.what();
+    }
+}
+
+// The shipped model end to end on a drum track with exact truth (the model never saw these
+// signals: they are rendered by the tests, not by the training corpus generator).
+TEST(NetTracker, SteadyDrumTrackGivesItsTempoAndBeats) {
+    DrumSpec s;
+    s.beats = steady_beats(120, 0.5, 19.5);
+    audio::AnalysisOptions o;
+    o.tracker = audio::Tracker::Net;
+    const auto x = render_drums(s);
+    const auto a = audio::analyze_samples(x.data(), x.size(), s.rate, o, "drums.wav");
+    ASSERT_TRUE(a.grid.tempo);
+    EXPECT_NEAR(a.grid.tempo->bpm, 120, 120 * 0.04);
+    EXPECT_GE(hit_rate(s.beats, a.grid.beats, 0.07), 0.9);
+    EXPECT_NO_THROW(a.grid.validate());
+}
+
+TEST(NetTracker, SilenceHasNoBeat) {
+    const std::vector<float> x(16000 * 10, 0.0f);
+    audio::AnalysisOptions o;
+    o.tracker = audio::Tracker::Net;
+    const auto a = audio::analyze_samples(x.data(), x.size(), 16000, o, "silence.wav");
+    EXPECT_TRUE(a.grid.beats.empty());
+    EXPECT_FALSE(a.grid.tempo);
+    ASSERT_FALSE(a.warnings.empty());
+}
+
+TEST(NetTracker, WhiteNoiseAndAHeldChordHaveNoBeat) {
+    const int rate = 22050;
+    std::mt19937 rng(3);
+    std::normal_distribution<float> n(0, 0.2f);
+    std::vector<float> noise(static_cast<std::size_t>(15 * rate)), chord(noise.size());
+    for (auto& v : noise) v = n(rng);
+    for (std::size_t i = 0; i < chord.size(); ++i) {
+        const double t = static_cast<double>(i) / rate;
+        chord[i] = static_cast<float>(0.2 * (std::sin(2 * std::numbers::pi * 261.63 * t) +
+                                             std::sin(2 * std::numbers::pi * 329.63 * t) +
+                                             std::sin(2 * std::numbers::pi * 392.0 * t)));
+    }
+    audio::AnalysisOptions o;
+    o.tracker = audio::Tracker::Net;
+    for (const auto* x : {&noise, &chord}) {
+        const auto a = audio::analyze_samples(x->data(), x->size(), rate, o, "beatless.wav");
+        EXPECT_FALSE(a.grid.tempo) << (x == &noise ? "noise" : "chord");
+        EXPECT_TRUE(a.grid.beats.empty());
     }
 }

@@ -84,34 +84,69 @@ def main():
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     ap.add_argument('--bin', default=os.path.join(root, 'build', 'choreoseg'))
     ap.add_argument('--data', default=os.path.join(root, '..', 'shared', 'data'))
-    ap.add_argument('--models', required=True, help='pattern with {k}, e.g. build/beatnet/fold{k}.bin')
+    ap.add_argument('--models', default='build/beatnet/fold{k}.bin', help='pattern with {k}, e.g. build/beatnet/fold{k}.bin')
     ap.add_argument('--in-fold', help='final model trained on all folds: scored on the same clips')
     ap.add_argument('--dsp', action='store_true', help='also score --tracker choreoseg')
     ap.add_argument('--per-clip', help='write per-clip results (TSV) here')
+    ap.add_argument('--folds', default='0,1,2,3,4', help='score only the clips of these folds')
+    ap.add_argument('--per-fold-genre', type=int,
+                    help='score only the first N clips (ids ascending) of each genre in each fold')
+    ap.add_argument('--no-net', action='store_true', help='skip the out-of-fold net run')
+    ap.add_argument('--summarize', nargs='+', metavar='TSV',
+                    help='only print the tables of earlier --per-clip files (merged)')
     args = ap.parse_args()
-    clips = dataset.gtzan_clips(args.data)
-    runs = [('net (out of fold)', lambda c: ['--tracker', 'net', '--beat-model', args.models.format(k=c['fold'])])]
+    if args.summarize:
+        return print_table(read_tsv(args.summarize))
+    folds = {int(k) for k in args.folds.split(',')}
+    clips = [c for c in dataset.gtzan_clips(args.data) if c['fold'] in folds]
+    if args.per_fold_genre:
+        rank = {}
+        keep = []
+        for c in clips:  # sorted by id, so ranks follow the ids
+            k = (c['genre'], c['fold'])
+            rank[k] = rank.get(k, 0) + 1
+            if rank[k] <= args.per_fold_genre:
+                keep.append(c)
+        clips = keep
+    runs = [] if args.no_net else [
+        ('net (out of fold)', lambda c: ['--tracker', 'net', '--beat-model', args.models.format(k=c['fold'])])]
     if args.in_fold:
         runs.append(('net (in fold)', lambda c: ['--tracker', 'net', '--beat-model', args.in_fold]))
     if args.dsp:
         runs.append(('dsp (choreoseg)', lambda c: ['--tracker', 'choreoseg']))
     results = []
+    out = open(args.per_clip, 'w') if args.per_clip else None
+    if out:
+        out.write('tracker\tid\tgenre\tfold\tF\tDbF\tAcc1\tAcc2\tnobeat\tbpm\tref_bpm\n')
     for name, extra in runs:
         rows = []
         for c in clips:
             r = score(c, run(args.bin, c['audio'], extra(c)))
             r.update(id=c['id'], genre=c['genre'], fold=c['fold'], ref_bpm=c['bpm'])
             rows.append(r)
+            if out:
+                out.write(f"{name}\t{r['id']}\t{r['genre']}\t{r['fold']}\t{r['F']:.4f}\t"
+                          f"{r.get('DbF', float('nan')):.4f}\t{r['Acc1']:.0f}\t{r['Acc2']:.0f}\t"
+                          f"{r['nobeat']:.0f}\t{r['bpm']}\t{r['ref_bpm']}\n")
+                out.flush()
         results.append((name, rows))
     print_table(results)
-    if args.per_clip:
-        with open(args.per_clip, 'w') as f:
-            f.write('tracker\tid\tfold\tF\tDbF\tAcc1\tAcc2\tbpm\tref_bpm\n')
-            for name, rows in results:
-                for r in rows:
-                    f.write(f"{name}\t{r['id']}\t{r['fold']}\t{r['F']:.3f}\t{r.get('DbF', float('nan')):.3f}\t"
-                            f"{r['Acc1']:.0f}\t{r['Acc2']:.0f}\t{r['bpm']}\t{r['ref_bpm']}\n")
 
+
+def read_tsv(paths):
+    """Per-clip rows of earlier runs, grouped by tracker in first-seen order."""
+    by = {}
+    for p in paths:
+        with open(p) as f:
+            head = f.readline().rstrip('\n').split('\t')
+            for line in f:
+                r = dict(zip(head, line.rstrip('\n').split('\t')))
+                row = dict(genre=r['genre'], id=r['id'])
+                for c in COLS:
+                    if r[c] != 'nan':
+                        row[c] = float(r[c])
+                by.setdefault(r['tracker'], []).append(row)
+    return list(by.items())
 
 if __name__ == '__main__':
     main()

@@ -112,7 +112,9 @@ def main():
     ap.add_argument('--cache', default=os.path.join(root, 'build', 'beatnet', 'features'))
     ap.add_argument('--corpus', default=os.path.join(root, 'build', 'beatnet', 'corpus'))
     ap.add_argument('--fold', required=True, help='0..4 (train on the other folds) or all')
-    ap.add_argument('--epochs', type=int, default=15)
+    ap.add_argument('--epochs', type=int, default=20)
+    ap.add_argument('--downbeat-weight', type=float, default=2.0,
+                    help='loss weight of the downbeat output (its positives are 3-4x rarer)')
     ap.add_argument('--batch', type=int, default=16)
     ap.add_argument('--lr', type=float, default=3e-3)
     ap.add_argument('--channels', type=int, default=16)
@@ -137,8 +139,9 @@ def main():
     largest = max(sizes.values())
     pool = [i for i, c in enumerate(train)
             for _ in range(min(MAX_REPEAT, max(1, round(math.sqrt(largest / sizes[c['genre']])))))]
-    model.mean.copy_(input_stats(train)[0])
-    model.std.copy_(input_stats(train)[1])
+    mean, std = input_stats(train)
+    model.mean.copy_(mean)
+    model.std.copy_(std)
     opt = torch.optim.Adam(model.parameters(), lr=args.lr)
     steps = args.epochs * math.ceil(len(pool) / args.batch)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=args.lr, total_steps=steps)
@@ -149,7 +152,8 @@ def main():
         total = 0.0
         for s in range(0, len(order), args.batch):
             X, Y, M = batch([augment(train[i], rng) for i in order[s:s + args.batch]])
-            loss = (F.binary_cross_entropy_with_logits(model(X), Y, reduction='none') * M).sum() / M.sum()
+            W = M * torch.tensor([1.0, args.downbeat_weight])[None, :, None]
+            loss = (F.binary_cross_entropy_with_logits(model(X), Y, reduction='none') * W).sum() / M.sum()
             opt.zero_grad()
             loss.backward()
             opt.step()
@@ -160,8 +164,11 @@ def main():
     model.eval()
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     model.save(args.out)
-    prov = dict(weights=os.path.basename(args.out), fold=args.fold, seed=args.seed, epochs=args.epochs,
-                batch=args.batch, lr=args.lr, channels=args.channels, dilations=args.dilations,
+    commit = __import__('subprocess').run(['git', '-C', root, 'rev-parse', 'HEAD'], text=True,
+                                          stdout=__import__('subprocess').PIPE).stdout.strip()
+    prov = dict(weights=os.path.basename(args.out), code_commit=commit, fold=args.fold, seed=args.seed,
+                epochs=args.epochs,
+                batch=args.batch, lr=args.lr, downbeat_weight=args.downbeat_weight, channels=args.channels, dilations=args.dilations,
                 crop_frames=CROP_FRAMES, max_repeat=MAX_REPEAT, clips_per_epoch=len(pool),
                 parameters=sum(p.numel() for p in model.parameters()),
                 train_clips=len(train), train_genres=sorted({c['genre'] for c in train}),
