@@ -24,6 +24,7 @@ struct BeatsOptions {
     std::string output;
     std::string format;  // empty: text on a terminal, json otherwise
     std::string tracker = "choreoseg";
+    std::string beat_model;  // --tracker net: weights file instead of the shipped ones
     double min_bpm = 60, max_bpm = 200;
     std::optional<double> bpm, check_bpm, first_downbeat;
     std::optional<int> meter;
@@ -82,7 +83,12 @@ int run_beats(const BeatsOptions& o) {
     ao.bpm = o.bpm;
     ao.meter = o.meter;
     ao.first_downbeat_s = o.first_downbeat;
-    ao.tracker = o.tracker == "aubio" ? audio::Tracker::Aubio : audio::Tracker::Choreoseg;
+    ao.tracker = o.tracker == "aubio" ? audio::Tracker::Aubio
+                 : o.tracker == "net" ? audio::Tracker::Net
+                                      : audio::Tracker::Choreoseg;
+    ao.beat_model = o.beat_model;
+    if (!o.beat_model.empty() && o.tracker != "net")
+        throw CLI::ValidationError("--beat-model", "needs --tracker net");
     if (o.min_bpm >= o.max_bpm) throw CLI::ValidationError("--min-bpm", "must be below --max-bpm");
     audio::AudioAnalysis a;
     try {
@@ -154,8 +160,11 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
            "default text on a terminal, json otherwise")
         ->check(CLI::IsMember({"json", "text", "beats", "labels"}));
     cmd->add_option("--tracker", opts->tracker,
-                    "Beat tracker: choreoseg (default) or aubio (reference)")
-        ->check(CLI::IsMember({"choreoseg", "aubio"}));
+                    "Beat tracker: choreoseg (default), net (learned activation) or aubio "
+                    "(reference)")
+        ->check(CLI::IsMember({"choreoseg", "net", "aubio"}));
+    cmd->add_option("--beat-model", opts->beat_model,
+                    "--tracker net: weights file to use instead of the shipped model");
     cmd->add_option("--min-bpm", opts->min_bpm, "Slowest tempo considered (default 60)")
         ->check(number_in(10.0, 1000.0));
     cmd->add_option("--max-bpm", opts->max_bpm, "Fastest tempo considered (default 200)")
