@@ -11,6 +11,7 @@ const char* source_name(BoundarySource s) {
         case BoundarySource::FourBeats: return "four_beats";
         case BoundarySource::MotionBeat: return "motion_beat";
         case BoundarySource::Repetition: return "repetition";
+        case BoundarySource::BarLine: return "bar_line";
     }
     return "unknown";
 }

@@ -12,6 +12,7 @@ SegmentParams paper_params(SegmentParams p) {
     p.off_bar_min_cues = 1;
     p.repetition_threshold = 2.0;  // off: the paper has no repetition cue
     p.repetition_gates_cues = false;
+    p.learned_decision = false;  // the paper decides by its rules
     return p;
 }
 

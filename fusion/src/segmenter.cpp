@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "choreoseg/fusion/boundary_features.h"
+#include "choreoseg/fusion/boundary_model.h"
 #include "choreoseg/fusion/refiner.h"
 #include "choreoseg/fusion/repetition_cue.h"
 
@@ -74,9 +76,65 @@ void apply_footstep_interval_rule(std::vector<Candidate>& c, const audio::BeatGr
     remove_inside_stretches(c, stretches);
 }
 
-// repetition_change receives the repetition cue's evidence per grid beat when it runs.
+// The learned decision labels a bar line it accepted with the repetition cue as its reason when
+// the change there reaches this: the hand-set rule's threshold, for output that reads alike.
+constexpr double kRepetitionReasonMin = 0.35;
+
+// Where a single cue at (time, beat) ends up after okada's move onto a bar line.
+std::optional<std::size_t> moved_beat(const audio::BeatGrid& grid, double audio_time_s,
+                                      std::optional<std::size_t> beat, const SegmentParams& p) {
+    std::vector<Candidate> one{{audio_time_s, beat, {BoundarySource::Symmetry}}};
+    move_to_downbeats(one, grid, p.downbeat_window_beats);
+    return one.front().beat;
+}
+
+// The learned decision (boundary_model.h) over okada's refined cues `c`.
+std::vector<Candidate> learned_decision(const audio::BeatGrid& grid, const motion::MotionCandidates& mc,
+                                        const Timeline& tl, const SegmentParams& p,
+                                        const std::vector<Candidate>& c,
+                                        const std::vector<Candidate>& footsteps, Segmentation& out) {
+    BoundaryEvidence ev;
+    ev.cues = c;
+    for (const auto& s : mc.symmetry) {
+        const double t = tl.audio_time_s(s.frame);
+        const auto b = snap_beat(grid, t, p.snap_window_beats);
+        if (!b) continue;  // as okada drops it
+        if (const auto m = moved_beat(grid, grid.beats[*b], b, p)) ev.symmetry.emplace_back(*m, s.theta_dif_deg);
+    }
+    std::vector<double> times;
+    for (const Candidate& f : footsteps) times.push_back(f.audio_time_s);
+    for (const auto& s : equal_interval_stretches(grid, times, p.footstep_interval_tolerance_beats,
+                                                  p.footstep_min_equal_intervals,
+                                                  p.footstep_stretch_includes_first_step)) {
+        if (!s.starts_with_lift) continue;
+        const auto b = snap_beat(grid, s.start_s, p.snap_window_beats);
+        if (const auto m = moved_beat(grid, b ? grid.beats[*b] : s.start_s, b, p)) ev.stretch_start_beats.push_back(*m);
+    }
+    if (mc.shape.frame_count() >= 2) {
+        ev.repetition = repetition_by_beat(grid, mc.shape, tl, p.repetition);
+        out.repetition_change = ev.repetition;
+    }
+    out.candidates = boundary_candidates(grid, tl, mc.shape, ev);
+    decide_boundaries(out.candidates, p.boundary_model,
+                      {p.min_confidence, p.boundaries, p.min_segment_beats, grid.meter});
+    std::vector<Candidate> kept;
+    for (const BoundaryCandidate& x : out.candidates) {
+        if (!x.accepted) continue;
+        Candidate k{x.audio_time_s, x.beat, x.sources};
+        const double rep = x.features[static_cast<std::size_t>(BoundaryFeature::Repetition)];
+        if (rep >= kRepetitionReasonMin && !has_source(k, BoundarySource::EightCount))
+            k.sources.push_back(BoundarySource::Repetition);
+        if (k.sources.empty()) k.sources.push_back(BoundarySource::BarLine);
+        kept.push_back(std::move(k));
+    }
+    return kept;
+}
+
+// `out` receives the repetition cue's evidence per grid beat when it runs, and the learned
+// decision's candidates.
 std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCandidates& mc,
-                             const Timeline& tl, const SegmentParams& p, std::vector<double>& repetition_change) {
+                             const Timeline& tl, const SegmentParams& p, Segmentation& out) {
+    std::vector<double>& repetition_change = out.repetition_change;
     std::vector<Candidate> c = eight_counts(grid);
     append(c, snap_candidates(grid, audio_times(mc.symmetry, tl), BoundarySource::Symmetry,
                               p.snap_window_beats, Unsnapped::Drop));
@@ -86,6 +144,7 @@ std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCa
     apply_footstep_interval_rule(c, grid, footsteps, p);
     move_to_downbeats(c, grid, p.downbeat_window_beats);
     if (p.drop_unsnapped_footsteps) std::erase_if(c, [](const Candidate& x) { return !x.beat; });
+    if (p.learned_decision) return learned_decision(grid, mc, tl, p, c, footsteps, out);
     if (p.repetition_threshold <= 1.0 && mc.shape.frame_count() >= 2) {
         repetition_change = repetition_by_beat(grid, mc.shape, tl, p.repetition);
         apply_repetition_cue(c, grid, repetition_change, p.repetition_threshold, p.repetition_gates_cues);
@@ -118,10 +177,10 @@ Segmentation segment(const audio::BeatGrid& grid, const motion::MotionCandidates
     Segmentation s;
     switch (method) {
         case Method::Okada:
-            c = okada(grid, mc, tl, params, s.repetition_change);
+            c = okada(grid, mc, tl, params, s);
             break;
         case Method::OkadaPaper:
-            c = okada(grid, mc, tl, paper_params(params), s.repetition_change);
+            c = okada(grid, mc, tl, paper_params(params), s);
             break;
         case Method::Beats8:
             c = eight_counts(grid);
@@ -147,6 +206,9 @@ Segmentation segment(const audio::BeatGrid& grid, const motion::MotionCandidates
             break;
     }
     s.boundaries = to_boundaries(c, tl);
+    for (Boundary& b : s.boundaries)  // the learned decision's probability, where it decided
+        for (const BoundaryCandidate& x : s.candidates)
+            if (x.accepted && b.beat && x.beat == *b.beat) b.confidence = x.probability;
     s.segments = make_segments(s.boundaries, tl, grid);
     return s;
 }

@@ -72,13 +72,16 @@ TEST(RepetitionCue, ReadsTheChangeAtTheGridBeatsOnTheMocapClock) {
 }
 
 // End to end through segment(): the edges of the repeated figures are beats 4, 16 and 20. 16 is
-// an 8-count anyway; okada adds 4 and 20, the mid-8-count bar lines, and the paper's rules do not.
-TEST(RepetitionCue, OkadaCutsAtTheEdgesOfRepeatedFiguresAndThePaperDoesNot) {
+// an 8-count anyway; okada's hand-set rules add 4 and 20, the mid-8-count bar lines, and the
+// paper's rules do not.
+TEST(RepetitionCue, OkadaRulesCutAtTheEdgesOfRepeatedFiguresAndThePaperDoesNot) {
     const auto g = test::grid_120(40);
     auto mc = test::empty_candidates(1201);
     mc.shape = test::figure_sequence("ABCADB", 4, 50);  // 24 beats from audio 0 s
     const fusion::Timeline tl{100.0, mc.shape.frame_count(), 0.0};
-    const auto okada = fusion::segment(g, mc, tl, fusion::Method::Okada);
+    fusion::SegmentParams rules;
+    rules.learned_decision = false;
+    const auto okada = fusion::segment(g, mc, tl, fusion::Method::Okada, rules);
     std::vector<std::size_t> repetition;
     for (const auto& b : okada.boundaries)
         if (test::has(b, BoundarySource::Repetition)) repetition.push_back(*b.beat);

@@ -22,6 +22,13 @@ struct Dance {
     fusion::Timeline tl{100.0, 1601, 0.0};
 };
 
+// okada with the hand-set rules instead of the learned decision: what these tests pin down.
+fusion::SegmentParams rules() {
+    fusion::SegmentParams p;
+    p.learned_decision = false;
+    return p;
+}
+
 void add_steps(motion::MotionCandidates& mc, double from_beat, double to_beat, double every_beats) {
     for (double b = from_beat; b <= to_beat + 1e-9; b += every_beats)
         mc.footsteps.push_back(
@@ -78,7 +85,7 @@ TEST(Segment, FootstepIntervalRuleRemovesCandidatesInsideAnEvenStretch) {
     add_steps(d.mc, 22.0, 30.0, 2.0);  // then one every two beats
     d.mc.symmetry.push_back({frame_at_beat(12.0), true, 2.0});  // inside the first stretch: removed
     d.mc.symmetry.push_back({frame_at_beat(4.0), true, 2.0});   // outside any stretch: stays
-    fusion::SegmentParams p;
+    fusion::SegmentParams p = rules();
     p.footstep_stretch_includes_first_step = false;  // the stretch starts at its first landing
     const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper, p);
     // 8, 16, 24 are 8-counts (kept); 20 is where the step rhythm changes (the first stretch
@@ -106,10 +113,10 @@ TEST(Segment, OkadaDropsOneCountSegmentsThatThePaperKeeps) {
     const auto paper = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
     EXPECT_EQ(test::beat_indices(paper.boundaries),
               (std::vector<std::size_t>{0, 8, 9, 12, 16, 24, 32}));
-    const auto ours = fusion::segment(d.grid, d.mc, d.tl, Method::Okada);
+    const auto ours = fusion::segment(d.grid, d.mc, d.tl, Method::Okada, rules());
     EXPECT_EQ(test::beat_indices(ours.boundaries),
               (std::vector<std::size_t>{0, 8, 12, 16, 24, 32}));
-    fusion::SegmentParams p;
+    fusion::SegmentParams p = rules();
     p.min_segment_beats = 0.0;
     p.downbeat_window_beats = 0.0;
     EXPECT_EQ(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, p).boundaries.size(), 7u);
@@ -122,7 +129,7 @@ TEST(Segment, OkadaMovesCuesWithinABeatOfADownbeatOntoIt) {
     d.mc.footsteps.push_back(
         {frame_at_beat(27.1), motion::Side::Right});            // snaps to 27, a beat before 28
     d.mc.symmetry.push_back({frame_at_beat(10.0), true, 2.0});  // mid-bar: stays
-    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Okada);
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Okada, rules());
     EXPECT_EQ(test::beat_indices(s.boundaries),
               (std::vector<std::size_t>{0, 8, 10, 16, 20, 24, 28, 32}));
     EXPECT_TRUE(test::has(s.boundaries[4], BoundarySource::Footstep));
@@ -169,7 +176,7 @@ TEST(Segment, OffsetMovesTheGridOverTheTake) {
 TEST(Segment, SegmentsTileTheTake) {
     Dance d;
     d.mc.footsteps.push_back({frame_at_beat(3.4), motion::Side::Left});
-    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Okada);
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, Method::Okada, rules());
     ASSERT_FALSE(s.segments.empty());
     EXPECT_EQ(s.segments.front().start_frame, 0u);
     EXPECT_EQ(s.segments.back().end_frame, 1600u);
@@ -180,10 +187,10 @@ TEST(Segment, SegmentsTileTheTake) {
 TEST(Segment, RejectsAnInvalidGridOrAnEmptyTake) {
     Dance d;
     d.grid.eight_count_indices.push_back(1);  // not a downbeat
-    EXPECT_THROW(fusion::segment(d.grid, d.mc, d.tl, Method::Okada), std::invalid_argument);
+    EXPECT_THROW(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, rules()), std::invalid_argument);
     Dance e;
     e.tl.frame_count = 0;
-    EXPECT_THROW(fusion::segment(e.grid, e.mc, e.tl, Method::Okada), std::invalid_argument);
+    EXPECT_THROW(fusion::segment(e.grid, e.mc, e.tl, Method::Okada, rules()), std::invalid_argument);
 }
 
 TEST(Method, NamesRoundTrip) {
@@ -196,13 +203,13 @@ TEST(Method, NamesRoundTrip) {
 TEST(Segment, OkadaDropsFootstepsThatFoundNoBeatSoSegmentsAreWholeBeats) {
     Dance d;
     d.mc.footsteps.push_back({frame_at_beat(10.5), motion::Side::Left});  // off-beat, mid-bar
-    const auto ours = fusion::segment(d.grid, d.mc, d.tl, Method::Okada);
+    const auto ours = fusion::segment(d.grid, d.mc, d.tl, Method::Okada, rules());
     EXPECT_EQ(test::beat_indices(ours.boundaries), (std::vector<std::size_t>{0, 8, 16, 24, 32}));
     for (const auto& s : ours.segments) EXPECT_DOUBLE_EQ(s.beats, std::round(s.beats));
     const auto paper = fusion::segment(d.grid, d.mc, d.tl, Method::OkadaPaper);
     EXPECT_EQ(test::beat_indices(paper.boundaries),
               (std::vector<std::size_t>{0, 8, kNoBeat, 16, 24, 32}));
-    fusion::SegmentParams keep;
+    fusion::SegmentParams keep = rules();
     keep.drop_unsnapped_footsteps = false;
     EXPECT_EQ(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, keep).boundaries.size(), 6u);
 }
@@ -212,7 +219,7 @@ TEST(Segment, MinCuesTwoKeepsOnlyBoundariesWhereCuesAgree) {
     d.mc.symmetry.push_back({frame_at_beat(10.0), true, 2.0});
     d.mc.footsteps.push_back({frame_at_beat(10.0), motion::Side::Left});  // agrees with symmetry
     d.mc.symmetry.push_back({frame_at_beat(26.0), true, 2.0});            // alone
-    fusion::SegmentParams p;
+    fusion::SegmentParams p = rules();
     EXPECT_EQ(test::beat_indices(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, p).boundaries),
               (std::vector<std::size_t>{0, 8, 10, 16, 24, 26, 32}));
     p.min_cues = 2;
@@ -226,7 +233,7 @@ TEST(Segment, OffBarMinCuesTwoDropsLoneCuesOffTheBarLinesOnly) {
     d.mc.footsteps.push_back({frame_at_beat(10.0), motion::Side::Left});  // off the bar, agreeing
     d.mc.symmetry.push_back({frame_at_beat(20.0), true, 2.0});            // on a bar line, alone
     d.mc.symmetry.push_back({frame_at_beat(26.0), true, 2.0});            // off the bar, alone
-    fusion::SegmentParams p;
+    fusion::SegmentParams p = rules();
     EXPECT_EQ(test::beat_indices(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, p).boundaries),
               (std::vector<std::size_t>{0, 8, 10, 16, 20, 24, 26, 32}));
     p.off_bar_min_cues = 2;

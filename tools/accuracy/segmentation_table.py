@@ -21,9 +21,16 @@ Precision / recall / F1 with one-to-one matching at +-0.5 beat (of the annotatio
 
 The waltz (W_1) is 3/4 and is reported apart from the 4/4 mean.
 
+`--lodo` (the headline of docs/segmentation-accuracy.md): all 17 dances of the shared subset
+(7 in 4/4, 10 waltzes) on the annotation grid. For each dance, okada's boundary model is fitted on
+the other 16 (tools/train/fit_boundary_model.py, its own hyperparameters by a nested
+leave-one-dance-out) and scored on the held-out one; beside it the shipped model (fitted on all,
+in-fold), the hand-set rules (`--learned-decision false`), okada-paper, beats4 and beats8, and
+the generated sample as a sanity check.
+
 Usage: /usr/bin/python3 tools/accuracy/segmentation_table.py [--bin build/choreoseg]
        [--data DIR (default: ../shared/data beside the checkout)] [--markdown] [--extra "--min-segment-beats 2 ..."]
-       [--sync span|25fps] [--diagnose] [--perfume]
+       [--sync span|25fps] [--diagnose] [--perfume] [--lodo]
 """
 import argparse
 import json
@@ -262,6 +269,78 @@ def perfume(args):
         print("| " + " | ".join(cells) + " |" if args.markdown else sep.join(cells))
 
 
+def lodo(args):
+    """Leave-one-dance-out over the 17 shared dances (see the module docstring)."""
+    import numpy as np
+    here = os.path.dirname(os.path.abspath(__file__))
+    sys.path.insert(0, os.path.join(here, "..", "train"))
+    import fit_boundary_model as fbm
+    tmp = tempfile.mkdtemp(prefix="choreoseg-lodo-")
+    dances = fbm.load_all(args.bin, args.data, tmp)
+    extra = args.extra.split()
+    runs = [("okada, shipped (in-fold)", ["--method", "okada"]),
+            ("okada, rules", ["--method", "okada", "--learned-decision", "false"]),
+            ("okada-paper", ["--method", "okada-paper"]), ("beats4", ["--method", "beats4"]),
+            ("beats8", ["--method", "beats8"])]
+    rows, folds = {}, []
+    for d in dances:
+        tol = 0.5 * d["period"]
+        others = [o for o in dances if o is not d]
+        model = fbm.fit(others)
+        mj = fbm.model_json(model, "lodo-without-" + d["name"])
+        path = os.path.join(tmp, d["name"] + ".model.json")
+        json.dump(mj, open(path, "w"))
+        out = os.path.join(tmp, d["name"] + ".lodo.json")
+        run([args.bin, "segment"] + d["segment_args"] + ["--boundary-model", path, "-o", out] + extra)
+        pred = [b["audio_time_s"] for b in json.load(open(out))["boundaries"]]
+        # The fit's decoder must be the C++ one, or the inner choice optimised something else.
+        mirror = fbm.decode(d, model["w"], model["threshold"])
+        if len(mirror) != len(pred) or any(abs(a - b) > 1e-6 for a, b in zip(mirror, pred)):
+            print(f"warning: {d['name']}: the fit's decoder and the C++ disagree "
+                  f"({len(mirror)} vs {len(pred)} boundaries)", file=sys.stderr)
+        rows[(d["name"], "okada, leave-one-dance-out")] = score(d["truth"], pred, tol)
+        folds.append((d["name"], model["lambda"], model["threshold"], len(pred), len(d["truth"])))
+        for name, flags in runs:
+            out = os.path.join(tmp, f"{d['name']}.{name}.json")
+            run([args.bin, "segment"] + d["segment_args"] + flags + ["-o", out] + extra)
+            pred = [b["audio_time_s"] for b in json.load(open(out))["boundaries"]]
+            rows[(d["name"], name)] = score(d["truth"], pred, tol)
+        print(f"# {d['name']}: L2 {model['lambda']:g}, threshold {model['threshold']:g}, "
+              f"{len(pred)} boundaries for {len(d['truth'])} truth", file=sys.stderr)
+    names = ["okada, leave-one-dance-out"] + [n for n, _ in runs]
+    md = args.markdown
+    print("| dance | " + " | ".join(names) + " |" if md else "dance  " + "  ".join(names))
+    if md:
+        print("|---" * (len(names) + 1) + "|")
+    for d in dances:
+        cells = [d["name"][6:]] + [f"{rows[(d['name'], n)][2]:.3f}" for n in names]
+        print("| " + " | ".join(cells) + " |" if md else "  ".join(cells))
+    for meter, label in ((4, "4/4 mean (7)"), (3, "waltz mean (10)")):
+        sel = [d for d in dances if d["meter"] == meter]
+        cells = [f"**{label}**" if md else label]
+        for n in names:
+            f = [rows[(d["name"], n)][2] for d in sel]
+            p = [rows[(d["name"], n)][0] for d in sel]
+            r = [rows[(d["name"], n)][1] for d in sel]
+            cells.append(f"{np.mean(f):.3f} (P {np.mean(p):.2f} R {np.mean(r):.2f})")
+        print("| " + " | ".join(cells) + " |" if md else "  ".join(cells))
+    print("\nFolds (held-out dance: L2, threshold chosen on the other 16):",
+          ", ".join(f"{n[6:]} {l:g}/{t:g}" for n, l, t, _, _ in folds))
+    # The generated sample, with the shipped model: its own truth grid and the heard grid.
+    sample = os.path.join(here, "..", "..", "data", "sample")
+    tj = json.load(open(os.path.join(sample, "truth.json")))
+    truth = [b["audio_time_s"] for b in tj["boundaries"]]
+    period = 60.0 / tj["tempo"]["bpm"]
+    cells = []
+    for src in (["--grid", os.path.join(sample, "truth.json")], ["--audio", os.path.join(sample, "song.wav")]):
+        out = os.path.join(tmp, "sample.json")
+        run([args.bin, "segment", os.path.join(sample, "dance.bvh"), "--offset", str(tj["offset_s"]), "-o", out]
+            + src + extra)
+        pred = [b["audio_time_s"] for b in json.load(open(out))["boundaries"]]
+        cells.append("%.2f/%.2f/%.2f" % score(truth, pred, 0.5 * period))
+    print(f"Generated sample, okada (shipped model) P/R/F: truth grid {cells[0]}, heard grid {cells[1]}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     here = os.path.dirname(os.path.abspath(__file__))
@@ -279,7 +358,11 @@ def main():
                          "25fps: the third-party loader's (start + k)/25 s (waltz still spans)")
     ap.add_argument("--perfume", action="store_true",
                     help="print boundary counts and inter-dancer agreement on Perfume instead")
+    ap.add_argument("--lodo", action="store_true",
+                    help="leave-one-dance-out over the 17 shared dances (annotation grid), instead")
     args = ap.parse_args()
+    if args.lodo:
+        return lodo(args)
     if args.perfume:
         return perfume(args)
     dwm = os.path.join(args.data, "dance_with_melody")

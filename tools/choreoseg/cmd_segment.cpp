@@ -19,6 +19,7 @@ struct SegmentOptions {
     std::string output;
     std::string format = "json";
     std::string clips_dir;
+    bool candidates = false;
 };
 
 void write_clips(const SegmentOptions& o, const motion::LoadedMocap& m,
@@ -45,7 +46,8 @@ void write_clips(const SegmentOptions& o, const motion::LoadedMocap& m,
 }
 
 int run(const SegmentOptions& o) {
-    const SegmentRun r = run_segment_pipeline(o.request);
+    SegmentRun r = run_segment_pipeline(o.request);
+    r.report.include_candidates = o.candidates;
     std::string out;
     if (o.format == "csv")
         out = segments_csv(r.report);
@@ -68,6 +70,8 @@ void add_segment_command(CLI::App& app, CommandRunner& selected) {
         ->check(CLI::IsMember({"json", "csv", "labels"}))
         ->capture_default_str();
     cmd->add_option("--clips", o->clips_dir, "Write each segment as its own BVH into this directory");
+    cmd->add_flag("--boundary-candidates", o->candidates,
+                  "JSON: also list every candidate okada weighed, with its features (for fitting the model)");
     add_segment_request_options(cmd, o->request);
     cmd->callback([o, &selected] { selected = [o] { return run(*o); }; });
 }

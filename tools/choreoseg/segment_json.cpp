@@ -53,7 +53,8 @@ json report_to_json(const SegmentReport& r) {
                       {"audio_time_s", b.audio_time_s},
                       {"frame", b.frame},
                       {"beat", optional_index(b.beat)},
-                      {"sources", src}});
+                      {"sources", src},
+                      {"confidence", b.confidence ? json(*b.confidence) : json(nullptr)}});
     }
     j["boundaries"] = bs;
     json segs = json::array();
@@ -72,6 +73,23 @@ json report_to_json(const SegmentReport& r) {
         json rc = json::array();
         for (double v : r.segmentation.repetition_change) rc.push_back(v < 0.0 ? json(nullptr) : json(v));
         j["repetition_change"] = rc;
+    }
+    if (r.include_candidates) {
+        // Every candidate the learned decision weighed, with the features it saw: what
+        // tools/train/fit_boundary_model.py fits on.
+        json cs = json::array();
+        const auto& names = fusion::boundary_feature_names();
+        for (const auto& c : r.segmentation.candidates) {
+            json f;
+            for (std::size_t i = 0; i < names.size(); ++i) f[std::string(names[i])] = c.features[i];
+            cs.push_back({{"beat", c.beat},
+                          {"audio_time_s", c.audio_time_s},
+                          {"features", f},
+                          {"beats_since_boundary", c.beats_since_boundary},
+                          {"probability", c.probability},
+                          {"accepted", c.accepted}});
+        }
+        j["boundary_candidates"] = cs;
     }
     return j;
 }

@@ -29,6 +29,7 @@ struct SegmentReport {
     std::string method;
     nlohmann::json parameters;
     fusion::Segmentation segmentation;
+    bool include_candidates = false;  // `boundary_candidates`: the learned decision's features
 };
 
 nlohmann::json report_to_json(const SegmentReport& r);

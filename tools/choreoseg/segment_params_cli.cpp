@@ -49,6 +49,17 @@ void add_segment_param_options(CLI::App* cmd, fusion::SegmentParams& p) {
     cmd->add_option("--repetition-gates-cues", p.repetition_gates_cues,
                     "okada: symmetry/footstep boundaries off the 8-counts need the repetition change too")
         ->capture_default_str();
+    cmd->add_option("--learned-decision", p.learned_decision,
+                    "okada: decide boundaries with the fitted model (false: the hand-set rules)")
+        ->capture_default_str();
+    cmd->add_option("--min-confidence", p.min_confidence,
+                    "okada: a boundary needs at least this probability (0-1; < 0: the model's threshold)")
+        ->check(CLI::Range(-1.0, 1.0))
+        ->capture_default_str();
+    cmd->add_option("--boundaries", p.boundaries,
+                    "okada: aim for this many boundaries instead of a confidence threshold (0 = off)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
     cmd->add_option("--repetition-similarity-width", p.repetition.similarity_width,
                     "Width of beat similarity, as a fraction of the take's median beat distance")
         ->check(CLI::PositiveNumber)
@@ -78,7 +89,11 @@ nlohmann::json segment_params_json(const fusion::SegmentParams& p) {
             {"repetition_gates_cues", p.repetition_gates_cues},
             {"repetition_similarity_width", p.repetition.similarity_width},
             {"repetition_min_lag_beats", p.repetition.min_lag_beats},
-            {"repetition_samples_per_beat", p.repetition.samples_per_beat}};
+            {"repetition_samples_per_beat", p.repetition.samples_per_beat},
+            {"learned_decision", p.learned_decision},
+            {"min_confidence", p.min_confidence >= 0.0 ? p.min_confidence : p.boundary_model.threshold},
+            {"boundaries", p.boundaries},
+            {"boundary_model", p.boundary_model.name}};
 }
 
 }  // namespace choreoseg::cli

@@ -236,7 +236,14 @@ SegmentRun run_segment_pipeline(const SegmentRequest& r) {
     check_overlap(r, run.music, rep.offset_s, take_s);
 
     const fusion::Timeline tl{run.mocap.motion.fps, run.mocap.motion.frame_count(), rep.offset_s};
-    const auto params = *method == fusion::Method::OkadaPaper ? fusion::paper_params(r.params) : r.params;
+    auto params = *method == fusion::Method::OkadaPaper ? fusion::paper_params(r.params) : r.params;
+    if (!r.boundary_model_file.empty()) {
+        try {
+            params.boundary_model = fusion::read_boundary_model(r.boundary_model_file);
+        } catch (const std::invalid_argument& e) {
+            throw InputError(e.what());
+        }
+    }
     try {
         rep.segmentation = fusion::segment(run.music.grid, run.candidates, tl, *method, params);
     } catch (const std::invalid_argument& e) {
@@ -285,6 +292,8 @@ void add_segment_request_options(CLI::App* cmd, SegmentRequest& r) {
     cmd->add_option("--profile,--body-profile", r.mocap.body_profile,
                     "Body map profile: JSON {\"left_elbow\": \"NAME\", ...} or the built-in dance-with-melody-23");
     add_segment_param_options(cmd, r.params);
+    cmd->add_option("--boundary-model", r.boundary_model_file,
+                    "okada: boundary model JSON from tools/train/fit_boundary_model.py (default: the shipped one)");
 }
 
 }  // namespace choreoseg::cli

@@ -47,6 +47,7 @@ struct SegmentRequest {
     double offset_range_s = 30.0;  // issue 5 default: a take rarely starts later than that
     std::string method = "okada";
     fusion::SegmentParams params;
+    std::string boundary_model_file;  // replaces params.boundary_model when given
     // Prefixes the warnings written to stderr (the audio ends early, ...).
     std::string warning_prefix = "choreoseg segment";
 };

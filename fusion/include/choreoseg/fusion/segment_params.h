@@ -2,6 +2,9 @@
 // Every tunable of the segmentation methods, each a named default with its unit and reason.
 #pragma once
 
+#include <string>
+
+#include "choreoseg/fusion/boundary_model.h"
 #include "choreoseg/motion/repetition.h"
 
 namespace choreoseg::fusion {
@@ -66,6 +69,23 @@ struct SegmentParams {
     bool repetition_gates_cues = true;
 
     motion::RepetitionParams repetition;
+
+    // `okada` decides each candidate boundary with a fitted model (boundary_model.h) that weighs
+    // the cues, the repetition change, pose and speed change, the position in the 8-count and
+    // the phrase, and the beats since the previous boundary. Off: the hand-set rules above
+    // (min_cues, off_bar_min_cues, repetition_threshold, repetition_gates_cues) decide instead.
+    bool learned_decision = true;
+
+    // The learned decision's trade of precision for recall: a boundary needs at least this
+    // probability. Below 0: the model's own threshold (chosen by nested leave-one-dance-out).
+    double min_confidence = -1.0;
+
+    // The learned decision: when above 0, the threshold is set so that this many boundaries
+    // come out (as near as the probabilities allow), instead of min_confidence.
+    int boundaries = 0;
+
+    // The learned decision's weights: the shipped ones unless a model file replaces them.
+    BoundaryModel boundary_model = default_boundary_model();
 };
 
 // The paper's rules exactly, without our additions (`--method okada-paper`).

@@ -9,6 +9,7 @@
 
 #include "choreoseg/audio/beat_grid.h"
 #include "choreoseg/fusion/boundary.h"
+#include "choreoseg/fusion/boundary_features.h"
 #include "choreoseg/fusion/timeline.h"
 
 namespace choreoseg::fusion {
@@ -31,6 +32,9 @@ struct Segmentation {
     // negative outside the take. Empty when the cue did not run (another method, no shape
     // track, or the cue switched off).
     std::vector<double> repetition_change;
+    // The learned decision's candidates with their features and probabilities (what
+    // tools/train/fit_boundary_model.py fits on). Empty for the methods that decide by rules.
+    std::vector<BoundaryCandidate> candidates;
 };
 
 // Cuts the take at the boundaries. A boundary on the last frame starts no segment.

@@ -1,0 +1,275 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Fit the weights of `okada`'s boundary decision (fusion/boundary_model.h) on Dance with Melody.
+
+For every dance of ../shared/data/dance_with_melody (7 in 4/4, 10 waltzes) `choreoseg segment
+--boundary-candidates` runs on the annotation grid (the truth's own constant-tempo grid, the
+clock of SOURCES.md: offset start/25 s, fps = frames * 25 / (end - start)) and lists every
+candidate with the features the C++ computed. A candidate is a positive when a ChoreoNet unit
+starts within half a beat of it.
+
+The model is an L2-regularised logistic regression (Newton's method, deterministic) over those
+features plus two gap features (the bars since the previous boundary: >= 2, < 1; teacher-forced
+from the truth while fitting, the decoder's own boundaries at run time). The L2 strength and the
+decision threshold are chosen by leave-one-dance-out over the dances the fit sees (nested inside
+any outer leave-one-dance-out), maximising the mean F1 of the two meters (each meter's dances
+averaged first, so ten waltzes do not outvote seven 4/4 dances).
+
+Usage: /usr/bin/python3 tools/train/fit_boundary_model.py [--bin build/choreoseg] [--data DIR]
+       [--json model.json] [--header fusion/src/boundary_model_defaults.h]
+"""
+import argparse
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.join(HERE, "..", "..")
+DANCES = [("DANCE_C_2", 4), ("DANCE_C_6", 4), ("DANCE_C_7", 4), ("DANCE_R_2", 4), ("DANCE_R_4", 4),
+          ("DANCE_R_5", 4), ("DANCE_R_6", 4)] + [(f"DANCE_W_{k}", 3) for k in range(1, 11)]
+FEATURES = ["eight_count", "bar_line", "phrase_start", "phrase_last_bar", "symmetry", "symmetry_strength",
+            "footstep_rule", "footstep", "repetition", "pose_change", "speed_change", "triple_meter"]
+LONG_GAP_BARS, SHORT_GAP_BARS = 2.0, 1.0  # as kLongGapBars, kShortGapBars in boundary_model.h
+NO_PREVIOUS_BEATS = 1000.0                # kNoPreviousBoundaryBeats
+MIN_SEGMENT_BEATS = 2.0                   # SegmentParams::min_segment_beats
+# Chosen by the inner leave-one-dance-out. A grid fixed before looking: L2 strengths a decade
+# apart around 1 (features are 0-1 or about 1), thresholds around the even odds.
+LAMBDAS = [0.1, 0.3, 1.0, 3.0, 10.0, 30.0]
+THRESHOLDS = [0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6]
+
+
+def read_cau(path):
+    """(start_pos, end_pos, beat_period_s, truth times) from a derived .cau.csv."""
+    text = open(path).read()
+    start = int(re.search(r"start_pos=(\d+)", text).group(1))
+    end = int(re.search(r"end_pos=(\d+)", text).group(1))
+    period = float(re.search(r"beat_period_s=([0-9.]+)", text).group(1))
+    rows = [l.split(",") for l in text.splitlines() if l and not l.startswith("#")]
+    header, rows = rows[0], rows[1:]
+    s, e = header.index("start_time_s"), header.index("end_time_s")
+    times = [float(r[s]) for r in rows] + [float(rows[-1][e])]
+    return start, end, period, times
+
+
+def annotation_grid(start_s, period, meter, until_s):
+    n = int((until_s - start_s) / period) + 2
+    beats = [round(start_s + k * period, 6) for k in range(n)]
+    return {"tempo": {"bpm": 60.0 / period, "confidence": 1.0}, "meter": meter, "beats": beats,
+            "downbeats": beats[::meter], "eight_counts": beats[::2 * meter], "tracker": "annotation"}
+
+
+def run(cmd):
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("failed: " + " ".join(cmd) + "\n" + r.stderr)
+    return r
+
+
+def score(truth, pred, tol):
+    """One-to-one matching (maximum, by augmenting paths) -> (P, R, F)."""
+    owner = {}
+
+    def augment(t, seen):
+        for p, x in enumerate(pred):
+            if abs(x - truth[t]) <= tol + 1e-9 and p not in seen:
+                seen.add(p)
+                if p not in owner or augment(owner[p], seen):
+                    owner[p] = t
+                    return True
+        return False
+
+    matched = sum(augment(t, set()) for t in range(len(truth)))
+    p = matched / len(pred) if pred else 0.0
+    r = matched / len(truth) if truth else 0.0
+    return p, r, (2 * p * r / (p + r) if p + r else 0.0)
+
+
+def dance_setup(data, dance, meter, tmp):
+    """The clock, grid file and truth of one dance (the protocol of docs/segmentation-accuracy.md)."""
+    dwm = os.path.join(data, "dance_with_melody")
+    start, end, period, truth_all = read_cau(os.path.join(dwm, "derived_cau_boundaries", dance + ".cau.csv"))
+    skel = os.path.join(dwm, dance, "skeletons.json")
+    frames = json.load(open(skel))["length"]
+    offset, fps = start / 25.0, frames * 25.0 / (end - start)
+    hi = offset + (frames - 1) / fps
+    grid = os.path.join(tmp, dance + ".annotation.json")
+    json.dump(annotation_grid(offset, period, meter, hi + 60), open(grid, "w"))
+    truth = [t for t in truth_all if offset - 1e-6 <= t <= hi + 1e-6]
+    args = [skel, "--fps", repr(fps), "--grid", grid, "--offset", repr(offset)]
+    return {"name": dance, "meter": meter, "period": period, "truth": truth, "segment_args": args}
+
+
+def load_candidates(binary, d, tmp, extra=()):
+    out = os.path.join(tmp, d["name"] + ".candidates.json")
+    run([binary, "segment"] + d["segment_args"] + ["--boundary-candidates", "-o", out] + list(extra))
+    j = json.load(open(out))
+    cands = j["boundary_candidates"]
+    d["beats"] = np.array([c["beat"] for c in cands], dtype=float)
+    d["times"] = np.array([c["audio_time_s"] for c in cands])
+    d["X"] = np.array([[c["features"][f] for f in FEATURES] for c in cands], dtype=float)
+    tol = 0.5 * d["period"]
+    d["y"] = np.array([any(abs(t - x) <= tol + 1e-9 for t in d["truth"]) for x in d["times"]], dtype=float)
+    return d
+
+
+def gap_columns(gap_beats, meter):
+    bars = np.asarray(gap_beats, dtype=float) / meter
+    return np.stack([(bars >= LONG_GAP_BARS).astype(float), (bars < SHORT_GAP_BARS).astype(float)], axis=1)
+
+
+def teacher_gaps(d):
+    """Beats since the previous true boundary among the candidates (what the decoder sees when it is right)."""
+    gaps, last = [], None
+    for b, y in zip(d["beats"], d["y"]):
+        gaps.append(NO_PREVIOUS_BEATS if last is None else b - last)
+        if y:
+            last = b
+    return np.array(gaps)
+
+
+def design(d):
+    return np.hstack([d["X"], gap_columns(teacher_gaps(d), d["meter"])])
+
+
+def fit_logistic(X, y, lam):
+    """L2-regularised logistic regression by Newton's method; the bias is not penalised."""
+    A = np.hstack([np.ones((len(X), 1)), X])
+    w = np.zeros(A.shape[1])
+    reg = np.full(A.shape[1], lam)
+    reg[0] = 0.0
+    for _ in range(100):
+        p = 1.0 / (1.0 + np.exp(-A @ w))
+        g = A.T @ (p - y) + reg * w
+        H = (A * (p * (1 - p))[:, None]).T @ A + np.diag(reg) + 1e-9 * np.eye(len(w))
+        step = np.linalg.solve(H, g)
+        w -= step
+        if np.max(np.abs(step)) < 1e-10:
+            break
+    return w
+
+
+def decode(d, w, threshold):
+    """The C++ decision (boundary_model.cpp decide_at), left to right: accepted candidate times."""
+    nf = len(FEATURES)
+    bias, wf, w_long, w_short = w[0], w[1:1 + nf], w[1 + nf], w[2 + nf]
+    last, out = None, []
+    for b, t, x in zip(d["beats"], d["times"], d["X"]):
+        gap = NO_PREVIOUS_BEATS if last is None else b - last
+        bars = gap / d["meter"]
+        z = bias + wf @ x + (w_long if bars >= LONG_GAP_BARS else 0.0) + (w_short if bars < SHORT_GAP_BARS else 0.0)
+        p = 1.0 / (1.0 + math.exp(-z))
+        if p >= threshold and gap >= MIN_SEGMENT_BEATS - 1e-6:
+            out.append(t)
+            last = b
+    return out
+
+
+def dance_f1(d, w, threshold):
+    return score(d["truth"], decode(d, w, threshold), 0.5 * d["period"])[2]
+
+
+def meter_mean(f1_by_dance, dances):
+    by = {}
+    for d in dances:
+        by.setdefault(d["meter"], []).append(f1_by_dance[d["name"]])
+    return float(np.mean([np.mean(v) for v in by.values()]))
+
+
+def fit_fixed(dances, lam):
+    X = np.vstack([design(d) for d in dances])
+    y = np.concatenate([d["y"] for d in dances])
+    return fit_logistic(X, y, lam)
+
+
+def choose_hyper(dances):
+    """(lambda, threshold, inner score) by leave-one-dance-out over `dances`."""
+    best = None
+    for lam in LAMBDAS:
+        f1 = {t: {} for t in THRESHOLDS}
+        for held in dances:
+            w = fit_fixed([d for d in dances if d is not held], lam)
+            for t in THRESHOLDS:
+                f1[t][held["name"]] = dance_f1(held, w, t)
+        for t in THRESHOLDS:
+            s = meter_mean(f1[t], dances)
+            if best is None or s > best[2] + 1e-12:
+                best = (lam, t, s)
+    return best
+
+
+def fit(dances):
+    """The shipped procedure: hyperparameters by LODO over `dances`, then weights on all of them."""
+    lam, thr, inner = choose_hyper(dances)
+    return {"w": fit_fixed(dances, lam), "lambda": lam, "threshold": thr, "inner_score": inner}
+
+
+def model_json(model, name):
+    nf = len(FEATURES)
+    w = model["w"]
+    return {"name": name, "bias": float(w[0]), "weights": {f: float(w[1 + i]) for i, f in enumerate(FEATURES)},
+            "long_gap": float(w[1 + nf]), "short_gap": float(w[2 + nf]), "threshold": model["threshold"],
+            "l2": model["lambda"]}
+
+
+def header_text(mj, provenance):
+    ws = ", ".join(f"{mj['weights'][f]:.6f}" for f in FEATURES)
+    lines = ["// SPDX-License-Identifier: GPL-3.0-or-later",
+             "// Written by tools/train/fit_boundary_model.py --header; do not edit by hand.",
+             "// The shipped weights of okada's boundary decision (boundary_model.h)."]
+    lines += ["// " + l for l in provenance]
+    lines += ["#pragma once", "", "#include <array>", "", '#include "choreoseg/fusion/boundary_features.h"', "",
+              "namespace choreoseg::fusion::defaults {", "",
+              f'inline constexpr const char* kBoundaryModelName = "{mj["name"]}";',
+              f"inline constexpr double kBias = {mj['bias']:.6f};",
+              "// " + ", ".join(FEATURES),
+              f"inline constexpr std::array<double, kBoundaryFeatureCount> kWeights{{{ws}}};",
+              f"inline constexpr double kLongGapWeight = {mj['long_gap']:.6f};",
+              f"inline constexpr double kShortGapWeight = {mj['short_gap']:.6f};",
+              f"inline constexpr double kThreshold = {mj['threshold']:.6f};", "",
+              "}  // namespace choreoseg::fusion::defaults", ""]
+    return "\n".join(lines)
+
+
+def load_all(binary, data, tmp):
+    return [load_candidates(binary, dance_setup(data, n, m, tmp), tmp) for n, m in DANCES]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--bin", default=os.path.join(ROOT, "build", "choreoseg"))
+    ap.add_argument("--data", default=os.path.join(ROOT, "..", "shared", "data"))
+    ap.add_argument("--json", help="write the model fitted on all dances here")
+    ap.add_argument("--header", help="write it as the C++ defaults header here")
+    args = ap.parse_args()
+    if not os.path.isdir(os.path.join(args.data, "dance_with_melody")):
+        sys.exit("no Dance-with-Melody data at " + args.data)
+    tmp = tempfile.mkdtemp(prefix="choreoseg-fit-")
+    dances = load_all(args.bin, args.data, tmp)
+    model = fit(dances)
+    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True,
+                            text=True).stdout.strip() or "unknown"
+    name = f"dwm17-l2{model['lambda']:g}-t{model['threshold']:g}"
+    mj = model_json(model, name)
+    in_fold = {d["name"]: dance_f1(d, model["w"], model["threshold"]) for d in dances}
+    print(json.dumps(mj, indent=2))
+    print(f"inner LODO score (mean of meter means) {model['inner_score']:.3f}; in-fold F1 "
+          + " ".join(f"{k[6:]} {v:.2f}" for k, v in in_fold.items()), file=sys.stderr)
+    if args.json:
+        json.dump(mj, open(args.json, "w"), indent=2)
+    if args.header:
+        prov = [f"Data: Dance with Melody, all 17 dances (7 in 4/4, 10 waltzes), annotation grid; code at {commit}.",
+                f"L2 {model['lambda']:g} and threshold {model['threshold']:g} chosen by leave-one-dance-out over them",
+                f"(mean of the meters' mean F1 {model['inner_score']:.3f}); the out-of-fold figures are in",
+                "docs/segmentation-accuracy.md (tools/accuracy/segmentation_table.py --lodo).",
+                "In-fold F1: " + ", ".join(f"{k[6:]} {v:.2f}" for k, v in in_fold.items()) + "."]
+        open(args.header, "w").write(header_text(mj, prov))
+
+
+if __name__ == "__main__":
+    main()
