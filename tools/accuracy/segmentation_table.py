@@ -30,7 +30,7 @@ the generated sample as a sanity check.
 
 Usage: /usr/bin/python3 tools/accuracy/segmentation_table.py [--bin build/choreoseg]
        [--data DIR (default: ../shared/data beside the checkout)] [--markdown] [--extra "--min-segment-beats 2 ..."]
-       [--sync span|25fps] [--diagnose] [--perfume] [--lodo]
+       [--sync span|25fps] [--diagnose] [--perfume] [--lodo] [--phrases]
 """
 import argparse
 import json
@@ -269,6 +269,9 @@ def perfume(args):
         print("| " + " | ".join(cells) + " |" if args.markdown else sep.join(cells))
 
 
+SWEEP = [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]  # --min-confidence values shown by --lodo
+
+
 def lodo(args):
     """Leave-one-dance-out over the 17 shared dances (see the module docstring)."""
     import numpy as np
@@ -282,7 +285,7 @@ def lodo(args):
             ("okada, rules", ["--method", "okada", "--learned-decision", "false"]),
             ("okada-paper", ["--method", "okada-paper"]), ("beats4", ["--method", "beats4"]),
             ("beats8", ["--method", "beats8"])]
-    rows, folds = {}, []
+    rows, folds, sweep = {}, [], {}
     for d in dances:
         tol = 0.5 * d["period"]
         others = [o for o in dances if o is not d]
@@ -299,6 +302,10 @@ def lodo(args):
             print(f"warning: {d['name']}: the fit's decoder and the C++ disagree "
                   f"({len(mirror)} vs {len(pred)} boundaries)", file=sys.stderr)
         rows[(d["name"], "okada, leave-one-dance-out")] = score(d["truth"], pred, tol)
+        # --min-confidence: the same fold's model at other thresholds (the fit's decoder, which
+        # matches the C++, checked above).
+        for t in SWEEP:
+            sweep[(d["name"], t)] = score(d["truth"], fbm.decode(d, model["w"], t), tol)
         folds.append((d["name"], model["lambda"], model["threshold"], len(pred), len(d["truth"])))
         for name, flags in runs:
             out = os.path.join(tmp, f"{d['name']}.{name}.json")
@@ -324,6 +331,13 @@ def lodo(args):
             r = [rows[(d["name"], n)][1] for d in sel]
             cells.append(f"{np.mean(f):.3f} (P {np.mean(p):.2f} R {np.mean(r):.2f})")
         print("| " + " | ".join(cells) + " |" if md else "  ".join(cells))
+    print("\n--min-confidence (each fold's model, out of fold), mean P/R/F per meter:")
+    for t in SWEEP:
+        cells = []
+        for meter in (4, 3):
+            v = np.array([sweep[(d["name"], t)] for d in dances if d["meter"] == meter]).mean(0)
+            cells.append(f"{meter}/4 {v[0]:.2f}/{v[1]:.2f}/{v[2]:.3f}")
+        print(f"  {t:.2f}: " + ", ".join(cells))
     print("\nFolds (held-out dance: L2, threshold chosen on the other 16):",
           ", ".join(f"{n[6:]} {l:g}/{t:g}" for n, l, t, _, _ in folds))
     # The generated sample, with the shipped model: its own truth grid and the heard grid.
@@ -339,6 +353,60 @@ def lodo(args):
         pred = [b["audio_time_s"] for b in json.load(open(out))["boundaries"]]
         cells.append("%.2f/%.2f/%.2f" % score(truth, pred, 0.5 * period))
     print(f"Generated sample, okada (shipped model) P/R/F: truth grid {cells[0]}, heard grid {cells[1]}")
+
+
+def phrases(args):
+    """Phrase structure in the truth (where the 17 dances' units start within the bar, the 8-count
+    and the 32-count phrase) and how well each boundary feature separates unit starts from the
+    rest at the 8-count and mid-8-count bar lines (AUC per dance, from the C++ features)."""
+    import collections
+    import numpy as np
+    here = os.path.dirname(os.path.abspath(__file__))
+    sys.path.insert(0, os.path.join(here, "..", "train"))
+    import fit_boundary_model as fbm
+    dwm = os.path.join(args.data, "dance_with_melody", "derived_cau_boundaries")
+    by_beat, starts_at, lines_at = collections.Counter(), collections.Counter(), collections.Counter()
+    for name, meter in fbm.DANCES:
+        rows = [l.split(",") for l in open(os.path.join(dwm, name + ".cau.csv")) if l[0] not in "#i"]
+        sb = [int(r[3]) for r in rows]
+        total = sb[-1] + int(rows[-1][2])
+        for b in sb:
+            by_beat[(meter, b % meter)] += 1
+        for b in range(0, total, meter):
+            k = (b // meter) % 8  # bar in the 32-count phrase (8 bars of 4, or 8 bars of 3)
+            starts_at[(meter, k)] += b in set(sb)
+            lines_at[(meter, k)] += 1
+    for meter in (4, 3):
+        n = sum(v for (m, _), v in by_beat.items() if m == meter)
+        cells = ", ".join(f"beat {k + 1}: {by_beat[(meter, k)]}" for k in range(meter))
+        print(f"{meter}/4: {n} unit starts by beat of the bar: {cells}")
+        cells = " ".join(f"{k}: {starts_at[(meter, k)] / lines_at[(meter, k)]:.2f} ({lines_at[(meter, k)]})"
+                         for k in range(8))
+        print(f"{meter}/4: share of bar lines that start a unit, by bar of the 32-count phrase (bar: share (lines)): {cells}")
+    tmp = tempfile.mkdtemp(prefix="choreoseg-phrases-")
+    dances = fbm.load_all(args.bin, args.data, tmp)
+
+    def auc(pos, neg):
+        if not len(pos) or not len(neg):
+            return float("nan")
+        return float(np.mean([1.0 if p > q else 0.5 if p == q else 0.0 for p in pos for q in neg]))
+
+    e8, bar = fbm.FEATURES.index("eight_count"), fbm.FEATURES.index("bar_line")
+    for meter in (4, 3):
+        sel_d = [d for d in dances if d["meter"] == meter]
+        off = [(int((d["X"][:, bar] == 0).sum()), int(d["y"][d["X"][:, bar] == 0].sum())) for d in sel_d]
+        print(f"{meter}/4: candidates off the bar lines (a cue landed there) / of them unit starts: "
+              f"{sum(o[0] for o in off)} / {sum(o[1] for o in off)}")
+        for kind in ("8-count", "mid-8-count"):
+            print(f"{meter}/4: AUC at the {kind} bar lines, per dance ({' '.join(d['name'][6:] for d in sel_d)}):")
+            for j, f in enumerate(fbm.FEATURES):
+                a = []
+                for d in sel_d:
+                    X, y = d["X"], d["y"]
+                    sel = (X[:, e8] == 1) if kind == "8-count" else (X[:, bar] == 1) & (X[:, e8] == 0)
+                    a.append(auc(X[sel & (y == 1), j], X[sel & (y == 0), j]))
+                if np.nanstd(a) > 0 or abs(np.nanmean(a) - 0.5) > 1e-9:
+                    print(f"   {f:18s} " + " ".join(f"{v:.2f}" for v in a) + f"   mean {np.nanmean(a):.2f}")
 
 
 def main():
@@ -360,7 +428,11 @@ def main():
                     help="print boundary counts and inter-dancer agreement on Perfume instead")
     ap.add_argument("--lodo", action="store_true",
                     help="leave-one-dance-out over the 17 shared dances (annotation grid), instead")
+    ap.add_argument("--phrases", action="store_true",
+                    help="phrase structure in the truth and each boundary feature's AUC, instead")
     args = ap.parse_args()
+    if args.phrases:
+        return phrases(args)
     if args.lodo:
         return lodo(args)
     if args.perfume:
