@@ -11,6 +11,7 @@ const std::vector<SourceStyle>& source_styles() {
         {"four_beats", "4 beats", "#56B4E9"},
         {"motion_beat", "motion beat", "#CC79A7"},
         {"repetition", "repetition", "#D55E00"},
+        {"bar_line", "bar line", "#999999"},
     };
     return styles;
 }
