@@ -52,7 +52,10 @@ TEST(SegmentConfidence, MinConfidenceAndBoundariesTradePrecisionForRecall) {
     const auto strict = segment(d, {"--min-confidence", "0.99"});
     const auto loose = segment(d, {"--min-confidence", "0.01"});
     EXPECT_LT(strict["boundaries"].size(), n);
-    EXPECT_GT(loose["boundaries"].size(), n);
+    // On the sample the default already takes every candidate, so the loose threshold can only
+    // keep them all: one boundary per candidate.
+    EXPECT_GE(loose["boundaries"].size(), n);
+    EXPECT_EQ(loose["boundaries"].size(), all["boundary_candidates"].size());
     EXPECT_DOUBLE_EQ(strict["parameters"]["min_confidence"].get<double>(), 0.99);
     for (const auto& b : strict["boundaries"]) EXPECT_GE(b["confidence"].get<double>(), 0.99);
     const auto ten = segment(d, {"--boundaries", "10"});
