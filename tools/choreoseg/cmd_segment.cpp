@@ -25,10 +25,12 @@ struct SegmentOptions {
     std::string output;
     std::string format;  // empty: text on a terminal, json otherwise
     std::string clips_dir;
+    bool candidates = false;
 };
 
 int run(const SegmentOptions& o) {
-    const SegmentRun r = run_segment_pipeline(o.request);
+    SegmentRun r = run_segment_pipeline(o.request);
+    r.report.include_candidates = o.candidates;
     std::string out;
     const std::string format = o.format.empty() ? default_format(o.output) : o.format;
     if (format == "text")
@@ -55,6 +57,8 @@ void add_segment_command(CLI::App& app, CommandRunner& selected) {
                     "default text on a terminal, json otherwise")
         ->check(CLI::IsMember({"json", "text", "csv", "labels"}));
     cmd->add_option("--clips", o->clips_dir, "Write each segment as its own take (BVH or Dance-with-Melody JSON, as the input) into this directory, indexed by clips.csv");
+    cmd->add_flag("--boundary-candidates", o->candidates,
+                  "JSON: also list every candidate okada weighed, with its features (for fitting the model)");
     add_segment_request_options(cmd, o->request);
     arrange_help(cmd, {"choreoseg segment dance.bvh --audio song.wav --offset 0.25 -o segments.json",
                        "choreoseg segment take.bvh --bpm 130 --first-beat 0.42 --format text"});
