@@ -6,12 +6,10 @@
 #include <cmath>
 
 #include "aubio_tracker.h"
-#include "bar_analyzer.h"
-#include "beat_tracker.h"
 #include "decoder.h"
+#include "grid_decoder.h"
 #include "novelty.h"
 #include "onset_features.h"
-#include "tempo.h"
 
 namespace choreoseg::audio {
 
@@ -19,11 +17,6 @@ namespace {
 struct PipelineParams {
     // Mean-square frame energy below this everywhere is digital silence or dither (-70 dBFS).
     double silence_mean_square = 1e-7;
-    // --bpm holds the tempo within this percentage of the given value.
-    double hold_bpm_pct = 4.0;
-    // Log flux rises as soon as an onset enters the 64 ms window, so novelty peaks lead the
-    // onset; measured on the synthetic corpus (exact truth): -7 ms. See docs/beat-accuracy.md.
-    double beat_offset_s = 0.007;
 };
 
 void check_options(const AnalysisOptions& o) {
@@ -35,60 +28,33 @@ void check_options(const AnalysisOptions& o) {
         throw std::invalid_argument("--meter must be 1..16");
     if (o.first_downbeat_s && (!std::isfinite(*o.first_downbeat_s) || *o.first_downbeat_s < 0))
         throw std::invalid_argument("--first-downbeat must be a time >= 0");
-}
-
-void grid_from_beats(AudioAnalysis& a, const std::vector<double>& beat_frames, double fps,
-                     const OnsetFeatures& f, const std::vector<float>& novelty,
-                     const AnalysisOptions& opts, const TempoEstimate& est, double offset_s) {
-    BeatGrid& g = a.grid;
-    g.beats.clear();
-    for (double b : beat_frames) {
-        const double t = std::max(0.0, b / fps + offset_s);
-        if (g.beats.empty() || t > g.beats.back()) g.beats.push_back(t);
-    }
-    if (g.beats.size() < 2) {
-        g.beats.clear();
-        a.warnings.push_back(a.info.path + ": no beat found (too few regular onsets)");
-        return;
-    }
-    // The global estimate is finer than beat intervals quantised to 10 ms frames.
-    g.tempo = Tempo{est.bpm, est.confidence};
-    std::optional<std::size_t> fd;
-    if (opts.first_downbeat_s) fd = *g.nearest_beat(*opts.first_downbeat_s);
-    std::vector<double> frames;
-    for (double t : g.beats) frames.push_back((t - offset_s) * fps);
-    const auto bars = analyse_bars(frames, f, novelty, opts.meter, fd);
-    g.meter = bars.meter;
-    assign_downbeats(g, bars.first_downbeat);
-    assign_eight_counts(g, bars.eight_count_phase);
-    g.validate();
+    const auto& t = o.tunables;
+    if (!(t.tempo_prior_center_bpm > 0) || !std::isfinite(t.tempo_prior_center_bpm))
+        throw std::invalid_argument("--tempo-prior-center-bpm must be positive");
+    if (!(t.tempo_prior_width_octaves > 0) || !std::isfinite(t.tempo_prior_width_octaves))
+        throw std::invalid_argument("--tempo-prior-width-octaves must be positive");
+    if (!(t.min_periodicity >= 0) || !(t.min_periodicity < 1))
+        throw std::invalid_argument("--min-periodicity must be in [0, 1)");
 }
 
 AudioAnalysis analyse_features(AudioAnalysis a, OnsetFeatures f, const AnalysisOptions& opts) {
     const PipelineParams pp;
-    const double fps = f.frame_rate_hz;
-    a.frame_rate_hz = fps;
+    a.frame_rate_hz = f.frame_rate_hz;
     const double loudest = f.frame_energy.empty()
                                ? 0.0
                                : *std::max_element(f.frame_energy.begin(), f.frame_energy.end());
-    if (loudest < pp.silence_mean_square) {
-        a.warnings.push_back(a.info.path + ": no beat found (silence)");
-        return a;
-    }
     a.novelty = combine_novelty(f);
-    const TempoEstimator tempo(fps, opts.min_bpm, opts.max_bpm);
-    const auto est = tempo.global(a.novelty, opts.bpm, pp.hold_bpm_pct);
-    if (!est) {
-        a.warnings.push_back(
-            a.info.path +
-            ": no beat found (no periodic onsets: noise, a held sound, or too short)");
-        return a;
+    if (loudest < pp.silence_mean_square) {
+        if (opts.bpm) std::fill(a.novelty.begin(), a.novelty.end(), 0.0f);  // dither is not onsets
+        else {
+            a.warnings.push_back(a.info.path + ": no beat found (silence)");
+            return a;
+        }
     }
-    std::optional<double> hold;
-    if (opts.bpm) hold = pp.hold_bpm_pct;
-    const auto period = tempo.local_period(a.novelty, est->bpm, hold);
-    const auto beats = track_beats(a.novelty, period, f);
-    grid_from_beats(a, beats, fps, f, a.novelty, opts, *est, pp.beat_offset_s);
+    auto d = decode_grid(a.novelty, f, opts);
+    a.grid = std::move(d.grid);
+    a.periodicity = d.periodicity;
+    for (auto& w : d.warnings) a.warnings.push_back(a.info.path + ": " + w);
     return a;
 }
 

@@ -152,7 +152,6 @@ std::optional<TempoEstimate> TempoEstimator::global(const std::vector<float>& no
     if (std::getenv("CHOREOSEG_AUDIO_DEBUG"))
         std::fprintf(stderr, "tempo: best %.2f chosen %.2f periodicity %.3f confidence %.3f\n",
                      best_bpm, chosen, est.periodicity, est.confidence);
-    if (est.periodicity < p_.min_periodicity) return std::nullopt;
     return est;
 }
 

@@ -15,9 +15,6 @@ struct TempoParams {
     int comb_harmonics = 4;             // beat, half-bar, 3 beats, bar: the comb's teeth
     double subdivision_weight = 2.0;    // weight of "beat subdivides in two, not three" evidence
     double candidate_refine_pct = 4.0;  // a candidate ratio may land this far from a comb peak
-    // Below this normalised autocorrelation at the chosen period there is no beat: pink noise
-    // stays near 0, a synthetic held chord reaches 0.08, the weakest GTZAN clip 0.16.
-    double min_periodicity = 0.12;
     double local_window_s = 8.0;       // local tempo window: two bars at 60 BPM
     double local_hop_s = 1.0;          // local tempo resolution in time
     double local_range_octaves = 0.5;  // local tempo stays within +-half an octave of global
@@ -45,7 +42,8 @@ class TempoEstimator {
   public:
     TempoEstimator(double frame_rate_hz, double min_bpm, double max_bpm, const TempoParams& p = {});
 
-    // Global tempo of the novelty; nullopt when there is no periodicity (noise, tone, silence).
+    // Global tempo of the novelty and its periodicity (the no-beat gate's statistic, judged by
+    // the caller); nullopt only when the novelty is too short for three beats.
     // With `hold_bpm` the tempo is searched only within +-hold_pct of it.
     std::optional<TempoEstimate> global(const std::vector<float>& novelty,
                                         std::optional<double> hold_bpm = std::nullopt,

@@ -8,9 +8,23 @@ and Acc2 (octave errors x2, x1/2, x3, x1/3 allowed).
 
 Usage: /usr/bin/python3 tools/accuracy/beats_table.py [--bin build/choreoseg]
        [--data DIR (default: ../shared/data beside the checkout)] [--synthetic DIR] [--trackers choreoseg,aubio] [--per-file]
+
+Cross-validation over the development clips (gtzan_dev, gtzan_beats/audio16k and the
+generated corpus), with the fold rule of docs/beat-accuracy.md:
+       /usr/bin/python3 tools/accuracy/beats_table.py --cv 5 [--grid SPEC] [--gate-grid LIST]
+       [--diagnose] [--bpm-obey] [--jobs 2]
+--grid 'tempo-prior-center-bpm=110,130;tempo-prior-width-octaves=0.6,0.9' runs every
+combination (each a `choreoseg beats` option); --gate-grid 0.02,0.05,0.12 applies the no-beat
+gate (--min-periodicity) to runs made with the gate open, from the periodicity each run
+reports, which is exactly what the tracker would do. Tracker outputs are cached per binary,
+setting and clip under build/beats_cache, so a second selection costs no tracker run.
 """
 import argparse
+import concurrent.futures
+import csv
 import glob
+import hashlib
+import itertools
 import json
 import os
 import subprocess
@@ -216,5 +230,331 @@ def main():
         table('Synthetic (choreoseg-gen music-corpus)', corpus_synthetic(a.synthetic), trackers, a.bin, a.per_file)
 
 
+# ---------------------------------------------------------------------------------------------
+# --cv: out-of-fold accuracy over the development clips, with nested selection of settings.
+
+GENRES = ['blues', 'classical', 'country', 'disco', 'hiphop', 'jazz', 'metal', 'pop', 'reggae', 'rock']
+METRICS = ['F', 'DbF', 'Acc1', 'Acc2', 'nobeat', 'check']
+
+
+def cv_corpus(data, synthetic):
+    """Every development clip with its genre and fold (the fold rule in docs/beat-accuracy.md)."""
+    ann = os.path.join(data, 'gtzan_beats', 'annotations')
+    clips = []
+    dev = os.path.join(data, 'gtzan_dev')
+    with open(os.path.join(dev, 'manifest.csv')) as f:
+        for row in csv.DictReader(f):
+            limit = float(row['duration_s']) if row['source_kind'].endswith('first15s') else None
+            clips.append(dict(name=row['id'], genre=row['genre'], audio=os.path.join(dev, row['audio']),
+                              limit=limit))
+    for wav in sorted(glob.glob(os.path.join(data, 'gtzan_beats/audio16k/*.wav'))):
+        name = os.path.basename(wav)[:-4]
+        clips.append(dict(name=name, genre=name.split('.')[0], audio=wav, limit=None))
+    for c in clips:
+        g, i = c['name'].split('.')
+        base = os.path.join(ann, f'gtzan_{g}_{i}')
+        beats, downs = read_beats(os.path.join(ann, 'beats', f'gtzan_{g}_{i}.beats'))
+        if c['limit'] is not None:  # a copy holding only the first seconds: score inside it
+            if downs is not None:
+                downs = downs[downs < c['limit']]
+            beats = beats[beats < c['limit']]
+        c.update(beats=beats, downbeats=downs, bpm=read_first_number(os.path.join(ann, 'tempo', f'gtzan_{g}_{i}.bpm')),
+                 real=True)
+    by_genre = {}
+    for c in clips:
+        by_genre.setdefault(c['genre'], []).append(c)
+    for g, cs in by_genre.items():
+        for k, c in enumerate(sorted(cs, key=lambda c: c['name'])):
+            c['fold'] = k % 5
+    if synthetic:
+        with open(os.path.join(synthetic, 'index.json')) as f:
+            order = [p['name'] for p in json.load(f)['pieces']]
+        syn = {it['name']: it for it in corpus_synthetic(synthetic)}
+        for k, name in enumerate(order):
+            it = syn[name]
+            it.update(genre='synthetic', fold=k % 5, real=False, limit=None)
+            clips.append(it)
+    return clips
+
+
+def binary_hash(binary):
+    h = hashlib.sha1()
+    with open(binary, 'rb') as f:
+        for block in iter(lambda: f.read(1 << 20), b''):
+            h.update(block)
+    return h.hexdigest()[:12]
+
+
+def setting_key(flags):
+    return ','.join(f'{k}={v}' for k, v in sorted(flags.items())) or 'defaults'
+
+
+def run_cached(binary, cache, clip, flags, extra=()):
+    """One `choreoseg beats` run (JSON, or {'exit': code, 'stderr': ...} on failure), cached."""
+    key = setting_key(flags) + ''.join(extra)
+    d = os.path.join(cache, hashlib.sha1(key.encode()).hexdigest()[:16])
+    path = os.path.join(d, clip['name'] + '.json')
+    if os.path.exists(path):
+        with open(path) as f:
+            return json.load(f)
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, 'SETTING'), 'w') as f:
+        f.write(key + '\n')
+    args = ['nice', '-n', '10', binary, 'beats', clip['audio']]
+    for k, v in sorted(flags.items()):
+        args += [f'--{k}', str(v)]
+    if clip.get('bpm') and '--bpm' not in extra:
+        args += ['--check-bpm', f"{clip['bpm']:.4f}"]
+    args += list(extra)
+    with tempfile.NamedTemporaryFile(suffix='.json') as tmp:
+        r = subprocess.run(args + ['-o', tmp.name], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        if r.returncode in (0, 3):
+            with open(tmp.name) as f:
+                out = json.load(f)
+        else:
+            out = {}
+        out['exit'] = r.returncode
+        out['stderr'] = r.stderr
+    with open(path + '.tmp', 'w') as f:
+        json.dump(out, f)
+    os.replace(path + '.tmp', path)
+    return out
+
+
+def apply_gate(pred, threshold):
+    """The tracker's no-beat gate applied afterwards to a run made with the gate open."""
+    if threshold is None or not pred or not pred.get('beats'):
+        return pred
+    per = (pred.get('evidence') or {}).get('periodicity')
+    if per is not None and per < threshold:
+        return dict(pred, beats=[], downbeats=[], eight_counts=[], tempo=None, check_bpm=None)
+    return pred
+
+
+def tempo_relation(est, ref, tol=0.04):
+    if not est:
+        return 'no beat'
+    for name, r in (('ok', 1.0), ('octave x2', 2.0), ('octave x1/2', 0.5), ('3:2', 1.5), ('2:3', 2 / 3),
+                    ('4:3', 4 / 3), ('3:4', 0.75), ('x3', 3.0), ('x1/3', 1 / 3)):
+        if abs(est / (r * ref) - 1) <= tol:
+            return name
+    return 'other tempo'
+
+
+def cv_score(clip, pred):
+    """Per-clip figures (mir_eval) and the failure kind."""
+    t = mir_eval.beat.trim_beats
+    res = {}
+    beats = np.array(pred.get('beats') or []) if pred else np.array([])
+    bpm = (pred.get('tempo') or {}).get('bpm') if pred else None
+    if clip.get('beatless'):
+        res['none'] = float(len(beats) == 0 and bpm is None)
+        res['kind'] = 'ok' if res['none'] else 'beats in no-beat audio'
+        return res
+    ref = t(clip['beats'])
+    e = t(beats)
+    res['F'] = mir_eval.beat.f_measure(ref, e) if len(ref) else 0.0
+    if clip.get('downbeats') is not None and len(clip['downbeats']):
+        res['DbF'] = mir_eval.beat.f_measure(t(clip['downbeats']), t(np.array(pred.get('downbeats') or [])))
+    if clip.get('bpm'):
+        a1, a2 = tempo_acc(bpm, clip['bpm'])
+        res['Acc1'], res['Acc2'] = a1, a2
+        chk = pred.get('check_bpm') if pred else None
+        if chk is not None:
+            res['check'] = float(chk.get('relation') == 'same')
+        elif not len(beats):
+            res['check'] = 0.0
+    if clip.get('real'):
+        res['nobeat'] = float(len(beats) == 0)
+    kind = tempo_relation(bpm, clip['bpm']) if clip.get('bpm') else ('no beat' if not len(beats) else 'ok')
+    if kind == 'ok' and res['F'] < 0.5 and len(ref) > 2:
+        off = 0.5 * (ref[1:] + ref[:-1])
+        kind = 'off-beat' if mir_eval.beat.f_measure(off, e) >= 0.5 else 'drift'
+    res['kind'] = kind
+    return res
+
+
+def aggregate(clips, scores):
+    """{group: {metric: mean}} for every genre, 'balanced' (mean of the ten genre means),
+    'pooled' (all real clips) and 'synthetic'."""
+    out = {}
+    groups = {}
+    for c, s in zip(clips, scores):
+        groups.setdefault(c['genre'], []).append(s)
+    for g, ss in groups.items():
+        out[g] = {m: float(np.mean([s[m] for s in ss if m in s])) for m in METRICS + ['none']
+                  if any(m in s for s in ss)}
+        out[g]['n'] = len(ss)
+    out['balanced'] = {m: float(np.mean([out[g][m] for g in GENRES if g in out and m in out[g]]))
+                       for m in METRICS if any(g in out and m in out[g] for g in GENRES)}
+    real = [s for c, s in zip(clips, scores) if c.get('real')]
+    out['pooled'] = {m: float(np.mean([s[m] for s in real if m in s])) for m in METRICS if any(m in s for s in real)}
+    out['pooled']['n'] = len(real)
+    out['balanced']['n'] = len(real)
+    return out
+
+
+def objective(clips, scores, metrics):
+    """Selection criterion: genre-balanced mean of the chosen metrics over the real clips; a
+    setting that gives beats to a beatless generated piece is never chosen."""
+    if any(s.get('none') == 0.0 for c, s in zip(clips, scores) if c.get('beatless')):
+        return -1.0
+    a = aggregate(clips, scores)['balanced']
+    return float(np.mean([a.get(m, 0.0) for m in metrics]))
+
+
+def parse_grid(spec):
+    if not spec:
+        return [{}]
+    axes = []
+    for part in spec.split(';'):
+        k, vs = part.split('=')
+        axes.append([(k.strip(), v.strip()) for v in vs.split(',')])
+    return [dict(c) for c in itertools.product(*axes)]
+
+
+def fmt_row(label, a, cols):
+    return f'| {label} | ' + ' | '.join(f'{a[c]:.3f}' if c in a else '–' for c in cols) + f" | {a.get('n', '')} |"
+
+
+def cv_main(argv):
+    ap = argparse.ArgumentParser(prog='beats_table.py --cv', description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('--cv', type=int, default=5, help='number of folds (the fold rule fixes 5)')
+    ap.add_argument('--bin', default='build/choreoseg')
+    ap.add_argument('--gen', default='build/choreoseg-gen', help='writes the generated corpus')
+    ap.add_argument('--data', default=os.environ.get('CHOREOSEG_SHARED_DATA', os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), '..', '..', '..', 'shared', 'data')))
+    ap.add_argument('--synthetic', help='generated corpus directory (default: written under the cache)')
+    ap.add_argument('--no-synthetic', action='store_true')
+    ap.add_argument('--cache', default='build/beats_cache')
+    ap.add_argument('--grid', default='', help="settings to select among, e.g. 'tempo-prior-center-bpm=110,130'")
+    ap.add_argument('--gate-grid', default='', help='no-beat gate thresholds (--min-periodicity) to select among')
+    ap.add_argument('--objective', default='F,DbF,Acc1', help='metrics whose genre-balanced mean is maximised')
+    ap.add_argument('--genres', default='', help='only these genres (quick looks; not for reporting)')
+    ap.add_argument('--diagnose', action='store_true', help='failure kinds per genre and per clip')
+    ap.add_argument('--bpm-obey', action='store_true', help='also run --bpm <annotated> with the shipped setting')
+    ap.add_argument('--jobs', type=int, default=2)
+    a = ap.parse_args(argv)
+    if a.cv != 5:
+        sys.exit('beats_table.py: the fold rule is five folds by genre (--cv 5)')
+    cache = os.path.join(a.cache, binary_hash(a.bin))
+    synthetic = None
+    if not a.no_synthetic:
+        synthetic = a.synthetic or os.path.join(a.cache, 'synthetic')
+        if not os.path.exists(os.path.join(synthetic, 'index.json')):
+            subprocess.run([a.gen, 'music-corpus', '--out', synthetic], check=True, stdout=subprocess.DEVNULL)
+    clips = cv_corpus(a.data, synthetic)
+    if a.genres:
+        keep = set(a.genres.split(',')) | {'synthetic'}
+        clips = [c for c in clips if c['genre'] in keep]
+    runs = parse_grid(a.grid)
+    gates = [float(x) for x in a.gate_grid.split(',')] if a.gate_grid else [None]
+    if gates != [None]:
+        for r in runs:
+            r['min-periodicity'] = 0
+    # Every tracker run, in parallel (cached).
+    preds = {}
+    with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+        futs = {(ri, ci): pool.submit(run_cached, a.bin, cache, c, r) for ri, r in enumerate(runs)
+                for ci, c in enumerate(clips)}
+        for (ri, ci), fu in futs.items():
+            preds[ri, ci] = fu.result()
+    settings = [(ri, g) for ri in range(len(runs)) for g in gates]
+
+    def label(s):
+        ri, g = s
+        d = dict(runs[ri])
+        if g is not None:
+            d['min-periodicity'] = g
+        return setting_key(d)
+
+    scores = {s: [cv_score(c, apply_gate(preds[s[0], ci], s[1])) for ci, c in enumerate(clips)] for s in settings}
+    metrics = a.objective.split(',')
+    folds = sorted({c['fold'] for c in clips})
+    # Nested: each fold's setting is chosen on the other folds, then scored on the fold.
+    chosen = {}
+    for k in folds:
+        idx = [i for i, c in enumerate(clips) if c['fold'] != k]
+        chosen[k] = max(settings, key=lambda s: objective([clips[i] for i in idx], [scores[s][i] for i in idx], metrics))
+    shipped = max(settings, key=lambda s: objective(clips, scores[s], metrics))
+    oof = [scores[chosen[c['fold']]][i] for i, c in enumerate(clips)]
+    infold = scores[shipped]
+    A, B = aggregate(clips, oof), aggregate(clips, infold)
+    cols = METRICS
+    print(f'\n### Out of fold ({len(clips)} clips, 5 folds by genre; objective: balanced mean of {a.objective})\n')
+    print('| group | ' + ' | '.join(cols) + ' | n |')
+    print('|---|' + '---|' * (len(cols) + 1))
+    for g in ['balanced', 'pooled'] + GENRES + ['synthetic']:
+        if g in A:
+            row = dict(A[g])
+            if g == 'synthetic' and 'none' in row:
+                row['nobeat'] = row['none']
+            print(fmt_row(g, row, cols))
+    print('\n(synthetic: the nobeat column is the share of beatless pieces given no beat)')
+    print(f'\n### In fold (the shipped setting, chosen on all clips: {label(shipped)})\n')
+    print('| group | ' + ' | '.join(cols) + ' | n |')
+    print('|---|' + '---|' * (len(cols) + 1))
+    for g in ['balanced', 'pooled'] + GENRES + ['synthetic']:
+        if g in B:
+            print(fmt_row(g, B[g], cols))
+    print('\n### Setting chosen per fold\n')
+    for k in folds:
+        print(f'- fold {k}: {label(chosen[k])}')
+    if len(settings) > 1:
+        print('\n### Every setting on all clips (balanced)\n')
+        print('| setting | objective | ' + ' | '.join(cols) + ' |')
+        print('|---|---|' + '---|' * len(cols))
+        for s in settings:
+            b = aggregate(clips, scores[s])['balanced']
+            print(f'| {label(s)} | {objective(clips, scores[s], metrics):.3f} | ' +
+                  ' | '.join(f'{b[c]:.3f}' if c in b else '–' for c in cols) + ' |')
+    if a.diagnose:
+        kinds = ['ok', 'octave x2', 'octave x1/2', '3:2', '2:3', '4:3', '3:4', 'x3', 'x1/3', 'off-beat', 'drift',
+                 'no beat', 'other tempo']
+        print('\n### Failure kinds, out of fold (clips per kind)\n')
+        print('| genre | ' + ' | '.join(kinds) + ' |')
+        print('|---|' + '---|' * len(kinds))
+        for g in GENRES + ['all real']:
+            ks = [s['kind'] for c, s in zip(clips, oof) if c.get('real') and (g == 'all real' or c['genre'] == g)]
+            print(f'| {g} | ' + ' | '.join(str(ks.count(k)) for k in kinds) + ' |')
+        print('\n| clip | fold | truth BPM | heard BPM | F | DbF | kind |')
+        print('|---|---|---|---|---|---|---|')
+        for c, s, ci in zip(clips, oof, range(len(clips))):
+            if s.get('kind') != 'ok':
+                p = apply_gate(preds[chosen[c['fold']][0], ci], chosen[c['fold']][1])
+                bpm = (p.get('tempo') or {}).get('bpm') if p else None
+                print(f"| {c['name']} | {c['fold']} | {c.get('bpm') or '–'} | {bpm or 'null'} | "
+                      f"{s.get('F', float('nan')):.2f} | {s.get('DbF', float('nan')):.2f} | {s['kind']} |")
+    if a.bpm_obey:
+        flags = dict(runs[shipped[0]])
+        if shipped[1] is not None:
+            flags['min-periodicity'] = shipped[1]
+        real = [c for c in clips if c.get('bpm')]
+        with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+            outs = list(pool.map(lambda c: run_cached(a.bin, cache, c, flags, ('--bpm', f"{c['bpm']:.4f}")), real))
+        within, nobeat, fails, worst = 0, 0, [], (0.0, '')
+        for c, o in zip(real, outs):
+            b = np.array(o.get('beats') or [])
+            if o['exit'] != 0 or len(b) < 2:
+                nobeat += 1
+                fails.append(f"{c['name']} (exit {o['exit']}, {len(b)} beats)")
+                continue
+            ibi = 60.0 / float(np.median(np.diff(b)))
+            dev = abs(ibi / c['bpm'] - 1)
+            within += dev <= 0.02
+            if dev > worst[0]:
+                worst = (dev, c['name'])
+            if dev > 0.02:
+                fails.append(f"{c['name']} (median interval {ibi:.2f} BPM for {c['bpm']:.2f})")
+        print(f'\n### --bpm <annotated BPM>: {within}/{len(real)} clips with the median beat interval within 2%;'
+              f' {nobeat} without beats or with a non-zero exit; worst {100 * worst[0]:.2f}% ({worst[1]})\n')
+        for f in fails[:40]:
+            print(f'- {f}')
+
+
 if __name__ == '__main__':
-    main()
+    if '--cv' in sys.argv:
+        cv_main(sys.argv[1:])
+    else:
+        main()

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `choreoseg beats SONG`: the beat grid heard from the music (issue 3).
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -21,7 +23,54 @@ struct BeatsOptions {
     std::optional<double> bpm, check_bpm, first_downbeat;
     std::optional<int> meter;
     double bpm_tolerance_pct = 2.0;  // a manual BPM within 2% of the heard one agrees
+    audio::TrackerTunables tunables;
 };
+
+// The settings that shaped this grid, so a result can be reproduced (and the accuracy
+// script's cross-validation can tell its cached runs apart).
+nlohmann::json parameters_json(const BeatsOptions& o) {
+    nlohmann::json j;
+    j["min_bpm"] = o.min_bpm;
+    j["max_bpm"] = o.max_bpm;
+    j["bpm"] = o.bpm ? nlohmann::json(*o.bpm) : nlohmann::json(nullptr);
+    j["tempo_prior_center_bpm"] = o.tunables.tempo_prior_center_bpm;
+    j["tempo_prior_width_octaves"] = o.tunables.tempo_prior_width_octaves;
+    j["min_periodicity"] = o.tunables.min_periodicity;
+    return j;
+}
+
+// A BPM as a person writes it: at most two decimals, no trailing zeros (65, 130.04).
+std::string bpm_text(double bpm) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", std::round(bpm * 100) / 100);
+    std::string t = buf;
+    while (!t.empty() && t.back() == '0') t.pop_back();
+    if (!t.empty() && t.back() == '.') t.pop_back();
+    return t;
+}
+
+// "given 65 BPM is half the heard 130.04 BPM": the relation read from the given value.
+std::string check_message(const audio::BpmCheck& c) {
+    const std::string given = "given " + bpm_text(c.manual_bpm) + " BPM";
+    if (c.estimated_bpm <= 0) return given + ": no tempo heard in the music";
+    const std::string heard = "the heard " + bpm_text(c.estimated_bpm) + " BPM";
+    switch (c.relation) {
+        case audio::BpmRelation::Double:  // heard = 2 x given
+            return given + " is half " + heard + " (relation double)";
+        case audio::BpmRelation::Half:
+            return given + " is double " + heard + " (relation half)";
+        case audio::BpmRelation::ThreeHalves:  // heard = 3/2 x given
+            return given + " is two thirds of " + heard + " (relation three_halves)";
+        case audio::BpmRelation::TwoThirds:
+            return given + " is three halves of " + heard + " (relation two_thirds)";
+        case audio::BpmRelation::Same:
+            return given + " agrees with " + heard;
+        case audio::BpmRelation::Other:
+            break;
+    }
+    return given + " does not match " + heard + " (ratio " + bpm_text(c.ratio) +
+           ", relation other)";
+}
 
 int run_beats(const BeatsOptions& o) {
     require_readable_file(o.song);
@@ -32,6 +81,7 @@ int run_beats(const BeatsOptions& o) {
     ao.meter = o.meter;
     ao.first_downbeat_s = o.first_downbeat;
     ao.tracker = o.tracker == "aubio" ? audio::Tracker::Aubio : audio::Tracker::Choreoseg;
+    ao.tunables = o.tunables;
     if (o.min_bpm >= o.max_bpm) throw CLI::ValidationError("--min-bpm", "must be below --max-bpm");
     audio::AudioAnalysis a;
     try {
@@ -61,15 +111,13 @@ int run_beats(const BeatsOptions& o) {
     } else {
         auto j = grid_to_json(a, o.tracker.c_str());
         if (check) j["check_bpm"] = bpm_check_to_json(*check);
+        j["parameters"] = parameters_json(o);
+        if (a.periodicity) j["evidence"] = {{"periodicity", std::round(*a.periodicity * 1e4) / 1e4}};
         text = j.dump(2) + "\n";
     }
     write_output(o.output, text);
     if (check && !check->agrees) {
-        std::cerr << "choreoseg beats: " << o.song << ": manual BPM " << check->manual_bpm
-                  << " does not agree with "
-                  << (check->estimated_bpm > 0 ? std::to_string(check->estimated_bpm)
-                                               : std::string("no tempo"))
-                  << " heard (" << audio::to_string(check->relation) << ")\n";
+        std::cerr << "choreoseg beats: " << o.song << ": " << check_message(*check) << "\n";
         return kExitCheckFailed;
     }
     return kExitOk;
@@ -107,6 +155,17 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
     cmd->add_option("--first-downbeat", opts->first_downbeat,
                     "Time (s) of a downbeat that starts an 8-count")
         ->check(CLI::NonNegativeNumber);
+    auto& t = opts->tunables;
+    cmd->add_option("--tempo-prior-center-bpm", t.tempo_prior_center_bpm,
+                    "Centre of the tempo prior (default " +
+                        std::to_string(static_cast<int>(t.tempo_prior_center_bpm)) + ")")
+        ->check(CLI::Range(10.0, 1000.0));
+    cmd->add_option("--tempo-prior-width-octaves", t.tempo_prior_width_octaves,
+                    "Width (standard deviation) of the tempo prior in octaves")
+        ->check(CLI::Range(0.05, 10.0));
+    cmd->add_option("--min-periodicity", t.min_periodicity,
+                    "No beat below this onset periodicity (0..1; 0 never says no beat)")
+        ->check(CLI::Range(0.0, 0.99));
     cmd->callback([opts, &selected] { selected = [opts] { return run_beats(*opts); }; });
 }
 

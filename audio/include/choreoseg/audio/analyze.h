@@ -20,8 +20,19 @@ struct AudioInfo {
 
 enum class Tracker { Choreoseg, Aubio };
 
+// The tempo and no-beat decisions a user (or the accuracy script's cross-validation) may
+// move. Defaults are the cross-validated choice recorded in docs/beat-accuracy.md.
+struct TrackerTunables {
+    double tempo_prior_center_bpm = 130.0;     // centre of the log-normal tempo prior
+    double tempo_prior_width_octaves = 0.9;    // its standard deviation
+    // Below this normalised autocorrelation of the onset curve at the beat period there is
+    // no beat (noise, a held sound).
+    double min_periodicity = 0.12;
+};
+
 struct AnalysisOptions {
     double min_bpm = 60, max_bpm = 200;
+    TrackerTunables tunables;
     std::optional<double> bpm;  // hold the tempo near this value (the paper's setting)
     std::optional<int> meter;   // beats per bar; decided from the music when absent
     std::optional<double> first_downbeat_s;
@@ -36,6 +47,9 @@ struct AudioAnalysis {
     // reports that want to draw it. Empty for the aubio tracker.
     std::vector<float> novelty;
     double frame_rate_hz = 0;
+    // Normalised autocorrelation of the onset curve at the chosen beat period, the no-beat
+    // gate's statistic; nullopt when the gate was never reached (silence, aubio, too short).
+    std::optional<double> periodicity;
 };
 
 // A file that cannot be decoded. what(): "PATH: problem", one line.

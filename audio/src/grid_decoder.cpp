@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "grid_decoder.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bar_analyzer.h"
+#include "beat_tracker.h"
+#include "tempo.h"
+
+namespace choreoseg::audio {
+
+namespace {
+TempoParams tempo_params(const TrackerTunables& t) {
+    TempoParams p;
+    p.prior_center_bpm = t.tempo_prior_center_bpm;
+    p.prior_sigma_octaves = t.tempo_prior_width_octaves;
+    return p;
+}
+
+bool has_onsets(const std::vector<float>& activation) {
+    return std::any_of(activation.begin(), activation.end(), [](float v) { return v > 0; });
+}
+
+// Beats, bars and 8-counts from beat frames; false when fewer than two beats remain.
+bool fill_grid(BeatGrid& g, const std::vector<double>& beat_frames, double fps,
+               const OnsetFeatures& f, const std::vector<float>& activation,
+               const AnalysisOptions& opts, double offset_s) {
+    g.beats.clear();
+    for (double b : beat_frames) {
+        const double t = std::max(0.0, b / fps + offset_s);
+        if (g.beats.empty() || t > g.beats.back()) g.beats.push_back(t);
+    }
+    if (g.beats.size() < 2) {
+        g.beats.clear();
+        return false;
+    }
+    std::optional<std::size_t> fd;
+    if (opts.first_downbeat_s) fd = *g.nearest_beat(*opts.first_downbeat_s);
+    std::vector<double> frames;
+    for (double t : g.beats) frames.push_back((t - offset_s) * fps);
+    const auto bars = analyse_bars(frames, f, activation, opts.meter, fd);
+    g.meter = bars.meter;
+    assign_downbeats(g, bars.first_downbeat);
+    assign_eight_counts(g, bars.eight_count_phase);
+    g.validate();
+    return true;
+}
+
+// A given tempo over audio without onsets: the hand-made grid from 0 s, as the reference
+// paper built its grids; its phase is unknown and the warning says so.
+DecodedGrid manual_fallback(const AnalysisOptions& opts, double duration_s, const char* why) {
+    DecodedGrid d;
+    ManualGridSpec spec;
+    spec.bpm = *opts.bpm;
+    spec.meter = opts.meter.value_or(4);
+    spec.first_beat_s = 0.0;
+    spec.first_downbeat_s = opts.first_downbeat_s;
+    spec.end_s = std::max(duration_s, 60.0 / *opts.bpm);
+    d.grid = make_manual_grid(spec);
+    if (opts.first_downbeat_s) pin_eight_count(d.grid, *opts.first_downbeat_s);
+    d.grid.tempo = Tempo{*opts.bpm, 0.0};
+    d.warnings.push_back(std::string("no onsets heard (") + why +
+                         "): beats laid at the given --bpm from 0 s, phase not from the music");
+    return d;
+}
+}  // namespace
+
+DecodedGrid decode_grid(const std::vector<float>& activation, const OnsetFeatures& f,
+                        const AnalysisOptions& opts, const GridDecoderParams& p) {
+    const double fps = f.frame_rate_hz;
+    const double duration_s = static_cast<double>(activation.size()) / fps;
+    if (opts.bpm && !has_onsets(activation)) return manual_fallback(opts, duration_s, "flat");
+    DecodedGrid d;
+    const TempoEstimator tempo(fps, opts.min_bpm, opts.max_bpm, tempo_params(opts.tunables));
+    const auto est = tempo.global(activation, opts.bpm, p.hold_bpm_pct);
+    if (!est) {
+        if (opts.bpm) return manual_fallback(opts, duration_s, "too short");
+        d.warnings.push_back("no beat found (too short for a tempo)");
+        return d;
+    }
+    d.periodicity = est->periodicity;
+    // The gate judges free listening only: a given tempo is obeyed on any onsets at all.
+    if (!opts.bpm && est->periodicity < opts.tunables.min_periodicity) {
+        d.warnings.push_back("no beat found (no periodic onsets: noise, a held sound)");
+        return d;
+    }
+    std::optional<double> hold;
+    if (opts.bpm) hold = p.hold_bpm_pct;
+    const auto period = tempo.local_period(activation, est->bpm, hold);
+    const auto beats = track_beats(activation, period, f);
+    if (!fill_grid(d.grid, beats, fps, f, activation, opts, p.beat_offset_s)) {
+        if (opts.bpm) return manual_fallback(opts, duration_s, "too few beats");
+        d.warnings.push_back("no beat found (too few regular onsets)");
+        return d;
+    }
+    // The global estimate is finer than beat intervals quantised to 10 ms frames.
+    d.grid.tempo = Tempo{est->bpm, est->confidence};
+    return d;
+}
+
+}  // namespace choreoseg::audio

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The decoder: a frame-wise beat activation in, a beat grid out (no-beat gate, tempo,
+// dynamic-programming beats, bars). Any activation can feed it: the onset novelty of
+// novelty.h today, a learned beat activation tomorrow.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "choreoseg/audio/analyze.h"
+#include "onset_features.h"
+
+namespace choreoseg::audio {
+
+struct GridDecoderParams {
+    // --bpm holds the tempo within this percentage of the given value: enough for drift.
+    double hold_bpm_pct = 3.0;
+    // Log flux rises as soon as an onset enters the 64 ms window, so novelty peaks lead the
+    // onset; measured on the synthetic corpus (exact truth): -7 ms. See docs/beat-accuracy.md.
+    double beat_offset_s = 0.007;
+};
+
+struct DecodedGrid {
+    BeatGrid grid;                      // empty, tempo nullopt: no beat
+    std::optional<double> periodicity;  // the gate's statistic, when it was computed
+    std::vector<std::string> warnings;  // without the file name; the caller prefixes it
+};
+
+// `activation`: beat strength per frame at features.frame_rate_hz (frame k centred at
+// k / frame_rate_hz s), non-negative, mean about 1 where there is music. `features` supply
+// the kick band, chroma and energy that the phase check and the bar analyser read.
+DecodedGrid decode_grid(const std::vector<float>& activation, const OnsetFeatures& features,
+                        const AnalysisOptions& opts, const GridDecoderParams& p = {});
+
+}  // namespace choreoseg::audio
