@@ -29,12 +29,18 @@ void check_options(const AnalysisOptions& o) {
     if (o.first_downbeat_s && (!std::isfinite(*o.first_downbeat_s) || *o.first_downbeat_s < 0))
         throw std::invalid_argument("--first-downbeat must be a time >= 0");
     const auto& t = o.tunables;
+    if (!(t.novelty_smooth_s >= 0) || !(t.novelty_smooth_s <= 1))
+        throw std::invalid_argument("--novelty-smooth-s must be in [0, 1]");
     if (!(t.tempo_prior_center_bpm > 0) || !std::isfinite(t.tempo_prior_center_bpm))
         throw std::invalid_argument("--tempo-prior-center-bpm must be positive");
     if (!(t.tempo_prior_width_octaves > 0) || !std::isfinite(t.tempo_prior_width_octaves))
         throw std::invalid_argument("--tempo-prior-width-octaves must be positive");
-    if (!(t.min_periodicity >= 0) || !(t.min_periodicity < 1))
-        throw std::invalid_argument("--min-periodicity must be in [0, 1)");
+    if (!(t.min_periodicity >= -1) || !(t.min_periodicity < 1))
+        throw std::invalid_argument("--min-periodicity must be in [-1, 1)");
+    if (!(t.min_onset_flux >= 0) || !std::isfinite(t.min_onset_flux))
+        throw std::invalid_argument("--min-onset-flux must be >= 0");
+    if (!(t.min_flux_peakiness >= 0) || !std::isfinite(t.min_flux_peakiness))
+        throw std::invalid_argument("--min-flux-peakiness must be >= 0");
 }
 
 AudioAnalysis analyse_features(AudioAnalysis a, OnsetFeatures f, const AnalysisOptions& opts) {
@@ -43,7 +49,9 @@ AudioAnalysis analyse_features(AudioAnalysis a, OnsetFeatures f, const AnalysisO
     const double loudest = f.frame_energy.empty()
                                ? 0.0
                                : *std::max_element(f.frame_energy.begin(), f.frame_energy.end());
-    a.novelty = combine_novelty(f);
+    NoveltyParams np;
+    np.smooth_sd_s = opts.tunables.novelty_smooth_s;
+    a.novelty = combine_novelty(f, np);
     if (loudest < pp.silence_mean_square) {
         if (opts.bpm) std::fill(a.novelty.begin(), a.novelty.end(), 0.0f);  // dither is not onsets
         else {
@@ -53,7 +61,7 @@ AudioAnalysis analyse_features(AudioAnalysis a, OnsetFeatures f, const AnalysisO
     }
     auto d = decode_grid(a.novelty, f, opts);
     a.grid = std::move(d.grid);
-    a.periodicity = d.periodicity;
+    a.evidence = d.evidence;
     for (auto& w : d.warnings) a.warnings.push_back(a.info.path + ": " + w);
     return a;
 }

@@ -6,6 +6,7 @@
 
 #include "bar_analyzer.h"
 #include "beat_tracker.h"
+#include "onset_gate.h"
 #include "tempo.h"
 
 namespace choreoseg::audio {
@@ -72,22 +73,36 @@ DecodedGrid decode_grid(const std::vector<float>& activation, const OnsetFeature
     const double duration_s = static_cast<double>(activation.size()) / fps;
     if (opts.bpm && !has_onsets(activation)) return manual_fallback(opts, duration_s, "flat");
     DecodedGrid d;
+    const auto gate = onset_gate_stats(f);
+    d.evidence.onset_flux = gate.onset_flux;
+    d.evidence.flux_peakiness = gate.flux_peakiness;
+    const auto& tun = opts.tunables;
     const TempoEstimator tempo(fps, opts.min_bpm, opts.max_bpm, tempo_params(opts.tunables));
-    const auto est = tempo.global(activation, opts.bpm, p.hold_bpm_pct);
+    const auto est = tempo.global(activation, opts.bpm, p.hold_global_pct);
     if (!est) {
         if (opts.bpm) return manual_fallback(opts, duration_s, "too short");
         d.warnings.push_back("no beat found (too short for a tempo)");
         return d;
     }
-    d.periodicity = est->periodicity;
+    d.evidence.periodicity = est->periodicity;
     // The gate judges free listening only: a given tempo is obeyed on any onsets at all.
-    if (!opts.bpm && est->periodicity < opts.tunables.min_periodicity) {
-        d.warnings.push_back("no beat found (no periodic onsets: noise, a held sound)");
-        return d;
+    if (!opts.bpm) {
+        const char* why = nullptr;
+        if (gate.onset_flux < tun.min_onset_flux)
+            why = "no beat found (no onsets: a held sound)";
+        else if (gate.flux_peakiness < tun.min_flux_peakiness)
+            why = "no beat found (even, onset-free change: noise)";
+        else if (est->periodicity < tun.min_periodicity)
+            why = "no beat found (no periodic onsets)";
+        if (why) {
+            d.warnings.push_back(why);
+            return d;
+        }
     }
     std::optional<double> hold;
-    if (opts.bpm) hold = p.hold_bpm_pct;
-    const auto period = tempo.local_period(activation, est->bpm, hold);
+    if (opts.bpm) hold = p.hold_local_pct;
+    // A given tempo is the centre of the local path, so drift cannot add to the estimate's offset.
+    const auto period = tempo.local_period(activation, opts.bpm.value_or(est->bpm), hold);
     const auto beats = track_beats(activation, period, f);
     if (!fill_grid(d.grid, beats, fps, f, activation, opts, p.beat_offset_s)) {
         if (opts.bpm) return manual_fallback(opts, duration_s, "too few beats");

@@ -14,8 +14,11 @@
 namespace choreoseg::audio {
 
 struct GridDecoderParams {
-    // --bpm holds the tempo within this percentage of the given value: enough for drift.
-    double hold_bpm_pct = 3.0;
+    // --bpm: the global tempo is searched within this percentage of the given value (the
+    // median beat interval must stay within 2% of it) ...
+    double hold_global_pct = 2.0;
+    // ... and the local tempo may drift this far from the given value, following the music.
+    double hold_local_pct = 3.0;
     // Log flux rises as soon as an onset enters the 64 ms window, so novelty peaks lead the
     // onset; measured on the synthetic corpus (exact truth): -7 ms. See docs/beat-accuracy.md.
     double beat_offset_s = 0.007;
@@ -23,7 +26,7 @@ struct GridDecoderParams {
 
 struct DecodedGrid {
     BeatGrid grid;                      // empty, tempo nullopt: no beat
-    std::optional<double> periodicity;  // the gate's statistic, when it was computed
+    BeatEvidence evidence;              // what the no-beat gate judged
     std::vector<std::string> warnings;  // without the file name; the caller prefixes it
 };
 

@@ -15,6 +15,28 @@ void normalise_mean(std::vector<float>& x) {
     if (m <= 1e-12) return;
     for (auto& v : x) v = static_cast<float>(v / m);
 }
+
+// x convolved with a unit-area Gaussian of standard deviation sd frames (cut at 3 sd).
+std::vector<float> gaussian_smooth(const std::vector<float>& x, double sd) {
+    const auto r = static_cast<long>(std::ceil(3 * sd));
+    if (r < 1) return x;
+    std::vector<double> k(static_cast<std::size_t>(2 * r + 1));
+    double sum = 0;
+    for (long i = -r; i <= r; ++i) {
+        const double z = static_cast<double>(i) / sd;
+        sum += k[static_cast<std::size_t>(i + r)] = std::exp(-0.5 * z * z);
+    }
+    const auto n = static_cast<long>(x.size());
+    std::vector<float> out(x.size());
+    for (long t = 0; t < n; ++t) {
+        double s = 0;
+        for (long i = -r; i <= r; ++i)
+            if (t + i >= 0 && t + i < n)
+                s += k[static_cast<std::size_t>(i + r)] * x[static_cast<std::size_t>(t + i)];
+        out[static_cast<std::size_t>(t)] = static_cast<float>(s / sum);
+    }
+    return out;
+}
 }  // namespace
 
 std::vector<float> detrend_rectify(const std::vector<float>& x, int window) {
@@ -57,6 +79,7 @@ std::vector<float> combine_novelty(const OnsetFeatures& f, const NoveltyParams& 
     for (std::size_t i = 0; i < std::min<std::size_t>(n, static_cast<std::size_t>(p.edge_frames));
          ++i)
         sum[i] = 0;
+    if (p.smooth_sd_s > 0) sum = gaussian_smooth(sum, p.smooth_sd_s * f.frame_rate_hz);
     auto out =
         detrend_rectify(sum, static_cast<int>(std::lround(p.detrend_window_s * f.frame_rate_hz)));
     normalise_mean(out);

@@ -18,6 +18,10 @@ struct NoveltyParams {
         1.0;  // local mean removed over this span: loudness swells are not onsets
     int low_onset_lag_frames = 3;  // kick energy rises over ~30 ms
     int edge_frames = 4;           // half a 64 ms frame + the flux lag: padding, not music
+    // Gaussian smoothing (standard deviation) of the summed flux before detrending: a soft
+    // onset spreads its flux over several frames, and the autocorrelation of the smoothed
+    // curve keeps its period where the raw one is mostly frame noise. 0: none.
+    double smooth_sd_s = 0.02;
 };
 
 // Rectified, detrended onset strength per frame, mean ~1 where there is music.

@@ -60,6 +60,14 @@ double max_miss(const std::vector<double>& truth, const std::vector<double>& est
     return worst;
 }
 
+// The flux gate reads the features, which are flat here: judge the activation alone.
+AnalysisOptions activation_only() {
+    AnalysisOptions o;
+    o.tunables.min_onset_flux = 0;
+    o.tunables.min_flux_peakiness = 0;
+    return o;
+}
+
 double median_interval(const std::vector<double>& b) {
     std::vector<double> d;
     for (std::size_t i = 1; i < b.size(); ++i) d.push_back(b[i] - b[i - 1]);
@@ -73,11 +81,11 @@ TEST(GridDecoder, PulsesBecomeBeatsAtTheirTempo) {
     const auto truth = pulse(112, 0.4, 19.6);
     GridDecoderParams p;
     p.beat_offset_s = 0;  // a hand-made activation has no onset lead
-    const auto d = decode_grid(bumps(truth, n), flat_features(n), {}, p);
+    const auto d = decode_grid(bumps(truth, n), flat_features(n), activation_only(), p);
     ASSERT_TRUE(d.grid.tempo);
     EXPECT_NEAR(d.grid.tempo->bpm, 112, 112 * 0.01);
-    ASSERT_TRUE(d.periodicity);
-    EXPECT_GT(*d.periodicity, 0.5);
+    ASSERT_TRUE(d.evidence.periodicity);
+    EXPECT_GT(*d.evidence.periodicity, 0.5);
     EXPECT_LE(max_miss(truth, d.grid.beats), 0.02);
     EXPECT_TRUE(d.warnings.empty());
 }
@@ -88,7 +96,9 @@ TEST(GridDecoder, RandomActivationIsNoBeat) {
     std::exponential_distribution<float> e(1.0f);
     std::vector<float> a(n);
     for (auto& v : a) v = e(rng);
-    const auto d = decode_grid(a, flat_features(n), {});
+    auto o = activation_only();
+    o.tunables.min_periodicity = 0.2;  // a regular pulse gives > 0.5 (test above)
+    const auto d = decode_grid(a, flat_features(n), o);
     EXPECT_FALSE(d.grid.tempo);
     EXPECT_TRUE(d.grid.beats.empty());
     ASSERT_EQ(d.warnings.size(), 1u);

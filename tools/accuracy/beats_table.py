@@ -321,13 +321,21 @@ def run_cached(binary, cache, clip, flags, extra=()):
     return out
 
 
-def apply_gate(pred, threshold):
-    """The tracker's no-beat gate applied afterwards to a run made with the gate open."""
-    if threshold is None or not pred or not pred.get('beats'):
+# The no-beat gate: option -> (evidence field, value that never rejects). A run made with the
+# gate open reports the evidence; applying a threshold to it afterwards is what the tracker does.
+GATE = {'min-onset-flux': ('onset_flux', 0), 'min-flux-peakiness': ('flux_peakiness', 0),
+        'min-periodicity': ('periodicity', -1)}
+
+
+def apply_gate(pred, gate):
+    """The tracker's no-beat gate (dict option -> threshold) applied to a run made with it open."""
+    if not gate or not pred or not pred.get('beats'):
         return pred
-    per = (pred.get('evidence') or {}).get('periodicity')
-    if per is not None and per < threshold:
-        return dict(pred, beats=[], downbeats=[], eight_counts=[], tempo=None, check_bpm=None)
+    ev = pred.get('evidence') or {}
+    for opt, thr in gate.items():
+        v = ev.get(GATE[opt][0])
+        if v is not None and v < thr:
+            return dict(pred, beats=[], downbeats=[], eight_counts=[], tempo=None, check_bpm=None)
     return pred
 
 
@@ -429,7 +437,8 @@ def cv_main(argv):
     ap.add_argument('--no-synthetic', action='store_true')
     ap.add_argument('--cache', default='build/beats_cache')
     ap.add_argument('--grid', default='', help="settings to select among, e.g. 'tempo-prior-center-bpm=110,130'")
-    ap.add_argument('--gate-grid', default='', help='no-beat gate thresholds (--min-periodicity) to select among')
+    ap.add_argument('--gate-grid', default='', help="no-beat gate thresholds to select among, e.g. "
+                    "'min-periodicity=-1,0;min-flux-peakiness=1.4,1.5' (the runs are made with the gate open)")
     ap.add_argument('--objective', default='F,DbF,Acc1', help='metrics whose genre-balanced mean is maximised')
     ap.add_argument('--genres', default='', help='only these genres (quick looks; not for reporting)')
     ap.add_argument('--diagnose', action='store_true', help='failure kinds per genre and per clip')
@@ -449,10 +458,11 @@ def cv_main(argv):
         keep = set(a.genres.split(',')) | {'synthetic'}
         clips = [c for c in clips if c['genre'] in keep]
     runs = parse_grid(a.grid)
-    gates = [float(x) for x in a.gate_grid.split(',')] if a.gate_grid else [None]
-    if gates != [None]:
+    gates = parse_grid(a.gate_grid)
+    for g in gates[0]:
         for r in runs:
-            r['min-periodicity'] = 0
+            r[g] = GATE[g][1]
+    gates = [{k: float(v) for k, v in g.items()} for g in gates]
     # Every tracker run, in parallel (cached).
     preds = {}
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
@@ -460,16 +470,16 @@ def cv_main(argv):
                 for ci, c in enumerate(clips)}
         for (ri, ci), fu in futs.items():
             preds[ri, ci] = fu.result()
-    settings = [(ri, g) for ri in range(len(runs)) for g in gates]
+    settings = [(ri, gi) for ri in range(len(runs)) for gi in range(len(gates))]
 
     def label(s):
-        ri, g = s
+        ri, gi = s
+        g = gates[gi]
         d = dict(runs[ri])
-        if g is not None:
-            d['min-periodicity'] = g
+        d.update(g)
         return setting_key(d)
 
-    scores = {s: [cv_score(c, apply_gate(preds[s[0], ci], s[1])) for ci, c in enumerate(clips)] for s in settings}
+    scores = {s: [cv_score(c, apply_gate(preds[s[0], ci], gates[s[1]])) for ci, c in enumerate(clips)] for s in settings}
     metrics = a.objective.split(',')
     folds = sorted({c['fold'] for c in clips})
     # Nested: each fold's setting is chosen on the other folds, then scored on the fold.
@@ -522,14 +532,13 @@ def cv_main(argv):
         print('|---|---|---|---|---|---|---|')
         for c, s, ci in zip(clips, oof, range(len(clips))):
             if s.get('kind') != 'ok':
-                p = apply_gate(preds[chosen[c['fold']][0], ci], chosen[c['fold']][1])
+                p = apply_gate(preds[chosen[c['fold']][0], ci], gates[chosen[c['fold']][1]])
                 bpm = (p.get('tempo') or {}).get('bpm') if p else None
                 print(f"| {c['name']} | {c['fold']} | {c.get('bpm') or '–'} | {bpm or 'null'} | "
                       f"{s.get('F', float('nan')):.2f} | {s.get('DbF', float('nan')):.2f} | {s['kind']} |")
     if a.bpm_obey:
         flags = dict(runs[shipped[0]])
-        if shipped[1] is not None:
-            flags['min-periodicity'] = shipped[1]
+        flags.update(gates[shipped[1]])
         real = [c for c in clips if c.get('bpm')]
         with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
             outs = list(pool.map(lambda c: run_cached(a.bin, cache, c, flags, ('--bpm', f"{c['bpm']:.4f}")), real))

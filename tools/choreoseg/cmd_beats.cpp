@@ -33,9 +33,12 @@ nlohmann::json parameters_json(const BeatsOptions& o) {
     j["min_bpm"] = o.min_bpm;
     j["max_bpm"] = o.max_bpm;
     j["bpm"] = o.bpm ? nlohmann::json(*o.bpm) : nlohmann::json(nullptr);
+    j["novelty_smooth_s"] = o.tunables.novelty_smooth_s;
     j["tempo_prior_center_bpm"] = o.tunables.tempo_prior_center_bpm;
     j["tempo_prior_width_octaves"] = o.tunables.tempo_prior_width_octaves;
     j["min_periodicity"] = o.tunables.min_periodicity;
+    j["min_onset_flux"] = o.tunables.min_onset_flux;
+    j["min_flux_peakiness"] = o.tunables.min_flux_peakiness;
     return j;
 }
 
@@ -112,7 +115,14 @@ int run_beats(const BeatsOptions& o) {
         auto j = grid_to_json(a, o.tracker.c_str());
         if (check) j["check_bpm"] = bpm_check_to_json(*check);
         j["parameters"] = parameters_json(o);
-        if (a.periodicity) j["evidence"] = {{"periodicity", std::round(*a.periodicity * 1e4) / 1e4}};
+        if (a.evidence) {
+            auto r4 = [](double v) { return std::round(v * 1e4) / 1e4; };
+            const auto& e = *a.evidence;
+            j["evidence"] = {{"periodicity", e.periodicity ? nlohmann::json(r4(*e.periodicity))
+                                                           : nlohmann::json(nullptr)},
+                             {"onset_flux", r4(e.onset_flux)},
+                             {"flux_peakiness", r4(e.flux_peakiness)}};
+        }
         text = j.dump(2) + "\n";
     }
     write_output(o.output, text);
@@ -156,6 +166,9 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
                     "Time (s) of a downbeat that starts an 8-count")
         ->check(CLI::NonNegativeNumber);
     auto& t = opts->tunables;
+    cmd->add_option("--novelty-smooth-s", t.novelty_smooth_s,
+                    "Smoothing of the onset curve in seconds (standard deviation; 0 none)")
+        ->check(CLI::Range(0.0, 1.0));
     cmd->add_option("--tempo-prior-center-bpm", t.tempo_prior_center_bpm,
                     "Centre of the tempo prior (default " +
                         std::to_string(static_cast<int>(t.tempo_prior_center_bpm)) + ")")
@@ -164,8 +177,14 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
                     "Width (standard deviation) of the tempo prior in octaves")
         ->check(CLI::Range(0.05, 10.0));
     cmd->add_option("--min-periodicity", t.min_periodicity,
-                    "No beat below this onset periodicity (0..1; 0 never says no beat)")
-        ->check(CLI::Range(0.0, 0.99));
+                    "No beat below this onset periodicity (-1..1; -1 never)")
+        ->check(CLI::Range(-1.0, 0.99));
+    cmd->add_option("--min-onset-flux", t.min_onset_flux,
+                    "No beat below this onset spectral flux (a held sound; 0 never)")
+        ->check(CLI::Range(0.0, 1000.0));
+    cmd->add_option("--min-flux-peakiness", t.min_flux_peakiness,
+                    "No beat when flux peaks are under this x its median (noise; 0 never)")
+        ->check(CLI::Range(0.0, 1000.0));
     cmd->callback([opts, &selected] { selected = [opts] { return run_beats(*opts); }; });
 }
 

@@ -23,11 +23,19 @@ enum class Tracker { Choreoseg, Aubio };
 // The tempo and no-beat decisions a user (or the accuracy script's cross-validation) may
 // move. Defaults are the cross-validated choice recorded in docs/beat-accuracy.md.
 struct TrackerTunables {
+    // Gaussian smoothing (standard deviation) of the onset curve: soft onsets spread out.
+    double novelty_smooth_s = 0.02;
     double tempo_prior_center_bpm = 130.0;     // centre of the log-normal tempo prior
     double tempo_prior_width_octaves = 0.9;    // its standard deviation
-    // Below this normalised autocorrelation of the onset curve at the beat period there is
-    // no beat (noise, a held sound).
-    double min_periodicity = 0.12;
+    // No beat below this normalised autocorrelation of the onset curve at the beat period
+    // (-1: never).
+    double min_periodicity = -1.0;
+    // No beat when the onsets' spectral flux (95th percentile over the audible 10 ms frames,
+    // nepers summed over bins) is below this: a held chord or tone, whatever its loudness.
+    double min_onset_flux = 1.5;
+    // No beat when the flux's 95th percentile is less than this many times its median:
+    // stationary noise changes evenly, music in onsets.
+    double min_flux_peakiness = 1.45;
 };
 
 struct AnalysisOptions {
@@ -39,6 +47,13 @@ struct AnalysisOptions {
     Tracker tracker = Tracker::Choreoseg;
 };
 
+// The no-beat gate's statistics (see TrackerTunables).
+struct BeatEvidence {
+    std::optional<double> periodicity;  // nullopt: too short for a tempo
+    double onset_flux = 0;
+    double flux_peakiness = 0;
+};
+
 struct AudioAnalysis {
     AudioInfo info;
     BeatGrid grid;
@@ -47,9 +62,8 @@ struct AudioAnalysis {
     // reports that want to draw it. Empty for the aubio tracker.
     std::vector<float> novelty;
     double frame_rate_hz = 0;
-    // Normalised autocorrelation of the onset curve at the chosen beat period, the no-beat
-    // gate's statistic; nullopt when the gate was never reached (silence, aubio, too short).
-    std::optional<double> periodicity;
+    // What the no-beat gate judged; nullopt when it was never reached (silence, aubio).
+    std::optional<BeatEvidence> evidence;
 };
 
 // A file that cannot be decoded. what(): "PATH: problem", one line.
