@@ -35,10 +35,16 @@ std::vector<double> track_beats(const std::vector<float>& novelty,
     std::vector<long> back(n, -1);
     for (std::size_t t = 0; t < n; ++t) {
         const double T = period[t];
-        const long a =
-            static_cast<long>(t) - static_cast<long>(std::lround(p.max_interval_ratio * T));
-        const long b =
-            static_cast<long>(t) - static_cast<long>(std::lround(p.min_interval_ratio * T));
+        // Whole-frame intervals inside [min, max] x T (a narrow window keeps at least the
+        // frames either side of T), so a held tempo's beats cannot round their way off it.
+        auto shortest = static_cast<long>(std::ceil(p.min_interval_ratio * T - 1e-9));
+        auto longest = static_cast<long>(std::floor(p.max_interval_ratio * T + 1e-9));
+        if (shortest > longest) {
+            shortest = static_cast<long>(std::floor(T));
+            longest = static_cast<long>(std::ceil(T));
+        }
+        const long a = static_cast<long>(t) - longest;
+        const long b = static_cast<long>(t) - std::max(1L, shortest);
         double best = 0;  // starting a new chain here costs nothing: beats may begin anywhere
         long arg = -1;
         for (long q = std::max(0L, a); q <= b; ++q) {

@@ -103,7 +103,12 @@ DecodedGrid decode_grid(const std::vector<float>& activation, const OnsetFeature
     if (opts.bpm) hold = p.hold_local_pct;
     // A given tempo is the centre of the local path, so drift cannot add to the estimate's offset.
     const auto period = tempo.local_period(activation, opts.bpm.value_or(est->bpm), hold);
-    const auto beats = track_beats(activation, period, f);
+    BeatTrackerParams bt;
+    if (opts.bpm) {
+        bt.min_interval_ratio = 1 - p.held_interval_tolerance_pct / 100;
+        bt.max_interval_ratio = 1 + p.held_interval_tolerance_pct / 100;
+    }
+    const auto beats = track_beats(activation, period, f, bt);
     if (!fill_grid(d.grid, beats, fps, f, activation, opts, p.beat_offset_s)) {
         if (opts.bpm) return manual_fallback(opts, duration_s, "too few beats");
         d.warnings.push_back("no beat found (too few regular onsets)");

@@ -128,7 +128,8 @@ std::optional<TempoEstimate> TempoEstimator::global(const std::vector<float>& no
     // takes the best neighbouring lag, also leans to the slow side of a peak).
     {
         double bs = -1, b = chosen;
-        for (double x = chosen / 1.02; x <= chosen * 1.02; x *= 1.0005) {
+        // Within the search range: a held tempo must not be refined out of its window.
+        for (double x = std::max(lo, chosen / 1.02); x <= std::min(hi, chosen * 1.02); x *= 1.0005) {
             double sum = 0;
             int k = 1;
             for (; k * lag_of(x) < static_cast<double>(acf.size() - 1); ++k)

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <algorithm>
+#include <cstdio>
 #include <sstream>
 
 #include "audio/test_signals.h"
@@ -204,4 +206,44 @@ TEST(BeatsCli, GtzanClipsGetTheirAnnotatedBeats) {
     }
     ASSERT_EQ(total, 11);
     EXPECT_GE(sum / total, 0.9) << "share of annotated beats found within 70 ms";
+}
+
+TEST(BeatsCli, CheckBpmSaysTheRelationInRoundedWords) {
+    const auto r = run_cli({"beats", song(), "--check-bpm", "60"});
+    ASSERT_EQ(r.exit_code, 3) << r.err;
+    const auto heard = nlohmann::json::parse(r.out)["tempo"]["bpm"].get<double>();
+    char want[64];
+    std::snprintf(want, sizeof want, "given 60 BPM is half the heard %.2f", heard);
+    std::string expected = want;
+    while (expected.back() == '0') expected.pop_back();  // 120.10 reads 120.1
+    if (expected.back() == '.') expected.pop_back();
+    EXPECT_NE(r.err.find(expected + " BPM"), std::string::npos) << r.err;
+    const auto other = run_cli({"beats", song(), "--check-bpm", "100"});
+    EXPECT_NE(other.err.find("given 100 BPM does not match the heard"), std::string::npos)
+        << other.err;
+}
+
+TEST(BeatsCli, GivenBpmIsObeyedAndEchoedWithTheTunables) {
+    // 126 against a 120 BPM song: 5% off, so the beats follow the given value, not the music.
+    for (const char* bpm : {"120", "126"}) {
+        const auto r = run_cli({"beats", song(), "--bpm", bpm});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const auto j = nlohmann::json::parse(r.out);
+        const auto& b = j["beats"];
+        ASSERT_GE(b.size(), 20u) << bpm;
+        std::vector<double> d;
+        for (std::size_t i = 1; i < b.size(); ++i)
+            d.push_back(b[i].get<double>() - b[i - 1].get<double>());
+        std::sort(d.begin(), d.end());
+        EXPECT_NEAR(60.0 / d[d.size() / 2], std::stod(bpm), std::stod(bpm) * 0.02) << bpm;
+        EXPECT_DOUBLE_EQ(j["parameters"]["bpm"].get<double>(), std::stod(bpm));
+    }
+    const auto r = run_cli({"beats", song(), "--tempo-prior-center-bpm", "100",
+                            "--min-flux-peakiness", "1.3", "--novelty-smooth-s", "0.01"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto p = nlohmann::json::parse(r.out)["parameters"];
+    EXPECT_DOUBLE_EQ(p["tempo_prior_center_bpm"].get<double>(), 100);
+    EXPECT_DOUBLE_EQ(p["min_flux_peakiness"].get<double>(), 1.3);
+    EXPECT_DOUBLE_EQ(p["novelty_smooth_s"].get<double>(), 0.01);
+    EXPECT_EQ(run_cli({"beats", song(), "--tempo-prior-width-octaves", "0"}).exit_code, 2);
 }

@@ -291,7 +291,8 @@ def setting_key(flags):
 
 def run_cached(binary, cache, clip, flags, extra=()):
     """One `choreoseg beats` run (JSON, or {'exit': code, 'stderr': ...} on failure), cached."""
-    key = setting_key(flags) + ''.join(extra)
+    # A per-clip --bpm is "the annotated tempo": one cache folder for all clips.
+    key = setting_key(flags) + ('--bpm=annotated' if '--bpm' in extra else ''.join(extra))
     d = os.path.join(cache, hashlib.sha1(key.encode()).hexdigest()[:16])
     path = os.path.join(d, clip['name'] + '.json')
     if os.path.exists(path):
@@ -300,7 +301,7 @@ def run_cached(binary, cache, clip, flags, extra=()):
     os.makedirs(d, exist_ok=True)
     with open(os.path.join(d, 'SETTING'), 'w') as f:
         f.write(key + '\n')
-    args = ['nice', '-n', '10', binary, 'beats', clip['audio']]
+    args = [binary, 'beats', clip['audio']]  # run the script itself under nice
     for k, v in sorted(flags.items()):
         args += [f'--{k}', str(v)]
     if clip.get('bpm') and '--bpm' not in extra:
@@ -411,6 +412,15 @@ def objective(clips, scores, metrics):
     return float(np.mean([a.get(m, 0.0) for m in metrics]))
 
 
+def select(settings, score):
+    """The best setting; a tie (a flat stretch of the grid) goes to the middle of the tied
+    settings in grid order: the largest margin to both sides of a threshold."""
+    vals = [score(s) for s in settings]
+    best = max(vals)
+    tied = [s for s, v in zip(settings, vals) if v >= best - 1e-9]
+    return tied[(len(tied) - 1) // 2]
+
+
 def parse_grid(spec):
     if not spec:
         return [{}]
@@ -443,6 +453,8 @@ def cv_main(argv):
     ap.add_argument('--genres', default='', help='only these genres (quick looks; not for reporting)')
     ap.add_argument('--diagnose', action='store_true', help='failure kinds per genre and per clip')
     ap.add_argument('--bpm-obey', action='store_true', help='also run --bpm <annotated> with the shipped setting')
+    ap.add_argument('--bpm-obey-only', action='store_true', help='only the --bpm measurement, with the first '
+                    'setting of the grids (no cross-validation)')
     ap.add_argument('--jobs', type=int, default=2)
     a = ap.parse_args(argv)
     if a.cv != 5:
@@ -463,6 +475,10 @@ def cv_main(argv):
         for r in runs:
             r[g] = GATE[g][1]
     gates = [{k: float(v) for k, v in g.items()} for g in gates]
+    if a.bpm_obey_only:
+        flags = dict(runs[0])
+        flags.update({k: float(v) for k, v in gates[0].items()})
+        return bpm_obey(a, cache, clips, flags)
     # Every tracker run, in parallel (cached).
     preds = {}
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
@@ -486,8 +502,8 @@ def cv_main(argv):
     chosen = {}
     for k in folds:
         idx = [i for i, c in enumerate(clips) if c['fold'] != k]
-        chosen[k] = max(settings, key=lambda s: objective([clips[i] for i in idx], [scores[s][i] for i in idx], metrics))
-    shipped = max(settings, key=lambda s: objective(clips, scores[s], metrics))
+        chosen[k] = select(settings, lambda s: objective([clips[i] for i in idx], [scores[s][i] for i in idx], metrics))
+    shipped = select(settings, lambda s: objective(clips, scores[s], metrics))
     oof = [scores[chosen[c['fold']]][i] for i, c in enumerate(clips)]
     infold = scores[shipped]
     A, B = aggregate(clips, oof), aggregate(clips, infold)
@@ -534,32 +550,38 @@ def cv_main(argv):
             if s.get('kind') != 'ok':
                 p = apply_gate(preds[chosen[c['fold']][0], ci], gates[chosen[c['fold']][1]])
                 bpm = (p.get('tempo') or {}).get('bpm') if p else None
-                print(f"| {c['name']} | {c['fold']} | {c.get('bpm') or '–'} | {bpm or 'null'} | "
+                bpm = f'{bpm:.2f}' if bpm else 'null'
+                print(f"| {c['name']} | {c['fold']} | {c.get('bpm') or '–'} | {bpm} | "
                       f"{s.get('F', float('nan')):.2f} | {s.get('DbF', float('nan')):.2f} | {s['kind']} |")
     if a.bpm_obey:
         flags = dict(runs[shipped[0]])
         flags.update(gates[shipped[1]])
-        real = [c for c in clips if c.get('bpm')]
-        with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
-            outs = list(pool.map(lambda c: run_cached(a.bin, cache, c, flags, ('--bpm', f"{c['bpm']:.4f}")), real))
-        within, nobeat, fails, worst = 0, 0, [], (0.0, '')
-        for c, o in zip(real, outs):
-            b = np.array(o.get('beats') or [])
-            if o['exit'] != 0 or len(b) < 2:
-                nobeat += 1
-                fails.append(f"{c['name']} (exit {o['exit']}, {len(b)} beats)")
-                continue
-            ibi = 60.0 / float(np.median(np.diff(b)))
-            dev = abs(ibi / c['bpm'] - 1)
-            within += dev <= 0.02
-            if dev > worst[0]:
-                worst = (dev, c['name'])
-            if dev > 0.02:
-                fails.append(f"{c['name']} (median interval {ibi:.2f} BPM for {c['bpm']:.2f})")
-        print(f'\n### --bpm <annotated BPM>: {within}/{len(real)} clips with the median beat interval within 2%;'
-              f' {nobeat} without beats or with a non-zero exit; worst {100 * worst[0]:.2f}% ({worst[1]})\n')
-        for f in fails[:40]:
-            print(f'- {f}')
+        bpm_obey(a, cache, clips, flags)
+
+
+def bpm_obey(a, cache, clips, flags):
+    """`beats --bpm <annotated BPM>` on every clip with a tempo: the median beat interval."""
+    real = [c for c in clips if c.get('bpm')]
+    with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+        outs = list(pool.map(lambda c: run_cached(a.bin, cache, c, flags, ('--bpm', f"{c['bpm']:.4f}")), real))
+    within, nobeat, fails, worst = 0, 0, [], (0.0, '')
+    for c, o in zip(real, outs):
+        b = np.array(o.get('beats') or [])
+        if o['exit'] != 0 or len(b) < 2:
+            nobeat += 1
+            fails.append(f"{c['name']} (exit {o['exit']}, {len(b)} beats)")
+            continue
+        ibi = 60.0 / float(np.median(np.diff(b)))
+        dev = abs(ibi / c['bpm'] - 1)
+        within += dev <= 0.02
+        if dev > worst[0]:
+            worst = (dev, c['name'])
+        if dev > 0.02:
+            fails.append(f"{c['name']} (median interval {ibi:.2f} BPM for {c['bpm']:.2f})")
+    print(f'\n### --bpm <annotated BPM>: {within}/{len(real)} clips with the median beat interval within 2%;'
+          f' {nobeat} without beats or with a non-zero exit; worst {100 * worst[0]:.2f}% ({worst[1]})\n')
+    for f in fails[:40]:
+        print(f'- {f}')
 
 
 if __name__ == '__main__':
