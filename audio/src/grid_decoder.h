@@ -19,9 +19,10 @@ struct GridDecoderParams {
     double hold_global_pct = 1.5;
     // ... and the local tempo may drift this far from the given value, following the music.
     double hold_local_pct = 1.0;
-    // ... and every beat interval stays within this of the local period: the onsets may not
-    // pull the beats to another tempo (a 2.5% onset-chasing tracker left 38 of 364 dev clips
-    // 2-9% off the given tempo; see docs/beat-accuracy.md). Rounded to whole frames, so never under +-1 frame.
+    // ... and every beat interval stays within this of the local period, rounded inwards to
+    // whole frames (at least the frames either side of the period): the onsets may not pull
+    // the beats to another tempo. With the free tracker's 0.5-2 period window, 38 of 364 dev
+    // clips ended 2-9% off the given tempo (docs/beat-accuracy.md).
     double held_interval_tolerance_pct = 2.0;
     // Log flux rises as soon as an onset enters the 64 ms window, so novelty peaks lead the
     // onset; measured on the synthetic corpus (exact truth): -7 ms. See docs/beat-accuracy.md.
