@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `choreoseg beats SONG`: the beat grid heard from the music (issue 3); `beats --mocap TAKE`:
+// `choreoseg beats SONG`: the beat grid heard from the music; `beats --mocap TAKE`:
 // the beat grid seen in the dancer (motion/motion_beat_grid.h).
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -31,7 +33,57 @@ struct BeatsOptions {
     double bpm_tolerance_pct = 2.0;  // a manual BPM within 2% of the heard one agrees
     MocapSource mocap;               // --mocap: the grid from the dancer instead of the song
     motion::MotionGridParams motion;  // --tempo-prior, --tempo-prior-width
+    audio::TrackerTunables tunables;
 };
+
+// The settings that shaped this grid, so a result can be reproduced (and the accuracy
+// script's cross-validation can tell its cached runs apart).
+nlohmann::json parameters_json(const BeatsOptions& o) {
+    nlohmann::json j;
+    j["min_bpm"] = o.min_bpm;
+    j["max_bpm"] = o.max_bpm;
+    j["bpm"] = o.bpm ? nlohmann::json(*o.bpm) : nlohmann::json(nullptr);
+    j["novelty_smooth_s"] = o.tunables.novelty_smooth_s;
+    j["tempo_prior_center_bpm"] = o.tunables.tempo_prior_center_bpm;
+    j["tempo_prior_width_octaves"] = o.tunables.tempo_prior_width_octaves;
+    j["min_periodicity"] = o.tunables.min_periodicity;
+    j["min_onset_flux"] = o.tunables.min_onset_flux;
+    j["min_flux_peakiness"] = o.tunables.min_flux_peakiness;
+    return j;
+}
+
+// A BPM as a person writes it: at most two decimals, no trailing zeros (65, 130.04).
+std::string bpm_text(double bpm) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", std::round(bpm * 100) / 100);
+    std::string t = buf;
+    while (!t.empty() && t.back() == '0') t.pop_back();
+    if (!t.empty() && t.back() == '.') t.pop_back();
+    return t;
+}
+
+// "given 65 BPM is half the heard 130.04 BPM": the relation read from the given value.
+std::string check_message(const audio::BpmCheck& c) {
+    const std::string given = "given " + bpm_text(c.manual_bpm) + " BPM";
+    if (c.estimated_bpm <= 0) return given + ": no tempo heard in the music";
+    const std::string heard = "the heard " + bpm_text(c.estimated_bpm) + " BPM";
+    switch (c.relation) {
+        case audio::BpmRelation::Double:  // heard = 2 x given
+            return given + " is half " + heard + " (relation double)";
+        case audio::BpmRelation::Half:
+            return given + " is double " + heard + " (relation half)";
+        case audio::BpmRelation::ThreeHalves:  // heard = 3/2 x given
+            return given + " is two thirds of " + heard + " (relation three_halves)";
+        case audio::BpmRelation::TwoThirds:
+            return given + " is three halves of " + heard + " (relation two_thirds)";
+        case audio::BpmRelation::Same:
+            return given + " agrees with " + heard;
+        case audio::BpmRelation::Other:
+            break;
+    }
+    return given + " does not match " + heard + " (ratio " + bpm_text(c.ratio) +
+           ", relation other)";
+}
 
 // The grid seen in the dancer; --check-bpm and --first-downbeat apply as to a song.
 int run_motion_beats(const BeatsOptions& o) {
@@ -66,8 +118,7 @@ int run_motion_beats(const BeatsOptions& o) {
     }
     write_output(o.output, text);
     if (check && !check->agrees) {
-        std::cerr << "choreoseg beats: " << o.mocap.path << ": manual BPM " << check->manual_bpm
-                  << " does not agree with the motion's (" << audio::to_string(check->relation) << ")\n";
+        std::cerr << "choreoseg beats: " << o.mocap.path << ": " << check_message(*check) << "\n";
         return kExitCheckFailed;
     }
     return kExitOk;
@@ -89,6 +140,7 @@ int run_beats(const BeatsOptions& o) {
     ao.beat_model = o.beat_model;
     if (!o.beat_model.empty() && o.tracker != "net")
         throw CLI::ValidationError("--beat-model", "needs --tracker net");
+    ao.tunables = o.tunables;
     if (o.min_bpm >= o.max_bpm) throw CLI::ValidationError("--min-bpm", "must be below --max-bpm");
     audio::AudioAnalysis a;
     try {
@@ -121,15 +173,20 @@ int run_beats(const BeatsOptions& o) {
     } else {
         auto j = grid_to_json(a, o.tracker.c_str());
         if (check) j["check_bpm"] = bpm_check_to_json(*check);
+        j["parameters"] = parameters_json(o);
+        if (a.evidence) {
+            auto r4 = [](double v) { return std::round(v * 1e4) / 1e4; };
+            const auto& e = *a.evidence;
+            j["evidence"] = {{"periodicity", e.periodicity ? nlohmann::json(r4(*e.periodicity))
+                                                           : nlohmann::json(nullptr)},
+                             {"onset_flux", r4(e.onset_flux)},
+                             {"flux_peakiness", r4(e.flux_peakiness)}};
+        }
         text = json_output_text(j);
     }
     write_output(o.output, text);
     if (check && !check->agrees) {
-        std::cerr << "choreoseg beats: " << o.song << ": manual BPM " << check->manual_bpm
-                  << " does not agree with "
-                  << (check->estimated_bpm > 0 ? std::to_string(check->estimated_bpm)
-                                               : std::string("no tempo"))
-                  << " heard (" << audio::to_string(check->relation) << ")\n";
+        std::cerr << "choreoseg beats: " << o.song << ": " << check_message(*check) << "\n";
         return kExitCheckFailed;
     }
     return kExitOk;
@@ -183,6 +240,26 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
     cmd->add_option("--first-downbeat", opts->first_downbeat,
                     "Time (s) of a downbeat that starts an 8-count")
         ->check(non_negative_number());
+    auto& t = opts->tunables;
+    cmd->add_option("--novelty-smooth-s", t.novelty_smooth_s,
+                    "Smoothing of the onset curve in seconds (standard deviation; 0 none)")
+        ->check(number_in(0.0, 1.0));
+    cmd->add_option("--tempo-prior-center-bpm", t.tempo_prior_center_bpm,
+                    "Centre of the tempo prior (default " +
+                        std::to_string(static_cast<int>(t.tempo_prior_center_bpm)) + ")")
+        ->check(number_in(10.0, 1000.0));
+    cmd->add_option("--tempo-prior-width-octaves", t.tempo_prior_width_octaves,
+                    "Width (standard deviation) of the tempo prior in octaves")
+        ->check(number_in(0.05, 10.0));
+    cmd->add_option("--min-periodicity", t.min_periodicity,
+                    "No beat below this onset periodicity (-1..1; -1 never)")
+        ->check(number_in(-1.0, 0.99));
+    cmd->add_option("--min-onset-flux", t.min_onset_flux,
+                    "No beat below this onset spectral flux (a held sound; 0 never)")
+        ->check(number_in(0.0, 1000.0));
+    cmd->add_option("--min-flux-peakiness", t.min_flux_peakiness,
+                    "No beat when flux peaks are under this x its median (noise; 0 never)")
+        ->check(number_in(0.0, 1000.0));
     cmd->callback([opts, &selected] { selected = [opts] { return run_beats(*opts); }; });
 }
 
