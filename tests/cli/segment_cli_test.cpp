@@ -94,13 +94,17 @@ TEST(SegmentCli, MeterAndOffsetShapeTheHandBuiltGrid) {
     EXPECT_EQ(j["offset_s"], 0.5);
 }
 
-TEST(SegmentCli, RefusesWithoutAudioOrBpm) {
+// Without --audio or --bpm the grid comes from the motion (the dancer steps every beat at
+// 120 bpm) and stderr says so; a take without a beat of its own is refused
+// (motion_grid_cli_test.cpp, AStandingTakeHasNoBeat).
+TEST(SegmentCli, WithoutAudioOrBpmSegmentsOnTheMotionsBeat) {
     Inputs in;
     const auto r = run_cli({"segment", in.bvh});
-    EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.err.find("--audio"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("--bpm"), std::string::npos) << r.err;
-    EXPECT_TRUE(r.out.empty());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("beat seen in the motion"), std::string::npos) << r.err;
+    const auto j = json::parse(r.out);
+    EXPECT_EQ(j["grid"]["tracker"], "motion");
+    EXPECT_NEAR(j["grid"]["tempo"]["bpm"].get<double>(), 120.0, 2.4);
 }
 
 TEST(SegmentCli, EveryDefaultIsOverridableAndReported) {

@@ -132,6 +132,34 @@ HeardMusic hear(const SegmentRequest& r, double take_s) {
     return build_hand_grid(r, take_s);
 }
 
+// Motion events that should fall on beats: weight-effort minima and footfalls (mocap time).
+std::vector<double> motion_events_s(const motion::MotionCandidates& mc) {
+    std::vector<double> t;
+    for (const auto& b : mc.motion_beats) t.push_back(static_cast<double>(b.frame) / mc.fps);
+    for (const auto& f : mc.footsteps) t.push_back(static_cast<double>(f.frame) / mc.fps);
+    return t;
+}
+
+// A grid built by hand (--bpm) is no music to align grids with: the dancer's own events are
+// put on its beats (the paper's setting; the Perfume dancers agree to 0.05 s this way).
+nlohmann::json estimate_offset_on_hand_grid(const SegmentRequest& r, const SegmentRun& run, double& offset_s) {
+    fusion::OffsetSearch search;
+    search.center_s = offset_s;
+    search.range_s = r.offset_range_s;
+    const auto events = motion_events_s(run.candidates);
+    if (events.empty()) throw InputError(r.mocap.path + ": no motion beats or footsteps to align with the grid");
+    const auto e = fusion::estimate_offset(run.music.grid.beats, events, search);
+    offset_s = e.offset_s;
+    return {{"method", "events"},
+            {"offset_s", e.offset_s},
+            {"confidence", e.confidence},
+            {"score", e.score},
+            {"runner_up_offset_s", e.runner_up_offset_s},
+            {"runner_up_score", e.runner_up_score},
+            {"whole_beat_margin", e.whole_beat_margin},
+            {"accepted", true}};
+}
+
 // Beats against beats: the offset that lays the dancer's grid on the heard one, kept only when
 // it is trusted; otherwise the given offset stays and one line says why.
 nlohmann::json estimate_offset(const SegmentRequest& r, const SegmentRun& run, double& offset_s) {
@@ -292,8 +320,10 @@ SegmentRun run_segment_pipeline(const SegmentRequest& request) {
     SegmentReport& rep = run.report;
     rep.offset_s = r.offset_s;
     if (r.auto_offset) {
-        if (heard || hand)
+        if (heard)
             rep.offset_estimate = estimate_offset(r, run, rep.offset_s);
+        else if (hand)
+            rep.offset_estimate = estimate_offset_on_hand_grid(r, run, rep.offset_s);
         else
             std::cerr << r.warning_prefix << ": --auto-offset: no soundtrack or grid to align the motion with; "
                       << "keeping the offset " << fmt(rep.offset_s) << " s\n";
