@@ -328,15 +328,17 @@ SegmentRun run_segment_pipeline(const SegmentRequest& request) {
             std::cerr << r.warning_prefix << ": --auto-offset: no soundtrack or grid to align the motion with; "
                       << "keeping the offset " << fmt(rep.offset_s) << " s\n";
     }
+    if (!use_motion) check_overlap(r, run.music, rep.offset_s, take_s);
     if (heard) {
         fusion::OffsetSearch search;
         search.center_s = rep.offset_s;
         search.range_s = r.offset_range_s;
         const auto sync = fusion::compare_grids(run.music.grid, run.motion_grid.grid, search);
         rep.sync = sync_to_json(sync);
-        if (!sync.follows_audio)
+        // A take without a beat of its own says nothing about following (the sync JSON says why).
+        if (!sync.follows_audio && run.motion_grid.grid.tempo)
             std::cerr << r.warning_prefix << ": the dancer does not follow the music (" << sync.reason << "; motion "
-                      << (sync.motion_bpm > 0 ? fmt(sync.motion_bpm, 1) + " BPM" : std::string("no beat")) << ", heard "
+                      << fmt(sync.motion_bpm, 1) << " BPM, heard "
                       << fmt(sync.audio_bpm, 1) << " BPM): segmenting on the "
                       << (use_motion ? "motion's grid" : "heard grid (--grid-from motion uses the dancer's)") << "\n";
     }
@@ -350,7 +352,6 @@ SegmentRun run_segment_pipeline(const SegmentRequest& request) {
         rep.grid_source = "motion";
     } else {
         rep.grid_source = !r.audio.empty() ? "audio" : !r.grid_file.empty() ? "grid" : "hand";
-        check_overlap(r, run.music, rep.offset_s, take_s);
     }
 
     const fusion::Timeline tl{run.mocap.motion.fps, run.mocap.motion.frame_count(), rep.offset_s};
