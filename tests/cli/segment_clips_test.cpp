@@ -51,7 +51,8 @@ TEST(SegmentClips, IndexListsEveryClipWithItsSegment) {
         const auto clip = choreoseg::motion::parse_bvh(read_file(tmp / "clips" / f[0]), f[0]);
         EXPECT_EQ(static_cast<std::size_t>(clip.frames.rows()), std::stoul(f[5]) - std::stoul(f[4]) + 1);
     }
-    EXPECT_FALSE(rows[1].fields[7].empty()) << "the first segment starts at a boundary with a cue";
+    // The sample's first segment starts with the take; the second at a boundary with its cues.
+    EXPECT_FALSE(rows[2].fields[7].empty()) << "a segment starting at a boundary names its cues";
 }
 
 TEST(SegmentClips, ASecondRunRemovesOnlyTheClipsTheOldIndexListed) {

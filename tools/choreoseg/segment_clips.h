@@ -17,7 +17,8 @@ namespace choreoseg::cli {
 
 inline constexpr const char* kClipIndexName = "clips.csv";
 
-// Header of clips.csv.
+// Header of clips.csv; `sources` are the cues of the boundary the clip starts at, joined by
+// "+" (empty for a clip that starts with the take).
 inline constexpr const char* kClipIndexHeader = "clip,segment,start_s,end_s,start_frame,end_frame,beats,sources";
 
 // Writes the clips and their index into `dir` (created when missing). Throws InputError.

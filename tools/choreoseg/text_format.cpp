@@ -18,6 +18,13 @@ std::string printf_text(const char* fmt, double v) {
     return buf;
 }
 
+// A field shown as text whatever its JSON type ("?" when absent).
+std::string field(const json& j, const char* key) {
+    if (!j.contains(key)) return "?";
+    const json& v = j[key];
+    return v.is_string() ? v.get<std::string>() : v.dump();
+}
+
 std::string seconds(const json& v) { return v.is_number() ? printf_text("%.3f", v.get<double>()) : "-"; }
 
 std::string tempo_line(const json& grid) {
@@ -52,7 +59,7 @@ std::string pad(std::string s, std::size_t width) {
 std::string grid_text(const json& grid) {
     std::string out;
     if (grid.contains("audio") && grid["audio"].is_object())
-        out += "song    " + grid["audio"].value("path", std::string("?")) + " (" +
+        out += "song    " + field(grid["audio"], "path") + " (" +
                seconds(grid["audio"].value("duration_s", json(nullptr))) + " s)\n";
     return out + tempo_line(grid) + beats_line(grid);
 }
@@ -60,11 +67,11 @@ std::string grid_text(const json& grid) {
 std::string segments_text(const json& report) {
     std::string out;
     const json& mocap = report.at("mocap");
-    out += "take    " + mocap.value("path", std::string("?")) + " (" + mocap.value("format", std::string("?")) + ", " +
+    out += "take    " + field(mocap, "path") + " (" + field(mocap, "format") + ", " +
            std::to_string(mocap.value("frames", 0)) + " frames at " +
            printf_text("%g", mocap.value("fps", 0.0)) + " fps)\n";
     out += tempo_line(report.at("grid"));
-    out += "method  " + report.value("method", std::string("?")) + ", offset " +
+    out += "method  " + field(report, "method") + ", offset " +
            seconds(report.value("offset_s", json(0.0))) + " s\n";
     // Why each segment starts where it does: the cues of the boundary at its first frame.
     std::map<long long, std::string> why;
@@ -92,13 +99,13 @@ std::string segments_text(const json& report) {
 
 std::string inspect_text(const json& in) {
     std::string out;
-    out += "file    " + in.value("file", std::string("?")) + " (" + in.value("format", std::string("?")) + ")\n";
+    out += "file    " + field(in, "file") + " (" + field(in, "format") + ")\n";
     out += "frames  " + std::to_string(in.value("frames", 0)) + " at " + printf_text("%g", in.value("fps", 0.0)) +
            " fps, " + seconds(in.value("duration_s", json(nullptr))) + " s\n";
-    out += "joints  " + std::to_string(in.value("joint_count", 0)) + ", up " + in.value("up_axis", std::string("?")) +
-           ", units " + in.value("units", std::string("?")) + ", height " +
+    out += "joints  " + std::to_string(in.value("joint_count", 0)) + ", up " + field(in, "up_axis") +
+           ", units " + field(in, "units") + ", height " +
            printf_text("%g", in.value("height", 0.0)) + "\n";
-    out += "body    found by " + in.value("body_map_found_by", std::string("?")) + "\n";
+    out += "body    " + std::to_string(in.contains("body_map") ? in["body_map"].size() : 0) + " roles mapped\n";
     if (in.contains("detectors")) {
         const json& d = in["detectors"];
         const auto count = [&](const char* a, const char* b) -> std::size_t {

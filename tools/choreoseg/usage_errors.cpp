@@ -150,7 +150,8 @@ int print_usage_error(const CLI::App& app, const CLI::Error& e, int argc, const 
 }
 
 void print_run_error(const std::string& prefix, const std::string& what) {
-    std::cerr << printable_text(prefix + ": " + what) << "\n";
+    // The readers already quoted their input; this only keeps stray bytes off the terminal.
+    std::cerr << printable_text(prefix + ": " + what, std::string_view::npos, false) << "\n";
 }
 
 }  // namespace choreoseg::cli

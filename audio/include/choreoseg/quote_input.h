@@ -47,9 +47,10 @@ inline void append_hex_byte(std::string& out, unsigned char c) {
 }  // namespace detail
 
 // `s` with every control character (C0, DEL, C1) and every byte outside valid UTF-8
-// written as \xNN and backslashes doubled; at most max_chars characters of input are shown,
-// then "...".
-inline std::string printable_text(std::string_view s, std::size_t max_chars = std::string_view::npos) {
+// written as \xNN and (unless escape_backslash is false: a message already made of quoted
+// parts) backslashes doubled; at most max_chars characters of input are shown, then "...".
+inline std::string printable_text(std::string_view s, std::size_t max_chars = std::string_view::npos,
+                                  bool escape_backslash = true) {
     std::string out;
     std::size_t shown = 0;
     for (std::size_t i = 0; i < s.size();) {
@@ -71,7 +72,7 @@ inline std::string printable_text(std::string_view s, std::size_t max_chars = st
             }
             continue;
         }
-        if (c == '\\') {
+        if (c == '\\' && escape_backslash) {
             out += "\\\\";
         } else {
             out.append(s.substr(i, n));
