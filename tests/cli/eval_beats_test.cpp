@@ -66,7 +66,10 @@ std::optional<json> mir_eval(const Times& ref, const Times& est, double trim_s, 
 void expect_same_scores(const json& ours, const json& theirs) {
     for (const char* metric : {"f_measure", "cemgil", "cemgil_best_metric_level", "p_score", "cmlc",
                                "cmlt", "amlc", "amlt", "information_gain"})
-        EXPECT_NEAR(ours[metric].get<double>(), theirs[metric].get<double>(), 1e-9) << metric;
+        // The JSON output rounds scores to 6 significant digits (json_rounding.h).
+        EXPECT_NEAR(ours[metric].get<double>(), theirs[metric].get<double>(),
+                    1e-9 + 5e-6 * std::fabs(theirs[metric].get<double>()))
+            << metric;
 }
 
 bool one_line(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
