@@ -33,8 +33,8 @@ TEST(EvalBoundariesCli, ListTruthAgainstSegmentJsonWithBeatTolerance) {
     const auto j = run_ok({"eval", "boundaries", "--truth", (d / "truth.txt").string(), "--pred",
                            (d / "pred.json").string()});
     EXPECT_EQ(j["matched"], 2);
-    EXPECT_DOUBLE_EQ(j["precision"].get<double>(), 2.0 / 3.0);
-    EXPECT_DOUBLE_EQ(j["recall"].get<double>(), 2.0 / 3.0);
+    EXPECT_NEAR(j["precision"].get<double>(), 2.0 / 3.0, 1e-6);  // JSON keeps 6 significant digits
+    EXPECT_NEAR(j["recall"].get<double>(), 2.0 / 3.0, 1e-6);
     EXPECT_EQ(j["tolerance"]["beats"], 0.5);
     // The mocap timeline: predictions 1.0, 3.1, 6.0.
     const auto m = run_ok({"eval", "boundaries", "--truth", (d / "truth.txt").string(), "--pred",
