@@ -28,7 +28,7 @@ LoadedMocap read_bvh_take(const std::string& path, std::optional<double> fps_ove
 }  // namespace
 
 MocapReader bvh_mocap_reader() {
-    return {"bvh", "BVH (HIERARCHY ...)", {"bvh"}, true, looks_like_bvh, read_bvh_take};
+    return {"bvh", "BVH", {"bvh"}, true, looks_like_bvh, read_bvh_take};
 }
 
 }  // namespace choreoseg::motion

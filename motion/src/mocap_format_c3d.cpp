@@ -19,6 +19,6 @@ LoadedMocap read_c3d_take(const std::string& path, std::optional<double> fps_ove
 
 }  // namespace
 
-MocapReader c3d_mocap_reader() { return {"c3d", "C3D (binary, C3D.org)", {"c3d"}, true, looks_like_c3d, read_c3d_take}; }
+MocapReader c3d_mocap_reader() { return {"c3d", "C3D", {"c3d"}, true, looks_like_c3d, read_c3d_take}; }
 
 }  // namespace choreoseg::motion

@@ -25,7 +25,7 @@ LoadedMocap read_dwm_take(const std::string& path, std::optional<double> fps_ove
 }  // namespace
 
 MocapReader dwm_json_mocap_reader() {
-    return {"dwm-json", "Dance-with-Melody JSON ({\"skeletons\": ...})", {"json"}, false, looks_like_json_object,
+    return {"dwm-json", "Dance-with-Melody JSON", {"json"}, false, looks_like_json_object,
             read_dwm_take};
 }
 

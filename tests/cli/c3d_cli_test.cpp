@@ -68,7 +68,7 @@ TEST(C3dCli, BrokenC3dIsAOneLineInputError) {
 
 TEST(C3dCli, MocapFormatListsC3dFromTheReaderTable) {
     const auto r = run_cli({"inspect", "--help"});
-    EXPECT_NE(r.out.find("c3d (C3D"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("c3d (C3D)"), std::string::npos) << r.out;
     TempDir tmp;
     const auto path = write_take(tmp, "take.bin", 20, false);
     const auto forced = run_cli({"inspect", path, "--mocap-format", "c3d"});

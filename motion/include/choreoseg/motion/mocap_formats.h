@@ -15,7 +15,7 @@ namespace choreoseg::motion {
 
 struct MocapReader {
     std::string name;                     // --mocap-format value and LoadedMocap::format: "bvh"
-    std::string description;              // for help and errors: "BVH (HIERARCHY ...)"
+    std::string description;              // for help and errors: "BVH"
     std::vector<std::string> extensions;  // lower case, without the dot: {"bvh"}
     // Whether batch counts files with these extensions as takes when pairing a directory by
     // stem. False for Dance-with-Melody: its takes are named skeletons.json (never the song's
@@ -43,7 +43,7 @@ const MocapReader* mocap_reader_for_extension(const std::string& path);
 // "auto" and every reader's name: the allowed values of --mocap-format.
 std::vector<std::string> mocap_format_choices();
 
-// One line for --mocap-format's help: "auto (by extension, then content), bvh, dwm-json, c3d".
+// One line for --mocap-format's help: "auto (by extension, then content), bvh (BVH), ...".
 std::string mocap_format_help();
 
 // "BVH, Dance-with-Melody JSON, C3D": what a mocap argument accepts, for help text.
