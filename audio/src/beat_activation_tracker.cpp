@@ -88,10 +88,9 @@ void analyse_activations(AudioAnalysis& a, const BeatActivations& act, const Ons
         a.novelty[i] = static_cast<float>(act.beat[i] * p.novelty_mean / mean);
     TempoParams tp;
     tp.subdivision_weight = p.subdivision_weight;
-    tp.min_periodicity = p.min_periodicity;
     const TempoEstimator tempo(fps, opts.min_bpm, opts.max_bpm, tp);
     const auto est = tempo.global(a.novelty, opts.bpm, p.hold_bpm_pct);
-    if (!est) {
+    if (!est || (!opts.bpm && est->periodicity < p.min_periodicity)) {
         a.warnings.push_back(a.info.path +
                              ": no beat found (no periodic onsets: noise, a held sound, or too short)");
         return;
