@@ -181,7 +181,8 @@ TEST(SegmentMotionGrid, DanceWithMelodyReadsItsConfigAndDoesNotFollowItsMp3) {
     const auto j = json::parse(r.out);
     EXPECT_EQ(j["mocap"]["fps_source"], "config.json");
     EXPECT_EQ(j["mocap"]["offset_source"], "config.json");
-    EXPECT_NEAR(j["mocap"]["fps"].get<double>(), 2000.0 * 25 / 1900, 1e-9);
+    // JSON keeps 6 significant digits of a frame rate (README, Output).
+    EXPECT_NEAR(j["mocap"]["fps"].get<double>(), 2000.0 * 25 / 1900, 1e-4);
     EXPECT_NEAR(j["offset_s"].get<double>(), 156.0 / 25, 1e-9);
     EXPECT_NEAR(j["grid"]["tempo"]["bpm"].get<double>(), 126.32, 0.02 * 126.32);
     // A flag overrides the config.

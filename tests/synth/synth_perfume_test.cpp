@@ -17,7 +17,10 @@ TEST(SynthPerfume, MatchJoinsSmoothlyAndBeatsRandomOnJoinCostAndBeatAlignment) {
     for (const char* take : {"aachan", "kashiyuka", "nocchi"}) {
         const auto bvh = lib / (std::string(take) + ".bvh");
         std::filesystem::copy_file(perfume / (std::string(take) + ".bvh"), bvh);
-        const auto r = run_cli({"segment", bvh.string(), "--bpm", "130", "--first-beat", "0.42", "-o",
+        // The rule-based decision: the learned one cuts Perfume about half as often as its
+        // experts did (docs/segmentation-accuracy.md), too few primitives for smooth joins.
+        const auto r = run_cli({"segment", bvh.string(), "--bpm", "130", "--first-beat", "0.42",
+                                "--learned-decision", "false", "-o",
                                 (lib / (std::string(take) + ".json")).string()});
         ASSERT_EQ(r.exit_code, 0) << r.err;
     }

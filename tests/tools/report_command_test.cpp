@@ -100,7 +100,8 @@ protected:
 };
 
 TEST_F(ReportCommand, ThePageShowsTheBoundariesSegmentGivesForTheSameFlags) {
-    const std::vector<std::string> grid = {"--bpm", "120", "--first-beat", "0.5"};
+    // beats4 cuts this short take several times, so the comparison has boundaries to compare.
+    const std::vector<std::string> grid = {"--bpm", "120", "--first-beat", "0.5", "--method", "beats4"};
     std::vector<std::string> seg = {"segment", bvh(), "-o", (dir / "seg.json").string()};
     seg.insert(seg.end(), grid.begin(), grid.end());
     ASSERT_EQ(run_command(seg), 0);

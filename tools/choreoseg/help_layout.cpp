@@ -19,13 +19,16 @@ const std::map<std::string, std::string>& headings() {
         {"--bpm", "Grid"}, {"--first-beat", "Grid"}, {"--first-downbeat", "Grid"}, {"--meter", "Grid"},
         {"--tracker", "Grid"}, {"--offset", "Grid"}, {"--auto-offset", "Grid"}, {"--offset-range", "Grid"},
         {"--min-bpm", "Grid"}, {"--max-bpm", "Grid"}, {"--check-bpm", "Grid"}, {"--bpm-tolerance", "Grid"},
-        {"--beats", "Grid"},
+        {"--beats", "Grid"}, {"--grid-from", "Grid"}, {"--beat-model", "Grid"},
         // Which method.
         {"--method", "Method"}, {"--order", "Method"}, {"--seed", "Method"},
+        {"--min-confidence", "Method"}, {"--boundaries", "Method"}, {"--boundary-model", "Method"},
+        {"--learned-decision", "Method"},
         // What is written.
         {"--output", "Output"}, {"--format", "Output"}, {"--clips", "Output"}, {"--title", "Output"},
         {"--embed-audio", "Output"}, {"--from", "Output"}, {"--to", "Output"}, {"--width", "Output"},
         {"--tolerance-beats", "Output"}, {"--out", "Output"}, {"--plan", "Output"},
+        {"--boundary-candidates", "Output"},
         // How a batch runs.
         {"--jobs", "Run"}, {"--fail-fast", "Run"}, {"--resume", "Run"}, {"--shard", "Run"}, {"--merge", "Run"},
         {"--quiet", "Run"},
