@@ -1,6 +1,6 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Batch benchmark (issue 6). Three measurements, printed as a Markdown table:
+# Batch benchmark. Three measurements, printed as a Markdown table:
 #  1. a generated set of COUNT dances (choreoseg-gen sample-set: varied tempo, frame rate,
 #     offset), some made corrupt on purpose and some with a wrong manual BPM, segmented
 #     with --jobs 1 and --jobs 2: items/s of each, and whether every status is the one

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Motion-module speed (issue 4 targets): BVH parsing >= 100 MB/s on a large generated file;
+// Motion-module speed (targets): BVH parsing >= 100 MB/s on a large generated file;
 // parse + forward kinematics + features of perfume/aachan.bvh under 20 ms on one core.
 // Run: build/tools/bench/choreoseg_bench_motion  (configure with -DCHOREOSEG_BUILD_BENCHMARKS=ON)
 #include <benchmark/benchmark.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `choreoseg batch DIR|MANIFEST --out DIR`: whole databases (issue 6). See docs/batch.md.
+// `choreoseg batch DIR|MANIFEST --out DIR`: whole databases. See docs/batch.md.
 #include <memory>
 
 #include "choreoseg/batch_cli.h"

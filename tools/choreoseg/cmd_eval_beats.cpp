@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `choreoseg eval beats --truth FILE --pred FILE`: MIREX-style beat metrics (issue 3), equal to
+// `choreoseg eval beats --truth FILE --pred FILE`: MIREX-style beat metrics, equal to
 // mir_eval 0.7's, plus downbeat F-measure and tempo Acc1/Acc2.
 #include <charconv>
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `choreoseg eval boundaries --truth FILE --pred FILE`: precision/recall/F1 (issue 5).
+// `choreoseg eval boundaries --truth FILE --pred FILE`: precision/recall/F1.
 #include <algorithm>
 #include <cmath>
 #include <iostream>

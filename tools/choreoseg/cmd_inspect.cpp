@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `choreoseg inspect MOCAP`: what a user needs to trust a mocap file (issue 4): its format,
+// `choreoseg inspect MOCAP`: what a user needs to trust a mocap file: its format,
 // size and rate, the body map and scale, and every motion detector's candidates.
 #include <cmath>
 #include <memory>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `choreoseg plot MOCAP --audio SONG -o FILE.svg` (issue 9): the report's timeline as a
+// `choreoseg plot MOCAP --audio SONG -o FILE.svg`: the report's timeline as a
 // static SVG, for papers and README pictures.
 #include <memory>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `choreoseg report MOCAP --audio SONG [--truth FILE] -o FILE.html` (issue 9): one
+// `choreoseg report MOCAP --audio SONG [--truth FILE] -o FILE.html`: one
 // self-contained page with the timeline, the dancing figure and the boundaries.
 #include <filesystem>
 #include <memory>

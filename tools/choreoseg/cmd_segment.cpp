@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `choreoseg segment MOCAP --audio SONG`: the choreographic primitives of a dance (issue 5).
+// `choreoseg segment MOCAP --audio SONG`: the choreographic primitives of a dance.
 // The pipeline itself is segment_pipeline.cpp; this file is the command's outputs.
 #include <cstdio>
 #include <filesystem>

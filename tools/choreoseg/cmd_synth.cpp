@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `choreoseg synth --library LIB (--audio SONG | --bpm N --beats K) -o OUT.bvh`: a new dance
-// for a new song, composed from segmented primitives (issue 8; Okada et al. section 5.2).
+// for a new song, composed from segmented primitives (Okada et al. section 5.2).
 #include <cmath>
 #include <cstdio>
 #include <iostream>

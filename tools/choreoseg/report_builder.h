@@ -18,7 +18,7 @@
 namespace choreoseg::report {
 
 // Boundaries, segments, the beat grid (with counts 1-8), offset, method and tempo from a
-// segment JSON (issue 5 contract). `source` names the JSON in error messages.
+// segment JSON contract (README, Output). `source` names the JSON in error messages.
 void fill_from_segmentation(ReportData& d, const nlohmann::json& segment_json, const std::string& source);
 
 // The skeleton (turned Y-up), the elbow-angle difference with its threshold and symmetric

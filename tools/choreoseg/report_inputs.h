@@ -19,7 +19,7 @@ struct ReportInputs {
     cli::SegmentRequest segment;
     std::string segments_file;  // a segment JSON written earlier; empty: segment now
     std::string truth;
-    double tolerance_beats = 0.5;  // issue 5's evaluation tolerance
+    double tolerance_beats = 0.5;  // the evaluation tolerance (docs/segmentation-accuracy.md)
     std::string title;
     std::string output;
     const std::string& mocap() const { return segment.mocap.path; }

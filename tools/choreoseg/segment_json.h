@@ -24,7 +24,7 @@ struct MocapDescription {
     std::string config;
 };
 
-// Everything the JSON output contract of issue 5 holds.
+// Everything the segment JSON output contract holds (README, Output).
 struct SegmentReport {
     MocapDescription mocap;
     nlohmann::json audio;  // null when the grid was built by hand

@@ -52,7 +52,7 @@ struct SegmentRequest {
     double offset_s = 0.0;
     bool offset_set = false;
     bool auto_offset = false;
-    double offset_range_s = 30.0;  // issue 5 default: a take rarely starts later than that
+    double offset_range_s = 30.0;  // a take rarely starts later than that
     std::string method = "okada";
     fusion::SegmentParams params;
     std::string boundary_model_file;  // replaces params.boundary_model when given

@@ -12,7 +12,7 @@ namespace choreoseg::fusion {
 struct SegmentParams {
     // Half-width of the region around a candidate in which a beat pulls it in. The paper's
     // "one half of the musical tempo" read as a region half a beat wide: a +-0.5 beat
-    // window would always contain a beat and could never drop a candidate (issue 5).
+    // window would always contain a beat and could never drop a candidate.
     double snap_window_beats = 0.25;
 
     // Two consecutive footstep intervals count as "the same length" when they differ by at
