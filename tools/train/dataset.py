@@ -5,28 +5,17 @@ import glob
 import json
 import os
 import subprocess
+import sys
 
 import numpy as np
+
+# Annotation files are read as the accuracy script reads them.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "accuracy"))
+from beats_table import read_beats  # noqa: E402
 
 FPS = 100.0
 CLASSICAL_CUT_S = 15.05  # classical copies hold only the first 15.05 s of the clip
 K_FOLDS = 5
-
-
-def read_beats(path):
-    """'time [position]' lines -> (beats, downbeats or None when positions are missing)."""
-    times, pos = [], []
-    with open(path) as f:
-        for line in f:
-            parts = line.split('#')[0].replace(',', ' ').split()
-            if not parts:
-                continue
-            times.append(float(parts[0]))
-            pos.append(float(parts[1]) if len(parts) > 1 else None)
-    beats = np.array(times)
-    if any(p is None for p in pos):
-        return beats, None
-    return beats, np.array([t for t, p in zip(times, pos) if int(p) == 1])
 
 
 def gtzan_clips(data):

@@ -29,6 +29,10 @@ import tempfile
 
 import numpy as np
 
+# The evaluation protocol (clocks, truth files, one-to-one scoring) is the accuracy script's.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "accuracy"))
+from segmentation_table import annotation_grid, read_cau, run, score  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
 DANCES = [("DANCE_C_2", 4), ("DANCE_C_6", 4), ("DANCE_C_7", 4), ("DANCE_R_2", 4), ("DANCE_R_4", 4),
@@ -42,52 +46,6 @@ MIN_SEGMENT_BEATS = 2.0                   # SegmentParams::min_segment_beats
 # apart around 1 (features are 0-1 or about 1), thresholds around the even odds.
 LAMBDAS = [0.1, 0.3, 1.0, 3.0, 10.0, 30.0]
 THRESHOLDS = [0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6]
-
-
-def read_cau(path):
-    """(start_pos, end_pos, beat_period_s, truth times) from a derived .cau.csv."""
-    text = open(path).read()
-    start = int(re.search(r"start_pos=(\d+)", text).group(1))
-    end = int(re.search(r"end_pos=(\d+)", text).group(1))
-    period = float(re.search(r"beat_period_s=([0-9.]+)", text).group(1))
-    rows = [l.split(",") for l in text.splitlines() if l and not l.startswith("#")]
-    header, rows = rows[0], rows[1:]
-    s, e = header.index("start_time_s"), header.index("end_time_s")
-    times = [float(r[s]) for r in rows] + [float(rows[-1][e])]
-    return start, end, period, times
-
-
-def annotation_grid(start_s, period, meter, until_s):
-    n = int((until_s - start_s) / period) + 2
-    beats = [round(start_s + k * period, 6) for k in range(n)]
-    return {"tempo": {"bpm": 60.0 / period, "confidence": 1.0}, "meter": meter, "beats": beats,
-            "downbeats": beats[::meter], "eight_counts": beats[::2 * meter], "tracker": "annotation"}
-
-
-def run(cmd):
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.exit("failed: " + " ".join(cmd) + "\n" + r.stderr)
-    return r
-
-
-def score(truth, pred, tol):
-    """One-to-one matching (maximum, by augmenting paths) -> (P, R, F)."""
-    owner = {}
-
-    def augment(t, seen):
-        for p, x in enumerate(pred):
-            if abs(x - truth[t]) <= tol + 1e-9 and p not in seen:
-                seen.add(p)
-                if p not in owner or augment(owner[p], seen):
-                    owner[p] = t
-                    return True
-        return False
-
-    matched = sum(augment(t, set()) for t in range(len(truth)))
-    p = matched / len(pred) if pred else 0.0
-    r = matched / len(truth) if truth else 0.0
-    return p, r, (2 * p * r / (p + r) if p + r else 0.0)
 
 
 def dance_setup(data, dance, meter, tmp):
