@@ -5,8 +5,8 @@
 # on; the stage times it prints are the ones README quotes.
 #   tools/fresh_root_ci.sh [--root DIR] [--rev REV] [--shared DIR] [--keep]
 # Needs root and debootstrap (apt-get install debootstrap). The clone goes to
-# DIR/work/choreoseg and ../shared beside it is bind-mounted read-only (as CI has it), so the
-# shared-data tests run too. The log is DIR/work/ci.log; the exit code is .ci/run's.
+# DIR/ci/choreoseg and ../shared beside it is bind-mounted read-only (as CI has it), so the
+# shared-data tests run too. The log is DIR/ci/ci.log; the exit code is .ci/run's.
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
 root=/var/tmp/choreoseg-fresh-root
@@ -57,19 +57,19 @@ mount_into "$root/dev" --bind /dev
 mount_into "$root/dev/pts" --bind /dev/pts
 mount_into "$root/dev/shm" -t tmpfs tmpfs  # Chromium needs a writable /dev/shm
 if [[ -d "$shared" ]]; then
-  mount_into "$root/work/shared" --bind -o ro "$shared"
+  mount_into "$root/ci/shared" --bind -o ro "$shared"
 else
   echo "fresh_root_ci: no shared data at $shared; the shared-data tests will skip" >&2
 fi
-git clone -q --no-local "$src" "$root/work/choreoseg"
-git -C "$root/work/choreoseg" checkout -q --detach "$(git -C "$src" rev-parse "$rev")"
+git clone -q --no-local "$src" "$root/ci/choreoseg"
+git -C "$root/ci/choreoseg" checkout -q --detach "$(git -C "$src" rev-parse "$rev")"
 
-echo "fresh_root_ci: running .ci/run in $root (log: $root/work/ci.log)" >&2
+echo "fresh_root_ci: running .ci/run in $root (log: $root/ci/ci.log)" >&2
 status=0
 chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
-  LANG=C.UTF-8 CI=true bash -c 'cd /work/choreoseg && time bash .ci/run' </dev/null >"$root/work/ci.log" 2>&1 ||
+  LANG=C.UTF-8 CI=true bash -c 'cd /ci/choreoseg && time bash .ci/run' </dev/null >"$root/ci/ci.log" 2>&1 ||
   status=$?
-grep -E "^ci: |tests passed|tests failed|skipped|^real" "$root/work/ci.log" >&2 || true
+grep -E "^ci: |tests passed|tests failed|skipped|^real" "$root/ci/ci.log" >&2 || true
 echo "fresh_root_ci: .ci/run exited $status after $((SECONDS - start)) s in all" >&2
 ((keep)) && echo "fresh_root_ci: kept $root" >&2
 exit "$status"

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Clips, truth and folds for the learned beat activation (fold rule: /work/shared folds)."""
+"""Clips, truth and folds for the learned beat activation (folds stratified by genre: the i-th clip of a genre, ids sorted, in fold i % 5)."""
 import csv
 import glob
 import json
