@@ -62,6 +62,15 @@ TEST(BeatsMocap, TextFormatsCountTheBar) {
     EXPECT_EQ(lines(labels.out), static_cast<std::size_t>(n));
 }
 
+TEST(BeatsMocap, TextFormatNamesTheTakeAndTheMotionTracker) {
+    const auto r = run_cli({"beats", "--mocap", (kSample / "dance.bvh").string(), "--format", "text"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out.find('{'), std::string::npos) << r.out;  // a table, not JSON
+    EXPECT_NE(r.out.find("take    "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("(motion)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("meter 4"), std::string::npos) << r.out;
+}
+
 TEST(BeatsMocap, FpsOverrideScalesTheTempo) {
     // The same frames played at half the rate dance at half the tempo.
     const auto r = run_cli({"beats", "--mocap", (kSample / "dance.bvh").string(), "--fps", "30", "--min-bpm", "40"});

@@ -107,14 +107,15 @@ int run_motion_beats(const BeatsOptions& o) {
     if (o.check_bpm)
         check = audio::check_bpm(*o.check_bpm, mg.grid.tempo ? mg.grid.tempo->bpm : 0.0, o.bpm_tolerance_pct);
     std::string text;
-    if (o.format == "beats") {
+    const std::string format = o.format.empty() ? default_format(o.output) : o.format;
+    if (format == "beats") {
         text = grid_to_beats_text(mg.grid);
-    } else if (o.format == "labels") {
+    } else if (format == "labels") {
         text = grid_to_labels_text(mg.grid);
     } else {
         auto j = motion_grid_to_json(mg, describe_take(o.mocap.path, take));
         if (check) j["check_bpm"] = bpm_check_to_json(*check);
-        text = j.dump(2) + "\n";
+        text = format == "text" ? grid_text(rounded_for_output(j)) : json_output_text(j);
     }
     write_output(o.output, text);
     if (check && !check->agrees) {

@@ -61,6 +61,8 @@ std::string grid_text(const json& grid) {
     if (grid.contains("audio") && grid["audio"].is_object())
         out += "song    " + field(grid["audio"], "path") + " (" +
                seconds(grid["audio"].value("duration_s", json(nullptr))) + " s)\n";
+    if (grid.contains("mocap") && grid["mocap"].is_object())
+        out += "take    " + field(grid["mocap"], "path") + "\n";
     return out + tempo_line(grid) + beats_line(grid);
 }
 
