@@ -15,6 +15,14 @@ option(CHOREOSEG_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSaniti
 option(CHOREOSEG_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CHOREOSEG_BUILD_BENCHMARKS "Build the benchmark tools (needs libbenchmark-dev)" OFF)
 option(CHOREOSEG_USE_CCACHE "Compile through ccache when it is installed" ON)
+option(CHOREOSEG_UNITY_BUILD "Compile each target as a few merged sources (a cold build, as CI's)" OFF)
+# Sources per merged file: every merge parses the heavy headers (nlohmann-json, CLI11, Eigen,
+# GoogleTest) once instead of once per source; 16 still leaves both cores a file to compile.
+set(CHOREOSEG_UNITY_BATCH_FILES 16)
+if(CHOREOSEG_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE ${CHOREOSEG_UNITY_BATCH_FILES})
+endif()
 
 # Rebuilds (CI's second, sanitizer build; several checkouts of one tree) reuse objects.
 if(CHOREOSEG_USE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -27,8 +35,12 @@ if(CHOREOSEG_USE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   endif()
 endif()
 
+# -O1 as the sanitizers' documentation advises, and line tables only: every frame of a report
+# keeps its file:line, and the build compiles and links in far less time than -O2 -g.
+set(CHOREOSEG_SANITIZE_OPT_FLAGS -O1 -g1 CACHE STRING "Optimisation and debug flags of the sanitizer build (after the build type's)")
 if(CHOREOSEG_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      ${CHOREOSEG_SANITIZE_OPT_FLAGS})
   # GCC 12 reports false maybe-uninitialized warnings inside libstdc++'s <regex> and
   # <functional> once ASan instruments them; keep them visible but not fatal here.
   add_compile_options(-Wno-error=maybe-uninitialized)
@@ -48,6 +60,11 @@ find_package(Threads REQUIRED)
 # Warnings apply to our own targets only, never to the Debian headers we include.
 function(choreoseg_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(CHOREOSEG_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # Merged, every source is an included file, where GCC takes a test fixture in an
+    # anonymous namespace for a header's mistake.
+    target_compile_options(${target} PRIVATE -Wno-subobject-linkage)
+  endif()
   if(CHOREOSEG_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

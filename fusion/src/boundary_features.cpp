@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include "choreoseg/median.h"
 
 namespace choreoseg::fusion {
 
@@ -19,12 +20,6 @@ bool contains(const std::vector<std::size_t>& sorted, std::size_t i) {
     return std::binary_search(sorted.begin(), sorted.end(), i);
 }
 
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-    std::nth_element(v.begin(), mid, v.end());
-    return *mid;
-}
 }  // namespace
 
 const std::array<std::string_view, kBoundaryFeatureCount>& boundary_feature_names() {

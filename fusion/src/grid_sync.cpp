@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include "choreoseg/median.h"
 
 namespace choreoseg::fusion {
 
@@ -22,12 +23,6 @@ double bpm_of(const audio::BeatGrid& g) {
     if (g.tempo && g.tempo->bpm > 0.0) return g.tempo->bpm;
     const double p = median_period(g.beats);
     return p > 0.0 ? 60.0 / p : 0.0;
-}
-
-double median(std::vector<double> v) {
-    const auto mid = v.begin() + static_cast<long>(v.size() / 2);
-    std::nth_element(v.begin(), mid, v.end());
-    return *mid;
 }
 
 // Signed distance, in local periods of `to`, from each of `from` (inside the span of `to`) to

@@ -7,6 +7,7 @@
 #include "choreoseg/motion/detectors.h"
 #include "choreoseg/motion/features.h"
 #include "choreoseg/motion/forward_kinematics.h"
+#include "choreoseg/median.h"
 #include "choreoseg/motion/motion_quality.h"
 #include "choreoseg/motion/root_alignment.h"
 
@@ -103,7 +104,7 @@ PrimitiveLibrary build_library(std::vector<LibraryDance> dances, const std::stri
         m.contacts = motion::detect_candidates(features, m.map).contacts;
         std::vector<double> periods;
         for (std::size_t b = 1; b < d.grid.beats.size(); ++b) periods.push_back(d.grid.beats[b] - d.grid.beats[b - 1]);
-        m.beat_period_s = motion::median(periods);
+        m.beat_period_s = median(periods);
         m.track = std::make_unique<motion::PoseTrack>(d.bvh, *lib.codec);
         m.source = std::move(d);
         lib.dances.push_back(std::move(m));

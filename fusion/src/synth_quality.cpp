@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "choreoseg/median.h"
 #include "choreoseg/motion/forward_kinematics.h"
 
 namespace choreoseg::fusion {
@@ -30,7 +31,7 @@ SynthQuality measure_synth(const PrimitiveLibrary& lib, const SynthPlan& plan, c
         const double t = dance.start_s + static_cast<double>(s) / m.fps;
         if (t >= lo && t + 1.0 / m.fps <= hi) danced.push_back(steps[s]);
     }
-    q.median_frame_motion = motion::median(danced);
+    q.median_frame_motion = median(danced);
     for (double j : dance.join_times_s) {
         const double step = motion::joint_jump_at(steps, m.fps, j - dance.start_s, params.join_half_window_frames);
         const double jump = motion::joint_discontinuity_at(m, j - dance.start_s, params.join_half_window_frames);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <vector>
+#include "choreoseg/median.h"
 
 namespace choreoseg::motion {
 
@@ -19,13 +20,6 @@ struct UnitRange {
     double lo, hi;
 };
 constexpr UnitRange kUnitRanges[] = {{"m", 1.0, 2.1}, {"in", 50.0, 80.0}, {"cm", 100.0, 210.0}, {"mm", 1000.0, 2100.0}};
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-    std::nth_element(v.begin(), mid, v.end());
-    return *mid;
-}
 
 }  // namespace
 

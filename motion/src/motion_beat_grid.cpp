@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "pulse_spectrum.h"
+#include "choreoseg/median.h"
 
 namespace choreoseg::motion {
 
@@ -22,13 +23,6 @@ constexpr double kMetricalRatios[] = {1.0 / 4, 1.0 / 3, 1.0 / 2, 2.0 / 3, 1.0, 3
 // A metrical relative is looked for within this fraction of its nominal tempo: the strongest
 // periodicity's own bin is 1/duration wide, a few percent at the slow end.
 constexpr double kCandidateSearch = 0.02;
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    const auto mid = v.begin() + static_cast<long>(v.size() / 2);
-    std::nth_element(v.begin(), mid, v.end());
-    return *mid;
-}
 
 Eigen::VectorXd moving_average(const Eigen::VectorXd& x, Eigen::Index half) {
     const Eigen::Index n = x.size();

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "choreoseg/motion/root_alignment.h"
+#include "choreoseg/median.h"
 
 namespace choreoseg::motion {
 
@@ -51,13 +52,6 @@ Eigen::VectorXd frame_motion(const Motion& m) {
         for (Eigen::Index j = 0; j < static_cast<Eigen::Index>(m.joint_count()); ++j)
             out[f] = std::max(out[f], (m.positions.block<1, 3>(f + 1, 3 * j) - m.positions.block<1, 3>(f, 3 * j)).norm());
     return out;
-}
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    const auto mid = v.begin() + static_cast<long>(v.size() / 2);
-    std::nth_element(v.begin(), mid, v.end());
-    return *mid;
 }
 
 double joint_jump_at(const Eigen::VectorXd& steps, double fps, double time_s, std::size_t half_window) {

@@ -14,7 +14,7 @@ using namespace choreoseg;
 using namespace choreoseg::test;
 
 namespace {
-constexpr int kRate = 22050;
+constexpr int kBarTestRate = 22050;
 
 struct HalfBarPiece {
     std::vector<double> beats;
@@ -28,23 +28,23 @@ struct HalfBarPiece {
 // changes on the bar line. The bass is a pure tone below 110 Hz, out of reach of the main
 // 110-2000 Hz chroma: nothing else marks the bar.
 std::vector<float> render(const HalfBarPiece& p, double duration_s) {
-    std::vector<float> x(static_cast<std::size_t>(duration_s * kRate), 0.0f);
+    std::vector<float> x(static_cast<std::size_t>(duration_s * kBarTestRate), 0.0f);
     std::mt19937 rng(11);
     static const double kRootsHz[] = {65.41, 82.41, 55.0, 73.42};  // C2 E2 A1 D2
     for (std::size_t i = 0; i < p.beats.size(); ++i) {
         const long pos = (static_cast<long>(i) - static_cast<long>(p.first_downbeat)) % 4;
         const long in_bar = (pos + 4) % 4;
-        if (in_bar == 0) add_kick(x, kRate, p.beats[i], p.kick_on_one);
-        if (in_bar == 2) add_kick(x, kRate, p.beats[i], p.kick_on_three);
-        add_hat(x, kRate, p.beats[i], 0.15f, rng);
+        if (in_bar == 0) add_kick(x, kBarTestRate, p.beats[i], p.kick_on_one);
+        if (in_bar == 2) add_kick(x, kBarTestRate, p.beats[i], p.kick_on_three);
+        add_hat(x, kBarTestRate, p.beats[i], 0.15f, rng);
         if (!p.bass) continue;
         const long bar = (static_cast<long>(i) - static_cast<long>(p.first_downbeat) + 4) / 4;
         const double f = kRootsHz[bar % 4];
         const double next = i + 1 < p.beats.size() ? p.beats[i + 1] : duration_s;
-        for (auto k = static_cast<std::size_t>(p.beats[i] * kRate);
-             k < static_cast<std::size_t>(next * kRate) && k < x.size(); ++k)
+        for (auto k = static_cast<std::size_t>(p.beats[i] * kBarTestRate);
+             k < static_cast<std::size_t>(next * kBarTestRate) && k < x.size(); ++k)
             x[k] += 0.12f * static_cast<float>(std::sin(2 * std::numbers::pi * f *
-                                                        static_cast<double>(k) / kRate));
+                                                        static_cast<double>(k) / kBarTestRate));
     }
     return x;
 }
@@ -56,7 +56,7 @@ std::vector<double> truth_downbeats(const HalfBarPiece& p) {
 }
 
 audio::AudioAnalysis run(const std::vector<float>& x) {
-    return audio::analyze_samples(x.data(), x.size(), kRate, {}, "half_bar.wav");
+    return audio::analyze_samples(x.data(), x.size(), kBarTestRate, {}, "half_bar.wav");
 }
 }  // namespace
 

@@ -15,12 +15,12 @@ using namespace choreoseg;
 using namespace choreoseg::audio;
 
 namespace {
-constexpr double kFps = 100.0;
+constexpr double kDecoderFps = 100.0;
 
 // Features of a steady, loud, featureless sound: energy everywhere, no flux, no chroma.
 OnsetFeatures flat_features(std::size_t frames) {
     OnsetFeatures f;
-    f.frame_rate_hz = kFps;
+    f.frame_rate_hz = kDecoderFps;
     f.band_flux.assign(frames * kBands, 0.0f);
     f.low_energy.assign(frames, 0.0f);
     f.frame_energy.assign(frames, 0.01f);
@@ -32,9 +32,9 @@ OnsetFeatures flat_features(std::size_t frames) {
 std::vector<float> bumps(const std::vector<double>& times_s, std::size_t frames) {
     std::vector<float> a(frames, 0.0f);
     for (double t : times_s)
-        for (long k = std::lround(t * kFps) - 6; k <= std::lround(t * kFps) + 6; ++k)
+        for (long k = std::lround(t * kDecoderFps) - 6; k <= std::lround(t * kDecoderFps) + 6; ++k)
             if (k >= 0 && k < static_cast<long>(frames)) {
-                const double z = (static_cast<double>(k) - t * kFps) / 1.5;
+                const double z = (static_cast<double>(k) - t * kDecoderFps) / 1.5;
                 a[static_cast<std::size_t>(k)] += static_cast<float>(std::exp(-0.5 * z * z));
             }
     double m = 0;

@@ -17,7 +17,7 @@ using namespace choreoseg;
 using namespace choreoseg::test;
 
 namespace {
-constexpr int kRate = 16000;  // the analysis rate: the features see these samples as they are
+constexpr int kGateTestRate = 16000;  // the analysis rate: the features see these samples as they are
 
 audio::OnsetFeatures features_of(const std::vector<float>& x) {
     audio::OnsetAnalyzer a;
@@ -28,16 +28,16 @@ audio::OnsetFeatures features_of(const std::vector<float>& x) {
 // Legato notes of a soft, string-like tone (five harmonics): each note swells in over
 // attack_s and holds until the next begins, one note per beat, the pitch walking a scale.
 std::vector<float> soft_melody(double bpm, double duration_s, double attack_s, float gain) {
-    std::vector<float> x(static_cast<std::size_t>(duration_s * kRate), 0.0f);
+    std::vector<float> x(static_cast<std::size_t>(duration_s * kGateTestRate), 0.0f);
     static const double kScale[] = {220.0, 246.94, 277.18, 293.66, 329.63, 293.66, 277.18, 246.94};
     const double beat = 60.0 / bpm;
     int k = 0;
     for (double t0 = 0.5; t0 < duration_s; t0 += beat, ++k) {
         const double f = kScale[k % 8];
-        const auto a = static_cast<std::size_t>(t0 * kRate);
-        const auto b = std::min(x.size(), static_cast<std::size_t>((t0 + beat) * kRate));
+        const auto a = static_cast<std::size_t>(t0 * kGateTestRate);
+        const auto b = std::min(x.size(), static_cast<std::size_t>((t0 + beat) * kGateTestRate));
         for (std::size_t i = a; i < b; ++i) {
-            const double s = static_cast<double>(i - a) / kRate;
+            const double s = static_cast<double>(i - a) / kGateTestRate;
             const double env = s < attack_s ? 0.5 - 0.5 * std::cos(std::numbers::pi * s / attack_s)
                                             : 1.0;
             double v = 0;
@@ -50,7 +50,7 @@ std::vector<float> soft_melody(double bpm, double duration_s, double attack_s, f
 }
 
 std::vector<float> pink_noise(double duration_s, float gain) {
-    std::vector<float> x(static_cast<std::size_t>(duration_s * kRate));
+    std::vector<float> x(static_cast<std::size_t>(duration_s * kGateTestRate));
     std::mt19937 rng(21);
     std::normal_distribution<float> n(0, 1);
     float b0 = 0, b1 = 0, b2 = 0;  // Paul Kellet's economy pink filter
@@ -66,9 +66,9 @@ std::vector<float> pink_noise(double duration_s, float gain) {
 
 // A major triad swelling in and out over 2 s, as the generated corpus's beatless chord.
 std::vector<float> swelling_chord(double duration_s) {
-    std::vector<float> x(static_cast<std::size_t>(duration_s * kRate));
+    std::vector<float> x(static_cast<std::size_t>(duration_s * kGateTestRate));
     for (std::size_t i = 0; i < x.size(); ++i) {
-        const double t = static_cast<double>(i) / kRate;
+        const double t = static_cast<double>(i) / kGateTestRate;
         const double env = 0.6 + 0.4 * std::sin(2 * std::numbers::pi * t / 2.0);
         x[i] = static_cast<float>(
             0.15 * env *
@@ -104,7 +104,7 @@ TEST(OnsetGate, SoftLegatoMelodyPassesBothTests) {
 TEST(OnsetGate, SparseDrumsInSilenceAreNotNoise) {
     // Between hits the flux is ~0, so the median is ~0: the peakiness must read as onsets.
     DrumSpec d;
-    d.rate = kRate;
+    d.rate = kGateTestRate;
     d.chord_per_bar = false;
     d.beats = steady_beats(100, 0.5, 14.5);
     d.duration_s = 15;
@@ -115,7 +115,7 @@ TEST(OnsetGate, SparseDrumsInSilenceAreNotNoise) {
 
 TEST(OnsetGate, SoftLegatoMelodyGetsBeatsAtItsTempo) {
     const auto x = soft_melody(84, 20, 0.08, 0.03f);
-    const auto a = audio::analyze_samples(x.data(), x.size(), kRate, {}, "soft.wav");
+    const auto a = audio::analyze_samples(x.data(), x.size(), kGateTestRate, {}, "soft.wav");
     ASSERT_TRUE(a.grid.tempo) << (a.warnings.empty() ? "" : a.warnings.front());
     const double r = a.grid.tempo->bpm / 84;
     EXPECT_TRUE(std::abs(r - 1) < 0.04 || std::abs(r - 2) < 0.08) << a.grid.tempo->bpm;
@@ -126,7 +126,7 @@ TEST(OnsetGate, SoftLegatoMelodyGetsBeatsAtItsTempo) {
 
 TEST(OnsetGate, EvidenceIsReported) {
     const auto x = swelling_chord(15);
-    const auto a = audio::analyze_samples(x.data(), x.size(), kRate, {}, "chord.wav");
+    const auto a = audio::analyze_samples(x.data(), x.size(), kGateTestRate, {}, "chord.wav");
     EXPECT_FALSE(a.grid.tempo);
     ASSERT_TRUE(a.evidence);
     EXPECT_LT(a.evidence->onset_flux, kDefaults.min_onset_flux);

@@ -12,7 +12,6 @@ using choreoseg::test::run_cli;
 
 namespace {
 
-bool one_line(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
 
 bool valid_utf8(const std::string& s) {
     for (std::size_t i = 0; i < s.size();) {
@@ -38,7 +37,7 @@ TEST(ErrorText, BadNumbersReadLikeSentences) {
         EXPECT_EQ(r.err.rfind("choreoseg segment: ", 0), 0u) << r.err;
         EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
         EXPECT_LT(r.err.size(), 120u) << r.err;
-        EXPECT_TRUE(one_line(r.err)) << r.err;
+        EXPECT_TRUE(choreoseg::test::is_one_line(r.err)) << r.err;
     }
     const auto range = run_cli({"segment", "no.bvh", "--bpm", "120", "--snap-window-beats", "0.7"});
     EXPECT_EQ(range.exit_code, 2);
@@ -50,7 +49,7 @@ TEST(ErrorText, MisspeltFlagSuggestsTheRealOne) {
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("did you mean --bpm?"), std::string::npos) << r.err;
     EXPECT_EQ(r.err.rfind("choreoseg segment: ", 0), 0u) << r.err;
-    EXPECT_TRUE(one_line(r.err)) << r.err;
+    EXPECT_TRUE(choreoseg::test::is_one_line(r.err)) << r.err;
     const auto far = run_cli({"segment", "no.bvh", "--zzzzzz"});
     EXPECT_EQ(far.exit_code, 2);
     EXPECT_EQ(far.err.find("did you mean"), std::string::npos) << far.err;
@@ -61,7 +60,7 @@ TEST(ErrorText, MisspeltSubcommandSuggestsTheRealOne) {
     const auto r = run_cli({"segmnet", "dance.bvh"});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("did you mean 'segment'?"), std::string::npos) << r.err;
-    EXPECT_TRUE(one_line(r.err)) << r.err;
+    EXPECT_TRUE(choreoseg::test::is_one_line(r.err)) << r.err;
     const auto none = run_cli({});
     EXPECT_EQ(none.exit_code, 2);
     EXPECT_NE(none.err.find("segment"), std::string::npos) << none.err;
@@ -85,5 +84,5 @@ TEST(ErrorText, BvhErrorQuotingBrokenBytesIsValidUtf8) {
     EXPECT_EQ(r.exit_code, 1) << r.err;
     EXPECT_NE(r.err.find("\\xb1"), std::string::npos) << r.err;
     EXPECT_TRUE(valid_utf8(r.err)) << r.err;
-    EXPECT_TRUE(one_line(r.err));
+    EXPECT_TRUE(choreoseg::test::is_one_line(r.err));
 }

@@ -72,7 +72,6 @@ void expect_same_scores(const json& ours, const json& theirs) {
             << metric;
 }
 
-bool one_line(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
 
 }  // namespace
 
@@ -189,7 +188,7 @@ TEST(EvalBeats, BadInputExitsOneNamingTheFileAndLine) {
         const auto r = run_cli(args);
         EXPECT_EQ(r.exit_code, 1) << c.expected;
         EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
-        EXPECT_TRUE(one_line(r.err)) << r.err;
+        EXPECT_TRUE(choreoseg::test::is_one_line(r.err)) << r.err;
         EXPECT_TRUE(r.out.empty()) << r.out;
     }
 }

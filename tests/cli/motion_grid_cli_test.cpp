@@ -17,9 +17,8 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kSample = choreoseg::test::source_dir() / "data" / "sample";
 
-json sample_truth() { return json::parse(choreoseg::test::read_file(kSample / "truth.json")); }
+json sample_truth() { return json::parse(choreoseg::test::read_file(choreoseg::test::sample_dir() / "truth.json")); }
 
 std::size_t lines(const std::string& s) {
     std::size_t n = 0;
@@ -29,7 +28,7 @@ std::size_t lines(const std::string& s) {
 }  // namespace
 
 TEST(BeatsMocap, TheSamplesDancerGivesItsSongsTempo) {
-    const auto r = run_cli({"beats", "--mocap", (kSample / "dance.bvh").string()});
+    const auto r = run_cli({"beats", "--mocap", (choreoseg::test::sample_dir() / "dance.bvh").string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = json::parse(r.out);
     EXPECT_EQ(j["tracker"], "motion");
@@ -44,7 +43,7 @@ TEST(BeatsMocap, TheSamplesDancerGivesItsSongsTempo) {
 }
 
 TEST(BeatsMocap, TextFormatsCountTheBar) {
-    const auto r = run_cli({"beats", "--mocap", (kSample / "dance.bvh").string(), "--format", "beats"});
+    const auto r = run_cli({"beats", "--mocap", (choreoseg::test::sample_dir() / "dance.bvh").string(), "--format", "beats"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     std::istringstream in(r.out);
     double t = 0, last = -1;
@@ -57,13 +56,13 @@ TEST(BeatsMocap, TextFormatsCountTheBar) {
         ++n;
     }
     EXPECT_GT(n, 40);
-    const auto labels = run_cli({"beats", "--mocap", (kSample / "dance.bvh").string(), "--format", "labels"});
+    const auto labels = run_cli({"beats", "--mocap", (choreoseg::test::sample_dir() / "dance.bvh").string(), "--format", "labels"});
     ASSERT_EQ(labels.exit_code, 0);
     EXPECT_EQ(lines(labels.out), static_cast<std::size_t>(n));
 }
 
 TEST(BeatsMocap, TextFormatNamesTheTakeAndTheMotionTracker) {
-    const auto r = run_cli({"beats", "--mocap", (kSample / "dance.bvh").string(), "--format", "text"});
+    const auto r = run_cli({"beats", "--mocap", (choreoseg::test::sample_dir() / "dance.bvh").string(), "--format", "text"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.out.find('{'), std::string::npos) << r.out;  // a table, not JSON
     EXPECT_NE(r.out.find("take    "), std::string::npos) << r.out;
@@ -73,7 +72,7 @@ TEST(BeatsMocap, TextFormatNamesTheTakeAndTheMotionTracker) {
 
 TEST(BeatsMocap, FpsOverrideScalesTheTempo) {
     // The same frames played at half the rate dance at half the tempo.
-    const auto r = run_cli({"beats", "--mocap", (kSample / "dance.bvh").string(), "--fps", "30", "--min-bpm", "40"});
+    const auto r = run_cli({"beats", "--mocap", (choreoseg::test::sample_dir() / "dance.bvh").string(), "--fps", "30", "--min-bpm", "40"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = json::parse(r.out);
     EXPECT_EQ(j["mocap"]["fps_source"], "--fps");
@@ -81,12 +80,12 @@ TEST(BeatsMocap, FpsOverrideScalesTheTempo) {
 }
 
 TEST(BeatsMocap, UsageErrors) {
-    const auto both = run_cli({"beats", (kSample / "song.wav").string(), "--mocap", (kSample / "dance.bvh").string()});
+    const auto both = run_cli({"beats", (choreoseg::test::sample_dir() / "song.wav").string(), "--mocap", (choreoseg::test::sample_dir() / "dance.bvh").string()});
     EXPECT_EQ(both.exit_code, 2);
     EXPECT_EQ(lines(both.err), 1u) << both.err;
     const auto none = run_cli({"beats"});
     EXPECT_EQ(none.exit_code, 2);
-    const auto bpm = run_cli({"beats", "--mocap", (kSample / "dance.bvh").string(), "--bpm", "120"});
+    const auto bpm = run_cli({"beats", "--mocap", (choreoseg::test::sample_dir() / "dance.bvh").string(), "--bpm", "120"});
     EXPECT_EQ(bpm.exit_code, 2);
     const auto missing = run_cli({"beats", "--mocap", "/nonexistent/take.bvh"});
     EXPECT_EQ(missing.exit_code, 1);
@@ -117,7 +116,7 @@ TEST(BeatsMocap, AStandingTakeHasNoBeat) {
 }
 
 TEST(SegmentMotionGrid, WithoutASoundtrackTheMotionGridIsUsedAndSaidSo) {
-    const auto r = run_cli({"segment", (kSample / "dance.bvh").string()});
+    const auto r = run_cli({"segment", (choreoseg::test::sample_dir() / "dance.bvh").string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.err.find("segmenting on the beat seen in the motion"), std::string::npos) << r.err;
     const auto j = json::parse(r.out);
@@ -132,7 +131,7 @@ TEST(SegmentMotionGrid, WithoutASoundtrackTheMotionGridIsUsedAndSaidSo) {
 
 TEST(SegmentMotionGrid, TheSamplesDancerFollowsItsSong) {
     const auto t = sample_truth();
-    const auto r = run_cli({"segment", (kSample / "dance.bvh").string(), "--audio", (kSample / "song.wav").string(),
+    const auto r = run_cli({"segment", (choreoseg::test::sample_dir() / "dance.bvh").string(), "--audio", (choreoseg::test::sample_dir() / "song.wav").string(),
                             "--offset", std::to_string(t["offset_s"].get<double>())});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = json::parse(r.out);
@@ -148,7 +147,7 @@ TEST(SegmentMotionGrid, TheSamplesDancerFollowsItsSong) {
 TEST(SegmentMotionGrid, GridFromMotionWithAudioSegmentsOnTheDancersGrid) {
     const auto t = sample_truth();
     const double offset = t["offset_s"].get<double>();
-    const auto r = run_cli({"segment", (kSample / "dance.bvh").string(), "--audio", (kSample / "song.wav").string(),
+    const auto r = run_cli({"segment", (choreoseg::test::sample_dir() / "dance.bvh").string(), "--audio", (choreoseg::test::sample_dir() / "song.wav").string(),
                             "--offset", std::to_string(offset), "--grid-from", "motion"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = json::parse(r.out);
@@ -161,7 +160,7 @@ TEST(SegmentMotionGrid, GridFromMotionWithAudioSegmentsOnTheDancersGrid) {
         const double x = (b.get<double>() - t["first_beat_s"].get<double>()) / 0.5;
         EXPECT_NEAR(x, std::round(x), 0.1) << b;
     }
-    const auto bad = run_cli({"segment", (kSample / "dance.bvh").string(), "--grid-from", "audio"});
+    const auto bad = run_cli({"segment", (choreoseg::test::sample_dir() / "dance.bvh").string(), "--grid-from", "audio"});
     EXPECT_EQ(bad.exit_code, 2);
 }
 
@@ -169,7 +168,7 @@ TEST(SegmentMotionGrid, GridFromMotionWithAudioSegmentsOnTheDancersGrid) {
 // beats sit 10 ms early and the heard ones 5 ms late, docs/motion-grid.md).
 TEST(SegmentMotionGrid, AutoOffsetAlignsTheBeats) {
     const auto t = sample_truth();
-    const auto r = run_cli({"segment", (kSample / "dance.bvh").string(), "--audio", (kSample / "song.wav").string(),
+    const auto r = run_cli({"segment", (choreoseg::test::sample_dir() / "dance.bvh").string(), "--audio", (choreoseg::test::sample_dir() / "song.wav").string(),
                             "--auto-offset"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = json::parse(r.out);

@@ -17,10 +17,9 @@ using namespace choreoseg::test;
 
 namespace {
 
-const fs::path kSample = source_dir() / "data" / "sample";
 
 std::vector<std::string> sample_args(const fs::path& clips, const std::string& bpm = "120") {
-    return {"segment", (kSample / "dance.bvh").string(), "--bpm", bpm, "--first-beat", "1", "--offset", "0.25",
+    return {"segment", (sample_dir() / "dance.bvh").string(), "--bpm", bpm, "--first-beat", "1", "--offset", "0.25",
             "--clips", clips.string()};
 }
 

@@ -14,12 +14,11 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kSample = choreoseg::test::source_dir() / "data" / "sample";
 
 json segment(const TempDir& d, std::vector<std::string> extra) {
     const auto out = d / "seg.json";
-    std::vector<std::string> args{"segment", (kSample / "dance.bvh").string(), "--grid",
-                                  (kSample / "truth.json").string(), "--offset", "0.25", "-o", out.string()};
+    std::vector<std::string> args{"segment", (choreoseg::test::sample_dir() / "dance.bvh").string(), "--grid",
+                                  (choreoseg::test::sample_dir() / "truth.json").string(), "--offset", "0.25", "-o", out.string()};
     args.insert(args.end(), extra.begin(), extra.end());
     const auto r = run_cli(args);
     EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -89,7 +88,7 @@ TEST(SegmentConfidence, ABoundaryModelFileReplacesTheShippedWeights) {
         EXPECT_EQ(j["boundaries"][i]["beat"], b8["boundaries"][i]["beat"]) << i;
 
     std::ofstream(d / "bad.json") << "{\"bias\": 1}";
-    const auto r = run_cli({"segment", (kSample / "dance.bvh").string(), "--grid", (kSample / "truth.json").string(),
+    const auto r = run_cli({"segment", (choreoseg::test::sample_dir() / "dance.bvh").string(), "--grid", (choreoseg::test::sample_dir() / "truth.json").string(),
                             "--boundary-model", (d / "bad.json").string()});
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("bad.json"), std::string::npos) << r.err;

@@ -13,15 +13,14 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kSample = choreoseg::test::source_dir() / "data" / "sample";
 
 double sample_offset() {
-    return json::parse(choreoseg::test::read_file(kSample / "truth.json"))["offset_s"]
+    return json::parse(choreoseg::test::read_file(choreoseg::test::sample_dir() / "truth.json"))["offset_s"]
         .get<double>();
 }
 
 json eval_f1(const fs::path& pred) {
-    const auto r = run_cli({"eval", "boundaries", "--truth", (kSample / "truth.json").string(),
+    const auto r = run_cli({"eval", "boundaries", "--truth", (choreoseg::test::sample_dir() / "truth.json").string(),
                             "--pred", pred.string(), "--tolerance-beats", "0.5"});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return json::parse(r.out);
@@ -29,19 +28,19 @@ json eval_f1(const fs::path& pred) {
 }  // namespace
 
 TEST(SegmentSample, OkadaReachesF1OfAtLeast095AtHalfABeat) {
-    ASSERT_TRUE(fs::exists(kSample / "dance.bvh")) << "the committed sample is missing";
+    ASSERT_TRUE(fs::exists(choreoseg::test::sample_dir() / "dance.bvh")) << "the committed sample is missing";
     TempDir d;
     const auto out = d / "seg.json";
-    const auto r = run_cli({"segment", (kSample / "dance.bvh").string(), "--audio",
-                            (kSample / "song.wav").string(), "--offset",
+    const auto r = run_cli({"segment", (choreoseg::test::sample_dir() / "dance.bvh").string(), "--audio",
+                            (choreoseg::test::sample_dir() / "song.wav").string(), "--offset",
                             std::to_string(sample_offset()), "-o", out.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto s = eval_f1(out);
     EXPECT_GE(s["f1"].get<double>(), 0.95) << s.dump();
     // The motion cues add what the music alone cannot: beats4 and beats8 stay below.
     const auto b4 = d / "b4.json";
-    ASSERT_EQ(run_cli({"segment", (kSample / "dance.bvh").string(), "--audio",
-                       (kSample / "song.wav").string(), "--offset", std::to_string(sample_offset()),
+    ASSERT_EQ(run_cli({"segment", (choreoseg::test::sample_dir() / "dance.bvh").string(), "--audio",
+                       (choreoseg::test::sample_dir() / "song.wav").string(), "--offset", std::to_string(sample_offset()),
                        "--method", "beats4", "-o", b4.string()})
                   .exit_code,
               0);
@@ -51,9 +50,9 @@ TEST(SegmentSample, OkadaReachesF1OfAtLeast095AtHalfABeat) {
 TEST(SegmentSample, HandBuiltGridAsThePaperDidGivesTheSameQuality) {
     TempDir d;
     const auto out = d / "seg.json";
-    const auto truth = json::parse(choreoseg::test::read_file(kSample / "truth.json"));
+    const auto truth = json::parse(choreoseg::test::read_file(choreoseg::test::sample_dir() / "truth.json"));
     const double first_beat = truth["beats"][0].get<double>();
-    const auto r = run_cli({"segment", (kSample / "dance.bvh").string(), "--bpm", "120",
+    const auto r = run_cli({"segment", (choreoseg::test::sample_dir() / "dance.bvh").string(), "--bpm", "120",
                             "--first-beat", std::to_string(first_beat), "--offset",
                             std::to_string(sample_offset()), "-o", out.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -68,8 +67,8 @@ TEST(SegmentSample, HandBuiltGridAsThePaperDidGivesTheSameQuality) {
 TEST(SegmentSample, AutoOffsetRecoversTheOffsetWithinHalfABeat) {
     TempDir d;
     const auto out = d / "seg.json";
-    const auto r = run_cli({"segment", (kSample / "dance.bvh").string(), "--audio",
-                            (kSample / "song.wav").string(), "--auto-offset", "-o", out.string()});
+    const auto r = run_cli({"segment", (choreoseg::test::sample_dir() / "dance.bvh").string(), "--audio",
+                            (choreoseg::test::sample_dir() / "song.wav").string(), "--auto-offset", "-o", out.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = json::parse(choreoseg::test::read_file(out));
     EXPECT_NEAR(j["offset_s"].get<double>(), sample_offset(), 0.25);  // half a beat at 120 bpm

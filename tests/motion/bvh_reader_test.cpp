@@ -43,7 +43,7 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 }
 
 // The exact message parse_bvh must throw for `text`.
-std::string error_of(const std::string& text) {
+std::string bvh_error(const std::string& text) {
     try {
         parse_bvh(text, "t.bvh");
     } catch (const ParseError& e) {
@@ -132,107 +132,107 @@ TEST(BvhReader, AcceptsZeroFrames) {
 TEST(BvhReaderErrors, TruncatedMotionNamesTheFramesLine) {
     std::string s = kTwoJoint;
     s = s.substr(0, s.find("-1 -2"));
-    EXPECT_EQ(error_of(s), "t.bvh:17: 'Frames:' declares 2 frames but the file holds 1 (truncated motion?)");
+    EXPECT_EQ(bvh_error(s), "t.bvh:17: 'Frames:' declares 2 frames but the file holds 1 (truncated motion?)");
 }
 
 TEST(BvhReaderErrors, TruncatedInsideAFrameIsAShortFrame) {
     std::string s = kTwoJoint;
     s = s.substr(0, s.find("-6 -7"));
-    EXPECT_EQ(error_of(s), "t.bvh:20: frame 1 has 5 values, expected 9 (short or truncated frame)");
+    EXPECT_EQ(bvh_error(s), "t.bvh:20: frame 1 has 5 values, expected 9 (short or truncated frame)");
 }
 
 TEST(BvhReaderErrors, ShortFrame) {
-    EXPECT_EQ(error_of(replace(kTwoJoint, "1 2 3 4 5 6 7 8 9", "1 2 3 4 5 6 7 8")),
+    EXPECT_EQ(bvh_error(replace(kTwoJoint, "1 2 3 4 5 6 7 8 9", "1 2 3 4 5 6 7 8")),
               "t.bvh:19: frame 0 has 8 values, expected 9 (short or truncated frame)");
 }
 
 TEST(BvhReaderErrors, LongFrame) {
-    EXPECT_EQ(error_of(replace(kTwoJoint, "1 2 3 4 5 6 7 8 9", "1 2 3 4 5 6 7 8 9 10")),
+    EXPECT_EQ(bvh_error(replace(kTwoJoint, "1 2 3 4 5 6 7 8 9", "1 2 3 4 5 6 7 8 9 10")),
               "t.bvh:19: frame 0 has 10 values, expected 9");
 }
 
 TEST(BvhReaderErrors, UnknownChannel) {
-    EXPECT_EQ(error_of(replace(kTwoJoint, "CHANNELS 3 Zrotation Xrotation Yrotation", "CHANNELS 3 Zrotation Wrotation Yrotation")),
+    EXPECT_EQ(bvh_error(replace(kTwoJoint, "CHANNELS 3 Zrotation Xrotation Yrotation", "CHANNELS 3 Zrotation Wrotation Yrotation")),
               "t.bvh:9: unknown channel 'Wrotation' in joint 'Spine' (CHANNELS declares 3)");
 }
 
 TEST(BvhReaderErrors, ChannelCountLargerThanTheListedChannels) {
-    EXPECT_EQ(error_of(replace(kTwoJoint, "CHANNELS 3 Zrotation", "CHANNELS 4 Zrotation")),
+    EXPECT_EQ(bvh_error(replace(kTwoJoint, "CHANNELS 3 Zrotation", "CHANNELS 4 Zrotation")),
               "t.bvh:10: unknown channel 'End' in joint 'Spine' (CHANNELS declares 4)");
 }
 
 TEST(BvhReaderErrors, NanValue) {
-    EXPECT_EQ(error_of(replace(kTwoJoint, "-4 -5", "-4 nan")), "t.bvh:20: non-finite value 'nan' in frame 1, value 5");
+    EXPECT_EQ(bvh_error(replace(kTwoJoint, "-4 -5", "-4 nan")), "t.bvh:20: non-finite value 'nan' in frame 1, value 5");
 }
 
 TEST(BvhReaderErrors, InfValue) {
-    EXPECT_EQ(error_of(replace(kTwoJoint, "1 2 3", "1 inf 3")), "t.bvh:19: non-finite value 'inf' in frame 0, value 2");
+    EXPECT_EQ(bvh_error(replace(kTwoJoint, "1 2 3", "1 inf 3")), "t.bvh:19: non-finite value 'inf' in frame 0, value 2");
 }
 
 TEST(BvhReaderErrors, OverflowingValueIsNonFinite) {
-    EXPECT_EQ(error_of(replace(kTwoJoint, "1 2 3", "1 2 1e999")), "t.bvh:19: non-finite value '1e999' in frame 0, value 3");
+    EXPECT_EQ(bvh_error(replace(kTwoJoint, "1 2 3", "1 2 1e999")), "t.bvh:19: non-finite value '1e999' in frame 0, value 3");
 }
 
 TEST(BvhReaderErrors, GarbageValue) {
-    EXPECT_EQ(error_of(replace(kTwoJoint, "1 2 3", "1 2x 3")), "t.bvh:19: invalid number '2x' in frame 0, value 2");
+    EXPECT_EQ(bvh_error(replace(kTwoJoint, "1 2 3", "1 2x 3")), "t.bvh:19: invalid number '2x' in frame 0, value 2");
 }
 
 TEST(BvhReaderErrors, ZeroFrameTime) {
-    EXPECT_EQ(error_of(replace(kTwoJoint, "Frame Time: 0.025", "Frame Time: 0")),
+    EXPECT_EQ(bvh_error(replace(kTwoJoint, "Frame Time: 0.025", "Frame Time: 0")),
               "t.bvh:18: frame time must be positive, found '0'");
 }
 
 TEST(BvhReaderErrors, NegativeFrameTime) {
-    EXPECT_EQ(error_of(replace(kTwoJoint, "Frame Time: 0.025", "Frame Time: -0.025")),
+    EXPECT_EQ(bvh_error(replace(kTwoJoint, "Frame Time: 0.025", "Frame Time: -0.025")),
               "t.bvh:18: frame time must be positive, found '-0.025'");
 }
 
 TEST(BvhReaderErrors, FrameCountLowerThanTheFrames) {
-    EXPECT_EQ(error_of(replace(kTwoJoint, "Frames: 2", "Frames: 1")),
+    EXPECT_EQ(bvh_error(replace(kTwoJoint, "Frames: 2", "Frames: 1")),
               "t.bvh:20: more frames than the 1 declared by 'Frames:' on line 17");
 }
 
 TEST(BvhReaderErrors, FrameCountHigherThanTheFrames) {
-    EXPECT_EQ(error_of(replace(kTwoJoint, "Frames: 2", "Frames: 1000000000000")),
+    EXPECT_EQ(bvh_error(replace(kTwoJoint, "Frames: 2", "Frames: 1000000000000")),
               "t.bvh:17: 'Frames:' declares 1000000000000 frames, but the 46 bytes after the header hold at "
               "most 3 frames of 9 values");
 }
 
 TEST(BvhReaderErrors, NegativeFrameCount) {
-    EXPECT_EQ(error_of(replace(kTwoJoint, "Frames: 2", "Frames: -2")), "t.bvh:17: negative frame count -2");
+    EXPECT_EQ(bvh_error(replace(kTwoJoint, "Frames: 2", "Frames: -2")), "t.bvh:17: negative frame count -2");
 }
 
 TEST(BvhReaderErrors, TruncatedHierarchy) {
     std::string s = kTwoJoint;
     s = s.substr(0, s.find("    End Site"));
-    EXPECT_EQ(error_of(s), "t.bvh:10: file ends in joint 'Spine': missing '}'");
+    EXPECT_EQ(bvh_error(s), "t.bvh:10: file ends in joint 'Spine': missing '}'");
 }
 
 TEST(BvhReaderErrors, MissingMotion) {
     std::string s = kTwoJoint;
     s = s.substr(0, s.find("MOTION"));
-    EXPECT_EQ(error_of(s), "t.bvh:16: file ends inside HIERARCHY: no MOTION section");
+    EXPECT_EQ(bvh_error(s), "t.bvh:16: file ends inside HIERARCHY: no MOTION section");
 }
 
 TEST(BvhReaderErrors, NotABvhFile) {
-    EXPECT_EQ(error_of("RIFF....WAVEfmt "), "t.bvh:1: expected HIERARCHY, found 'RIFF....WAVEfmt'");
-    EXPECT_EQ(error_of(""), "t.bvh:1: empty file, expected HIERARCHY");
+    EXPECT_EQ(bvh_error("RIFF....WAVEfmt "), "t.bvh:1: expected HIERARCHY, found 'RIFF....WAVEfmt'");
+    EXPECT_EQ(bvh_error(""), "t.bvh:1: empty file, expected HIERARCHY");
 }
 
 TEST(BvhReaderErrors, BadOffset) {
-    EXPECT_EQ(error_of(replace(kTwoJoint, "OFFSET 0 10 0", "OFFSET 0 ten 0")),
+    EXPECT_EQ(bvh_error(replace(kTwoJoint, "OFFSET 0 10 0", "OFFSET 0 ten 0")),
               "t.bvh:8: expected an OFFSET value, found 'ten'");
 }
 
 TEST(BvhReaderErrors, TooManyChannels) {
-    EXPECT_EQ(error_of(replace(kTwoJoint, "CHANNELS 3 Zrotation", "CHANNELS 7 Zrotation")),
+    EXPECT_EQ(bvh_error(replace(kTwoJoint, "CHANNELS 3 Zrotation", "CHANNELS 7 Zrotation")),
               "t.bvh:9: CHANNELS count 7 in joint 'Spine' is outside 0..6");
 }
 
 TEST(BvhReaderErrors, DeepNestingIsAnErrorNotAStackOverflow) {
     std::string s = "HIERARCHY\nROOT r\n{\n";
     for (int i = 0; i < 5000; ++i) s += "JOINT j\n{\n";
-    EXPECT_NE(error_of(s).find("nested deeper than"), std::string::npos);
+    EXPECT_NE(bvh_error(s).find("nested deeper than"), std::string::npos);
 }
 
 TEST(BvhReaderErrors, UnreadableFileNamesThePath) {

@@ -38,7 +38,7 @@ void expect_positions(const C3dDocument& doc, const C3dSpec& s) {
                     << "frame " << f << " point " << p << " axis " << k;
 }
 
-std::string error_of(const std::string& bytes, const std::string& name = "take.c3d") {
+std::string c3d_error(const std::string& bytes, const std::string& name = "take.c3d") {
     try {
         parse_c3d(bytes, name);
     } catch (const ParseError& e) {
@@ -162,14 +162,14 @@ TEST(C3dReader, LoadsThroughTheReaderTableByExtensionAndByContent) {
 }
 
 TEST(C3dReader, TruncatedHeaderIsAOneLineError) {
-    const std::string e = error_of(c3d_bytes(two_points()).substr(0, 100));
+    const std::string e = c3d_error(c3d_bytes(two_points()).substr(0, 100));
     EXPECT_EQ(e, "take.c3d: truncated C3D header: the file has 100 bytes, the header block alone is 512");
 }
 
 TEST(C3dReader, ParameterPointerBeyondTheFileIsRefused) {
     std::string b = c3d_bytes(two_points());
     b[0] = 50;
-    const std::string e = error_of(b);
+    const std::string e = c3d_error(b);
     EXPECT_EQ(e.rfind("take.c3d: the parameter section at block 50 (bytes 25088-25092) runs past the end of the file", 0),
               0u)
         << e;
@@ -178,7 +178,7 @@ TEST(C3dReader, ParameterPointerBeyondTheFileIsRefused) {
 TEST(C3dReader, FrameCountBeyondTheDataIsRefusedBeforeReading) {
     std::string b = c3d_bytes(two_points());
     put_u16_le(b, 8, 30000);  // last frame: 30000 frames claimed, 3 present
-    const std::string e = error_of(b);
+    const std::string e = c3d_error(b);
     EXPECT_NE(e.find("take.c3d: the header declares 30000 frames (1-30000) of 16 bytes from block 3, but the file holds"),
               std::string::npos)
         << e;
@@ -189,20 +189,20 @@ TEST(C3dReader, OtherLiesAreNamed) {
     const std::string good = c3d_bytes(two_points());
     std::string key = good;
     key[1] = 0x51;
-    EXPECT_EQ(error_of(key), "take.c3d: not a C3D file: byte 2 is 0x51, expected the key 0x50");
+    EXPECT_EQ(c3d_error(key), "take.c3d: not a C3D file: byte 2 is 0x51, expected the key 0x50");
     std::string proc = good;
     proc[512 + 3] = 90;
-    EXPECT_NE(error_of(proc).find("unknown processor type 90"), std::string::npos);
+    EXPECT_NE(c3d_error(proc).find("unknown processor type 90"), std::string::npos);
     std::string last_before_first = good;
     put_u16_le(last_before_first, 6, 10);
-    EXPECT_NE(error_of(last_before_first).find("last frame 3 comes before its first frame 10"), std::string::npos);
+    EXPECT_NE(c3d_error(last_before_first).find("last frame 3 comes before its first frame 10"), std::string::npos);
     // A parameter whose dimensions claim more values than the file has.
     std::string dims = good;
     const auto at = dims.find("LABELS");
     ASSERT_NE(at, std::string::npos);
     dims[at + 6 + 2 + 3] = static_cast<char>(255);  // count of labels
     dims.resize(dims.size() / 512 * 512 - 512 * 1);  // drop the data too
-    const std::string e = error_of(dims);
+    const std::string e = c3d_error(dims);
     EXPECT_EQ(e.rfind("take.c3d: parameter record at byte ", 0), 0u) << e;
     EXPECT_NE(e.find("(LABELS) values"), std::string::npos) << e;
 }

@@ -23,7 +23,7 @@ std::string two_frames() {
     return j.dump();
 }
 
-std::string error_of(const std::string& text) {
+std::string dwm_error(const std::string& text) {
     try {
         parse_dwm_json(text, "s.json");
     } catch (const ParseError& e) {
@@ -47,20 +47,20 @@ TEST(DwmJsonReader, AddsTheCentreToEveryPoint) {
 }
 
 TEST(DwmJsonReader, RejectsMalformedFiles) {
-    EXPECT_EQ(error_of("{\n\"center\": [\n1,\n"), "s.json:4: invalid JSON: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal");
-    EXPECT_EQ(error_of("[1, 2]"), "s.json:1: not a Dance-with-Melody skeletons file: expected an object with \"center\" and \"skeletons\"");
+    EXPECT_EQ(dwm_error("{\n\"center\": [\n1,\n"), "s.json:4: invalid JSON: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal");
+    EXPECT_EQ(dwm_error("[1, 2]"), "s.json:1: not a Dance-with-Melody skeletons file: expected an object with \"center\" and \"skeletons\"");
     std::string s = two_frames();
-    EXPECT_EQ(error_of(s.replace(s.find("\"length\":2"), 10, "\"length\":3")),
+    EXPECT_EQ(dwm_error(s.replace(s.find("\"length\":2"), 10, "\"length\":3")),
               "s.json:1: \"length\" does not match the 2 frames present");
     nlohmann::json j = nlohmann::json::parse(two_frames());
     j["skeletons"][1].erase(0);
-    EXPECT_EQ(error_of(j.dump()), "s.json: frame 1 does not hold 23 points");
+    EXPECT_EQ(dwm_error(j.dump()), "s.json: frame 1 does not hold 23 points");
     j = nlohmann::json::parse(two_frames());
     j["skeletons"][0][4][1] = "x";
-    EXPECT_EQ(error_of(j.dump()), "s.json: frame 0 point 4 has a non-numeric coordinate");
+    EXPECT_EQ(dwm_error(j.dump()), "s.json: frame 0 point 4 has a non-numeric coordinate");
     j = nlohmann::json::parse(two_frames());
     j["center"].erase(1);
-    EXPECT_EQ(error_of(j.dump()), "s.json:1: \"skeletons\" has 2 frames but \"center\" has 1");
+    EXPECT_EQ(dwm_error(j.dump()), "s.json:1: \"skeletons\" has 2 frames but \"center\" has 1");
 }
 
 TEST(DwmJsonReader, RealFilesMatchTheJsonReadIndependently) {
@@ -124,7 +124,7 @@ TEST(LoadMocap, PicksTheFormatByExtensionThenContentAndHonoursFps) {
 // Found by fuzzing (tests/fuzz/regressions/dwm_json/number_overflow): nlohmann reports a
 // number beyond double's range as out_of_range, not parse_error; it must still name the file.
 TEST(DwmJsonReader, NumberBeyondDoubleRangeIsAParseErrorNamingTheFile) {
-    const std::string msg = error_of("7e777");
+    const std::string msg = dwm_error("7e777");
     EXPECT_EQ(msg.rfind("s.json: invalid JSON: number overflow", 0), 0u) << msg;
     EXPECT_EQ(msg.find("[json.exception"), std::string::npos) << msg;
 }

@@ -30,6 +30,9 @@ std::optional<fs::path> shared_data_dir() {
 }
 
 fs::path source_dir() { return fs::path(CHOREOSEG_SOURCE_DIR); }
+fs::path sample_dir() { return source_dir() / "data" / "sample"; }
+
+bool is_one_line(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
 std::string choreoseg_binary() { return CHOREOSEG_BINARY; }
 
 TempDir::TempDir() {

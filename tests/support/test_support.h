@@ -16,6 +16,8 @@ std::optional<std::filesystem::path> shared_data_dir();
 
 // The project's source tree (for data/ and the generated sample).
 std::filesystem::path source_dir();
+// The committed sample (data/sample: a generated take, its song and its truth).
+std::filesystem::path sample_dir();
 // The built `choreoseg` binary.
 std::string choreoseg_binary();
 
@@ -55,6 +57,9 @@ int spawn_cli(const std::vector<std::string>& args, const std::string& out_path 
 
 // A 16-bit PCM WAV of mono samples in [-1, 1] (clipped), for tests that need audio on disk.
 void write_wav_pcm16(const std::filesystem::path& p, const std::vector<float>& samples, int rate);
+
+// True when the text is exactly one newline-terminated line (how every error is printed).
+bool is_one_line(const std::string& s);
 
 std::string read_file(const std::filesystem::path& p);
 void write_file(const std::filesystem::path& p, const std::string& content);

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 
 #include "choreoseg/motion/bvh_pose.h"
 #include "choreoseg/motion/bvh_reader.h"
@@ -16,7 +17,6 @@
 namespace choreoseg::motion {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // A two-joint BVH whose child rotates in `order`, with the given frames.
 BvhDocument two_joints(const std::string& order, const std::vector<std::vector<double>>& frames) {
@@ -97,7 +97,7 @@ TEST(PoseTrack, SamplesBetweenFramesAndHoldsOutsideTheTake) {
     const PoseTrack track(doc, codec);
     const BvhPose mid = track.sample(0.05);  // halfway between frame 0 (t = 0) and frame 1 (t = 0.1)
     EXPECT_NEAR(mid.translations[0].x(), 5.0, 1e-9);
-    EXPECT_NEAR(Eigen::AngleAxisd(mid.rotations[1]).angle(), 20.0 * kPi / 180.0, 1e-9);
+    EXPECT_NEAR(Eigen::AngleAxisd(mid.rotations[1]).angle(), 20.0 * std::numbers::pi / 180.0, 1e-9);
     EXPECT_NEAR(track.sample(7.0).translations[0].x(), 10.0, 1e-12);
     EXPECT_NEAR(track.sample(-1.0).translations[0].x(), 0.0, 1e-12);
     const auto frames = retime(track, BeatWarp({0.0, 1.0}, {0.0, 0.1}), 0.0, 3, 2.0);

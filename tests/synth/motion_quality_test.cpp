@@ -3,13 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
+#include "choreoseg/median.h"
 #include "choreoseg/motion/motion_quality.h"
 
 namespace choreoseg::motion {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 TEST(BeatAlignment, IsOneOnTheBeatAndFallsAsAGaussianOfTheDistance) {
     const std::vector<double> music{0.5, 1.0, 1.5, 2.0};
@@ -31,7 +32,7 @@ Motion pulsing(double fps, double period, double seconds) {
     double x = 0.0;
     for (Eigen::Index f = 1; f < n; ++f) {
         const double t = static_cast<double>(f) / fps;
-        x += std::fabs(std::sin(kPi * t / period)) / fps;
+        x += std::fabs(std::sin(std::numbers::pi * t / period)) / fps;
         m.positions(f, 0) = x;
     }
     return m;

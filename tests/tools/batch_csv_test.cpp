@@ -8,7 +8,7 @@ using choreoseg::cli::InputError;
 using namespace choreoseg::cli::batch;
 
 namespace {
-std::string error_of(const std::string& text) {
+std::string csv_error(const std::string& text) {
     try {
         parse_csv(text, "m.csv");
     } catch (const InputError& e) {
@@ -54,15 +54,15 @@ TEST(BatchCsv, EmptyFieldsAreKept) {
 }
 
 TEST(BatchCsv, UnterminatedQuoteNamesFileAndOpeningLine) {
-    EXPECT_EQ(error_of("a,b\nx,\"never\nclosed\n"), "m.csv:2: unterminated quoted field");
+    EXPECT_EQ(csv_error("a,b\nx,\"never\nclosed\n"), "m.csv:2: unterminated quoted field");
 }
 
 TEST(BatchCsv, TextAfterClosingQuoteIsAnError) {
-    EXPECT_EQ(error_of("a,b\n\"x\"y,z\n"), "m.csv:2: text after a closing quote");
+    EXPECT_EQ(csv_error("a,b\n\"x\"y,z\n"), "m.csv:2: text after a closing quote");
 }
 
 TEST(BatchCsv, StrayQuoteInUnquotedFieldIsAnError) {
-    const std::string e = error_of("a,b\nx\"y,z\n");
+    const std::string e = csv_error("a,b\nx\"y,z\n");
     EXPECT_EQ(e.rfind("m.csv:2: stray quote", 0), 0u) << e;
 }
 

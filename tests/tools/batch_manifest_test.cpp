@@ -11,7 +11,7 @@ using namespace choreoseg::cli::batch;
 namespace {
 const std::string kManifest = "data/set/manifest.csv";
 
-std::string error_of(const std::string& text, BatchMode mode = BatchMode::Segment) {
+std::string manifest_error(const std::string& text, BatchMode mode = BatchMode::Segment) {
     try {
         parse_manifest(text, kManifest, mode);
     } catch (const InputError& e) {
@@ -58,7 +58,7 @@ TEST(BatchManifest, BeatsOnlyNeedsNoMocapColumn) {
     ASSERT_EQ(items.size(), 1u);
     EXPECT_TRUE(items[0].mocap.empty());
     EXPECT_DOUBLE_EQ(*items[0].check_bpm, 120.0);
-    EXPECT_EQ(error_of("id,audio\ns1,s1.mp3\n"), kManifest + ":1: missing required column \"mocap\"");
+    EXPECT_EQ(manifest_error("id,audio\ns1,s1.mp3\n"), kManifest + ":1: missing required column \"mocap\"");
 }
 
 TEST(BatchManifest, HeaderOnlyIsAnEmptyBatch) {
@@ -66,49 +66,49 @@ TEST(BatchManifest, HeaderOnlyIsAnEmptyBatch) {
 }
 
 TEST(BatchManifest, EmptyFileIsAnError) {
-    EXPECT_EQ(error_of(""), kManifest + ": empty manifest (expected a header line)");
-    EXPECT_EQ(error_of("\n\n"), kManifest + ": empty manifest (expected a header line)");
+    EXPECT_EQ(manifest_error(""), kManifest + ": empty manifest (expected a header line)");
+    EXPECT_EQ(manifest_error("\n\n"), kManifest + ": empty manifest (expected a header line)");
 }
 
 TEST(BatchManifest, UnknownColumnIsAnErrorNamingFileAndLine) {
-    const std::string e = error_of("\nid,mocap,audio,chek_bpm\na,b,c,120\n");
+    const std::string e = manifest_error("\nid,mocap,audio,chek_bpm\na,b,c,120\n");
     EXPECT_EQ(e.rfind(kManifest + ":2: unknown column \"chek_bpm\"", 0), 0u) << e;
 }
 
 TEST(BatchManifest, DuplicateColumnIsAnError) {
-    EXPECT_EQ(error_of("id,mocap,audio,bpm,bpm\n"), kManifest + ":1: duplicate column \"bpm\"");
+    EXPECT_EQ(manifest_error("id,mocap,audio,bpm,bpm\n"), kManifest + ":1: duplicate column \"bpm\"");
 }
 
 TEST(BatchManifest, MissingRequiredColumnsAreErrors) {
-    EXPECT_EQ(error_of("mocap,audio\n"), kManifest + ":1: missing required column \"id\"");
-    EXPECT_EQ(error_of("id,mocap\n"), kManifest + ":1: missing required column \"audio\"");
+    EXPECT_EQ(manifest_error("mocap,audio\n"), kManifest + ":1: missing required column \"id\"");
+    EXPECT_EQ(manifest_error("id,mocap\n"), kManifest + ":1: missing required column \"audio\"");
 }
 
 TEST(BatchManifest, WrongFieldCountNamesTheRowsLine) {
-    EXPECT_EQ(error_of("id,mocap,audio\na,\"multi\nline.bvh\",a.wav\nb,b.bvh\n"),
+    EXPECT_EQ(manifest_error("id,mocap,audio\na,\"multi\nline.bvh\",a.wav\nb,b.bvh\n"),
               kManifest + ":4: 2 fields, but the header has 3");
-    EXPECT_EQ(error_of("id,mocap,audio\na,a.bvh,a.wav,extra\n"), kManifest + ":2: 4 fields, but the header has 3");
+    EXPECT_EQ(manifest_error("id,mocap,audio\na,a.bvh,a.wav,extra\n"), kManifest + ":2: 4 fields, but the header has 3");
 }
 
 TEST(BatchManifest, BadIdsAreErrors) {
-    EXPECT_EQ(error_of("id,mocap,audio\n,a.bvh,a.wav\n"), kManifest + ":2: empty id");
-    EXPECT_EQ(error_of("id,mocap,audio\nsub/a,a.bvh,a.wav\n"),
+    EXPECT_EQ(manifest_error("id,mocap,audio\n,a.bvh,a.wav\n"), kManifest + ":2: empty id");
+    EXPECT_EQ(manifest_error("id,mocap,audio\nsub/a,a.bvh,a.wav\n"),
               kManifest + ":2: id \"sub/a\" contains a path separator");
-    EXPECT_EQ(error_of("id,mocap,audio\n.hidden,a.bvh,a.wav\n"), kManifest + ":2: id \".hidden\" starts with '.'");
-    EXPECT_EQ(error_of("id,mocap,audio\n\"a\tb\",a.bvh,a.wav\n"), kManifest + ":2: id contains a control character");
+    EXPECT_EQ(manifest_error("id,mocap,audio\n.hidden,a.bvh,a.wav\n"), kManifest + ":2: id \".hidden\" starts with '.'");
+    EXPECT_EQ(manifest_error("id,mocap,audio\n\"a\tb\",a.bvh,a.wav\n"), kManifest + ":2: id contains a control character");
 }
 
 TEST(BatchManifest, DuplicateIdNamesBothLines) {
-    EXPECT_EQ(error_of("id,mocap,audio\na,a.bvh,a.wav\nb,b.bvh,b.wav\na,c.bvh,c.wav\n"),
+    EXPECT_EQ(manifest_error("id,mocap,audio\na,a.bvh,a.wav\nb,b.bvh,b.wav\na,c.bvh,c.wav\n"),
               kManifest + ":4: duplicate id \"a\" (first on line 2)");
 }
 
 TEST(BatchManifest, EmptyRequiredPathsAreErrors) {
-    EXPECT_EQ(error_of("id,mocap,audio\na,a.bvh,\n"),
+    EXPECT_EQ(manifest_error("id,mocap,audio\na,a.bvh,\n"),
               kManifest + ":2: empty audio path (a take without its soundtrack needs bpm and first_beat_s)");
-    EXPECT_EQ(error_of("id,mocap,audio,bpm\na,a.bvh,,120\n"),
+    EXPECT_EQ(manifest_error("id,mocap,audio,bpm\na,a.bvh,,120\n"),
               kManifest + ":2: empty audio path (a take without its soundtrack needs bpm and first_beat_s)");
-    EXPECT_EQ(error_of("id,mocap,audio\na,,a.wav\n"), kManifest + ":2: empty mocap path");
+    EXPECT_EQ(manifest_error("id,mocap,audio\na,,a.wav\n"), kManifest + ":2: empty mocap path");
 }
 
 TEST(BatchManifest, ATakeWithoutAudioGetsAHandGridFromBpmAndFirstBeat) {
@@ -119,7 +119,7 @@ TEST(BatchManifest, ATakeWithoutAudioGetsAHandGridFromBpmAndFirstBeat) {
     EXPECT_DOUBLE_EQ(*items[0].bpm, 130.0);
     EXPECT_DOUBLE_EQ(*items[0].first_beat_s, 0.42);
     // With audio the grid is heard: a first beat there would be silently ignored, so it is refused.
-    EXPECT_EQ(error_of("id,mocap,audio,bpm,first_beat_s\na,a.bvh,a.wav,130,0.42\n"),
+    EXPECT_EQ(manifest_error("id,mocap,audio,bpm,first_beat_s\na,a.bvh,a.wav,130,0.42\n"),
               kManifest + ":2: first_beat_s builds the grid of a take without audio; this row has audio");
 }
 
@@ -131,30 +131,30 @@ TEST(BatchManifest, FirstDownbeatIsReadForRowsWithAndWithoutAudio) {
     EXPECT_DOUBLE_EQ(*items[0].first_downbeat_s, 12.5);
     EXPECT_DOUBLE_EQ(*items[1].first_downbeat_s, 2.27);
     EXPECT_FALSE(items[2].first_downbeat_s);
-    EXPECT_EQ(error_of("id,mocap,audio,first_downbeat_s\na,a.bvh,a.wav,-1\n"),
+    EXPECT_EQ(manifest_error("id,mocap,audio,first_downbeat_s\na,a.bvh,a.wav,-1\n"),
               kManifest + ":2: first_downbeat_s must be a time (s) of at least 0");
 }
 
 TEST(BatchManifest, NumbersMustParseWhole) {
-    EXPECT_EQ(error_of("id,mocap,audio,bpm\na,a.bvh,a.wav,12O\n"), kManifest + ":2: bpm \"12O\" is not a number");
-    EXPECT_EQ(error_of("id,mocap,audio,offset_s\na,a.bvh,a.wav,1.5s\n"),
+    EXPECT_EQ(manifest_error("id,mocap,audio,bpm\na,a.bvh,a.wav,12O\n"), kManifest + ":2: bpm \"12O\" is not a number");
+    EXPECT_EQ(manifest_error("id,mocap,audio,offset_s\na,a.bvh,a.wav,1.5s\n"),
               kManifest + ":2: offset_s \"1.5s\" is not a number");
-    EXPECT_EQ(error_of("id,mocap,audio,offset_s\na,a.bvh,a.wav,nan\n"),
+    EXPECT_EQ(manifest_error("id,mocap,audio,offset_s\na,a.bvh,a.wav,nan\n"),
               kManifest + ":2: offset_s \"nan\" is not a number");
-    EXPECT_EQ(error_of("id,mocap,audio,check_bpm\na,a.bvh,a.wav,-120\n"),
+    EXPECT_EQ(manifest_error("id,mocap,audio,check_bpm\na,a.bvh,a.wav,-120\n"),
               kManifest + ":2: check_bpm must be positive, got -120");
-    EXPECT_EQ(error_of("id,mocap,audio,bpm\na,a.bvh,a.wav,0\n"), kManifest + ":2: bpm must be positive, got 0");
+    EXPECT_EQ(manifest_error("id,mocap,audio,bpm\na,a.bvh,a.wav,0\n"), kManifest + ":2: bpm must be positive, got 0");
 }
 
 TEST(BatchManifest, MeterMustBeAWholeNumberOfBeats) {
     for (const char* bad : {"3.5", "1", "13", "four"}) {
-        const std::string e = error_of(std::string("id,mocap,audio,meter\na,a.bvh,a.wav,") + bad + "\n");
+        const std::string e = manifest_error(std::string("id,mocap,audio,meter\na,a.bvh,a.wav,") + bad + "\n");
         EXPECT_EQ(e.rfind(kManifest + ":2: meter \"" + bad + "\" is not a whole number", 0), 0u) << e;
     }
 }
 
 TEST(BatchManifest, MalformedCsvIsReportedWithItsLine) {
-    EXPECT_EQ(error_of("id,mocap,audio\na,\"a.bvh,a.wav\n"), kManifest + ":2: unterminated quoted field");
+    EXPECT_EQ(manifest_error("id,mocap,audio\na,\"a.bvh,a.wav\n"), kManifest + ":2: unterminated quoted field");
 }
 
 TEST(BatchManifest, MissingManifestFileNamesIt) {

@@ -22,7 +22,7 @@ namespace choreoseg::cli {
 namespace {
 
 namespace mo = choreoseg::motion;
-using json = nlohmann::ordered_json;
+using nlohmann::ordered_json;
 
 struct InspectOptions {
     std::string mocap;
@@ -43,7 +43,7 @@ double rounded(double v, int decimals = 4) {
 const char* axis_name(mo::Axis a) { return a == mo::Axis::X ? "x" : a == mo::Axis::Y ? "y" : "z"; }
 const char* side_name(mo::Side s) { return s == mo::Side::Left ? "left" : "right"; }
 
-json params_json(const mo::DetectorParams& p) {
+ordered_json params_json(const mo::DetectorParams& p) {
     return {{"theta_dif_threshold_deg", p.symmetry.theta_dif_threshold_deg},
             {"min_run_s", p.symmetry.min_run_s},
             {"agreement_half_window_s", p.symmetry.agreement_half_window_s},
@@ -62,8 +62,8 @@ json params_json(const mo::DetectorParams& p) {
 }
 
 // Frames the file had no position for, per joint that had any (marker gaps the reader filled).
-json gaps_json(const mo::Motion& m, const std::vector<std::size_t>& gap_frames) {
-    json per_joint = json::object();
+ordered_json gaps_json(const mo::Motion& m, const std::vector<std::size_t>& gap_frames) {
+    ordered_json per_joint = ordered_json::object();
     std::size_t total = 0;
     for (std::size_t j = 0; j < gap_frames.size() && j < m.joint_count(); ++j) {
         if (gap_frames[j] > 0) per_joint[m.joint_names[j]] = gap_frames[j];
@@ -72,7 +72,7 @@ json gaps_json(const mo::Motion& m, const std::vector<std::size_t>& gap_frames) 
     return {{"filled_frames", total}, {"by_joint", per_joint}};
 }
 
-json inspect(const InspectOptions& o) {
+ordered_json inspect(const InspectOptions& o) {
     mo::BodyMapOverrides overrides;
     if (!o.profile.empty()) overrides = mo::read_body_profile(o.profile);
     for (const auto& spec : o.joints) {
@@ -95,7 +95,7 @@ json inspect(const InspectOptions& o) {
     const mo::MotionCandidates c = mo::detect_candidates(features, map, params);
     const mo::SymmetryAnalysis sym = mo::analyse_symmetry(features, params);
 
-    json body = json::object(), found_by = json::object();
+    ordered_json body = ordered_json::object(), found_by = ordered_json::object();
     for (std::size_t r = 0; r < mo::kRoleCount; ++r) {
         if (!map.joints[r]) continue;
         const char* role = mo::role_name(static_cast<mo::Role>(r));
@@ -103,7 +103,7 @@ json inspect(const InspectOptions& o) {
         found_by[role] = map.found_by[r];
     }
     auto t = [&](std::size_t frame) { return rounded(m.time_s(frame)); };
-    json runs = json::array(), sym_candidates = json::array();
+    ordered_json runs = ordered_json::array(), sym_candidates = ordered_json::array();
     for (const auto& r : sym.runs)
         runs.push_back({{"start_frame", r.start_frame}, {"end_frame", r.end_frame}, {"start_s", t(r.start_frame)},
                         {"end_s", t(r.end_frame)}, {"symmetric", r.symmetric}});
@@ -111,16 +111,16 @@ json inspect(const InspectOptions& o) {
         sym_candidates.push_back({{"frame", s.frame}, {"time_s", t(s.frame)},
                                   {"becomes", s.becomes_symmetric ? "symmetric" : "asymmetric"},
                                   {"theta_dif_deg", rounded(s.theta_dif_deg, 2)}});
-    json steps = json::array(), contacts = {{"left", json::array()}, {"right", json::array()}};
+    ordered_json steps = ordered_json::array(), contacts = {{"left", ordered_json::array()}, {"right", ordered_json::array()}};
     for (const auto& s : c.footsteps) steps.push_back({{"frame", s.frame}, {"time_s", t(s.frame)}, {"foot", side_name(s.foot)}});
     for (const auto& k : c.contacts)
         contacts[side_name(k.foot)].push_back({{"start_frame", k.start_frame}, {"end_frame", k.end_frame},
                                                {"start_s", t(k.start_frame)}, {"end_s", t(k.end_frame)}});
-    json beats = json::array();
+    ordered_json beats = ordered_json::array();
     for (const auto& b : c.motion_beats)
         beats.push_back({{"frame", b.frame}, {"time_s", t(b.frame)}, {"weight_effort", rounded(b.weight_effort, 3)}});
 
-    json out = {{"file", in.path},
+    ordered_json out = {{"file", in.path},
             {"format", in.format},
             {"frames", m.frame_count()},
             {"fps", rounded(m.fps, 6)},

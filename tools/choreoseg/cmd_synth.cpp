@@ -15,6 +15,7 @@
 #include "choreoseg/fusion/synth_render.h"
 #include "choreoseg/fusion/synth_slots.h"
 #include "choreoseg/motion/bvh_writer.h"
+#include "choreoseg/median.h"
 #include "choreoseg/motion/motion_quality.h"
 #include "segment_json.h"
 #include "synth_library.h"
@@ -101,7 +102,7 @@ int run(const SynthOptions& o) {
     if (slots.empty()) throw InputError(target.name + ": no beats after --offset " + std::to_string(o.offset_s) + " s");
     std::vector<double> periods;
     for (std::size_t b = 1; b < target.grid.beats.size(); ++b) periods.push_back(target.grid.beats[b] - target.grid.beats[b - 1]);
-    fusion::rate_beat_alignment(library, motion::median(periods));
+    fusion::rate_beat_alignment(library, median(periods));
     fusion::SynthPlan plan;
     try {
         plan = o.order == "random" ? fusion::plan_random(library.primitives, slots, o.seed, o.planner)

@@ -22,7 +22,8 @@ REGRESS_TIMEOUT_S=5
 
 if [[ ! -f "$BUILD_DIR/CMakeCache.txt" ]]; then
   CC=clang CXX=clang++ cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCHOREOSEG_BUILD_FUZZERS=ON -DCHOREOSEG_BUILD_TESTS=OFF -DCHOREOSEG_WERROR=OFF >/dev/null
+    -DCHOREOSEG_BUILD_FUZZERS=ON -DCHOREOSEG_BUILD_TESTS=OFF -DCHOREOSEG_WERROR=OFF \
+    ${CHOREOSEG_CMAKE_ARGS:-} >/dev/null
 fi
 
 targets() { ls tools/fuzz/fuzz_*.cpp | sed 's#.*/fuzz_##; s#\.cpp$##'; }

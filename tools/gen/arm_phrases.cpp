@@ -4,11 +4,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "gen/smooth_bump.h"
+
 namespace choreoseg::gen {
 
 namespace {
-// 0 at the cycle's start and end, 1 in its middle, with zero slope at both ends.
-double bump(double u) { return 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * u)); }
 
 ArmAngles rest() { return {}; }
 // Sideways raise over a 4-beat cycle.

@@ -10,14 +10,13 @@
 #include "gen/arm_phrases.h"
 #include "gen/leg_ik.h"
 #include "gen/skeleton.h"
+#include "gen/smooth_bump.h"
 
 namespace choreoseg::gen {
 
 namespace {
 constexpr double kMinFps = 30.0;
 constexpr double kMaxFps = 120.0;
-
-double bump(double u) { return 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * u)); }
 
 // Fractional dance beat at time t (beat k at beat_s[k]); nullopt outside the dance.
 std::optional<double> beat_position(const std::vector<double>& beat_s, double t) {

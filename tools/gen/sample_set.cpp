@@ -16,8 +16,9 @@ namespace choreoseg::gen {
 namespace {
 // Frame rates seen in real mocap (Perfume 30/120, ChoreoNet 25->50, consumer 60, 100 Hz optical).
 constexpr std::array<double, 5> kFps = {30.0, 50.0, 60.0, 100.0, 120.0};
-constexpr double kMinBpm = 80.0;
-constexpr double kMaxBpm = 160.0;
+// The set draws from the middle of dance tempi, well inside the range one sample accepts.
+constexpr double kSetMinBpm = 80.0;
+constexpr double kSetMaxBpm = 160.0;
 }  // namespace
 
 std::vector<SampleOptions> sample_set_options(const SampleSetOptions& opt) {
@@ -27,7 +28,7 @@ std::vector<SampleOptions> sample_set_options(const SampleSetOptions& opt) {
     std::vector<SampleOptions> out;
     for (int i = 0; i < opt.count; ++i) {
         SampleOptions o;
-        o.bpm = std::round(rng.uniform(kMinBpm, kMaxBpm) * 10.0) / 10.0;
+        o.bpm = std::round(rng.uniform(kSetMinBpm, kSetMaxBpm) * 10.0) / 10.0;
         o.fps = kFps[static_cast<std::size_t>(rng.integer(0, static_cast<int>(kFps.size()) - 1))];
         o.offset_s = std::round(rng.uniform(0.0, 0.9) * 1000.0) / 1000.0;
         o.first_beat_s = o.offset_s + std::round(rng.uniform(0.5, 1.0) * 1000.0) / 1000.0;

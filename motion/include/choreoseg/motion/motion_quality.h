@@ -32,9 +32,6 @@ double beat_alignment_score(const std::vector<double>& motion_beats_s, const std
 // Per step f -> f+1 (frame_count - 1 values): the largest displacement of any joint, source units.
 Eigen::VectorXd frame_motion(const Motion& m);
 
-// Median of the values (0 when empty).
-double median(std::vector<double> v);
-
 // The largest joint step over the steps that start within `half_window_frames` of the frame
 // nearest `time_s` (a teleport at a join shows up there), source units.
 double joint_jump_at(const Eigen::VectorXd& steps, double fps, double time_s, std::size_t half_window_frames);
