@@ -5,3 +5,6 @@ target_include_directories(choreoseg_fusion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(choreoseg_fusion PUBLIC choreoseg_audio choreoseg_motion Eigen3::Eigen)
 choreoseg_target_defaults(choreoseg_fusion)
+
+# The pipeline that joins audio, motion and fusion into one segmentation run.
+add_subdirectory(pipeline)

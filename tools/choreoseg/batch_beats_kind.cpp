@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // --beats-only items: the beat grid of each song, as `choreoseg beats SONG [--check-bpm N]`.
-#include "choreoseg/audio/analyze.h"
 #include "choreoseg/batch_bpm_check.h"
 #include "choreoseg/batch_runners.h"
 #include "choreoseg/cli_common.h"
+#include "choreoseg/pipeline/grid_for.h"
+#include "choreoseg/pipeline/trackers.h"
 #include "grid_json.h"
 #include "json_rounding.h"
 
@@ -16,21 +17,20 @@ ItemKind beats_kind(const KindOptions& options) {
                     {"tracker", options.tracker},
                     {"default_meter", options.meter ? nlohmann::json(*options.meter) : nlohmann::json(nullptr)}};
     k.run = [options](const BatchItem& item, const std::atomic<bool>&) {
-        require_readable_file(item.audio);
-        audio::AnalysisOptions ao;
-        ao.bpm = item.bpm;
-        ao.meter = item.meter ? item.meter : options.meter;
-        ao.tracker = options.tracker == "aubio" ? audio::Tracker::Aubio : audio::Tracker::Choreoseg;
-        ao.first_downbeat_s = item.first_downbeat_s;
-        audio::AudioAnalysis a;
+        pipeline::GridFromAudio spec{item.audio, {}};
+        spec.analysis.bpm = item.bpm;
+        spec.analysis.meter = item.meter ? item.meter : options.meter;
+        spec.analysis.tracker = pipeline::parse_tracker(options.tracker).value_or(audio::Tracker::Choreoseg);
+        spec.analysis.first_downbeat_s = item.first_downbeat_s;
+        pipeline::MusicGrid heard;
         try {
-            a = audio::analyze_file(item.audio, ao);
+            heard = pipeline::grid_for(spec);
         } catch (const std::invalid_argument& e) {
             throw InputError(item.audio + ": " + e.what());
         }
         ItemResult r;
-        r.warnings = a.warnings;
-        auto j = grid_to_json(a, options.tracker.c_str());
+        r.warnings = heard.warnings;
+        auto j = heard_grid_json(heard);
         apply_bpm_check(item, options.bpm_tolerance_pct, j, r);
         r.result_json = json_output_text(j);
         return r;

@@ -13,7 +13,8 @@
 #include "segment_json.h"
 #include "segment_clips.h"
 #include "segment_params_cli.h"
-#include "segment_pipeline.h"
+#include "choreoseg/pipeline/run_segmentation.h"
+#include "choreoseg/pipeline/trackers.h"
 #include "json_rounding.h"
 
 namespace choreoseg::cli::batch {
@@ -39,37 +40,36 @@ void fill_from_report(const BatchItem& item, const nlohmann::json& report, doubl
 
 ItemResult run_segment(const BatchItem& item, const KindOptions& options) {
     if (!item.truth.empty()) require_readable_file(item.truth);
-    SegmentRequest request;
+    pipeline::SegmentRequest request;
     request.mocap.path = item.mocap;
     request.audio = item.audio;
     request.bpm = item.bpm;
     request.meter = item.meter ? item.meter : options.meter;
     request.mocap.fps = options.fps;
     request.mocap.joints = options.joints;
-    request.tracker = options.tracker;
+    request.tracker = pipeline::parse_tracker(options.tracker).value_or(audio::Tracker::Choreoseg);
     request.first_downbeat_s = item.first_downbeat_s;
     if (item.audio.empty()) {
         if (!item.bpm || !item.first_beat_s)
             throw InputError(item.mocap + ": no soundtrack: the item needs bpm and first_beat_s to build its grid");
         request.first_beat_s = *item.first_beat_s;
     }
-    request.offset_s = item.offset_s.value_or(0.0);
-    request.offset_set = item.offset_s.has_value();
+    request.offset_s = item.offset_s;
     request.auto_offset = options.auto_offset;
     request.offset_range_s = options.offset_range_s;
-    request.method = options.method;
+    request.method = *fusion::parse_method(options.method);  // checked by segments_kind
     request.params = options.params;
     std::vector<std::string> warnings;
     request.on_warning = [&warnings](const std::string& w) { warnings.push_back(w); };
-    SegmentRun run = run_segment_pipeline(request);
+    const pipeline::SegmentResult run = pipeline::run_segmentation(request);
 
     ItemResult r;
     r.warnings = std::move(warnings);
-    apply_bpm_check(item, options.bpm_tolerance_pct, run.report.grid, r);
-    const nlohmann::json j = report_to_json(run.report);
+    nlohmann::json j = segment_result_json(run);
+    apply_bpm_check(item, options.bpm_tolerance_pct, j["grid"], r);
     fill_from_report(item, j, options.truth_tolerance_beats, r);
     if (!options.clips_dir.empty())
-        write_segment_clips((std::filesystem::path(options.clips_dir) / item.id).string(), run.mocap, run.report);
+        write_segment_clips((std::filesystem::path(options.clips_dir) / item.id).string(), run);
     r.result_json = json_output_text(j);
     return r;
 }

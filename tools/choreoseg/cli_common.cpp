@@ -13,14 +13,6 @@
 
 namespace choreoseg::cli {
 
-void require_readable_file(const std::string& path) {
-    struct stat st {};
-    if (::stat(path.c_str(), &st) != 0)
-        throw InputError(path + ": " + std::strerror(errno));
-    if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, expected a file");
-    if (::access(path.c_str(), R_OK) != 0) throw InputError(path + ": " + std::strerror(errno));
-}
-
 namespace {
 
 // A chain of symbolic links longer than this is a loop (the kernel's own limit is 40).

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "choreoseg/pipeline/pipeline_error.h"
+
 namespace choreoseg::cli {
 
 enum ExitCode : int {
@@ -15,14 +17,12 @@ enum ExitCode : int {
     kExitCheckFailed = 3,  // a requested check (e.g. --check-bpm) did not agree
 };
 
-// An input that cannot be processed. what() is one line: "PATH[:LINE]: problem".
-class InputError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
+// An input that cannot be processed. what() is one line: "PATH[:LINE]: problem". The
+// pipeline's own, so its errors and the commands' map to the same exit code.
+using InputError = pipeline::InputError;
 
 // Throws InputError unless `path` names a readable regular file.
-void require_readable_file(const std::string& path);
+using pipeline::require_readable_file;
 
 // Writes `content` to stdout when path is empty or "-". A new path or a regular file gets a
 // temporary file in its directory, flushed to disk, then renamed over it, so a reader never

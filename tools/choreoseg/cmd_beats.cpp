@@ -16,7 +16,9 @@
 #include "text_format.h"
 #include "choreoseg/motion/motion_beat_grid.h"
 #include "motion_grid_json.h"
-#include "segment_pipeline.h"
+#include "choreoseg/pipeline/grid_for.h"
+#include "choreoseg/pipeline/run_segmentation.h"
+#include "choreoseg/pipeline/trackers.h"
 
 namespace choreoseg::cli {
 
@@ -31,7 +33,7 @@ struct BeatsOptions {
     std::optional<double> bpm, check_bpm, first_downbeat;
     std::optional<int> meter;
     double bpm_tolerance_pct = 2.0;  // a manual BPM within 2% of the heard one agrees
-    MocapSource mocap;               // --mocap: the grid from the dancer instead of the song
+    pipeline::MocapSource mocap;     // --mocap: the grid from the dancer instead of the song
     motion::MotionGridParams motion;  // --tempo-prior, --tempo-prior-width
     audio::TrackerTunables tunables;
 };
@@ -92,17 +94,17 @@ int run_motion_beats(const BeatsOptions& o) {
     if (o.tracker != "choreoseg") throw CLI::ValidationError("--tracker", "not available with --mocap");
     if (o.min_bpm >= o.max_bpm) throw CLI::ValidationError("--min-bpm", "must be below --max-bpm");
     require_readable_file(o.mocap.path);
-    const auto take = load_take(o.mocap);
-    const auto map = resolve_take_body_map(o.mocap, take.motion);
+    const auto take = pipeline::load_take(o.mocap);
+    const auto map = pipeline::resolve_take_body_map(o.mocap, take.motion);
     const auto features = motion::compute_features(take.motion, map);
-    motion::MotionGridParams mp = o.motion;
-    mp.min_bpm = o.min_bpm;
-    mp.max_bpm = o.max_bpm;
-    mp.meter = o.meter;
-    auto mg = motion::motion_beat_grid(take.motion, map, features, mp);
+    pipeline::GridFromMotion spec{&take.motion, &map, &features, o.motion, o.first_downbeat};
+    spec.params.min_bpm = o.min_bpm;
+    spec.params.max_bpm = o.max_bpm;
+    spec.params.meter = o.meter;
+    const auto seen = pipeline::grid_for(spec);
+    const motion::MotionGrid& mg = *seen.motion;
     if (!mg.grid.tempo)
         std::cerr << "choreoseg beats: " << o.mocap.path << ": no beat in the motion (" << mg.no_beat_reason << ")\n";
-    if (o.first_downbeat && !mg.grid.empty()) audio::pin_eight_count(mg.grid, *o.first_downbeat);
     std::optional<audio::BpmCheck> check;
     if (o.check_bpm)
         check = audio::check_bpm(*o.check_bpm, mg.grid.tempo ? mg.grid.tempo->bpm : 0.0, o.bpm_tolerance_pct);
@@ -113,7 +115,7 @@ int run_motion_beats(const BeatsOptions& o) {
     } else if (format == "labels") {
         text = grid_to_labels_text(mg.grid);
     } else {
-        auto j = motion_grid_to_json(mg, describe_take(o.mocap.path, take));
+        auto j = motion_grid_to_json(mg, pipeline::describe_take(o.mocap.path, take));
         if (check) j["check_bpm"] = bpm_check_to_json(*check);
         text = format == "text" ? grid_text(rounded_for_output(j)) : json_output_text(j);
     }
@@ -135,20 +137,13 @@ int run_beats(const BeatsOptions& o) {
     ao.bpm = o.bpm;
     ao.meter = o.meter;
     ao.first_downbeat_s = o.first_downbeat;
-    ao.tracker = o.tracker == "aubio" ? audio::Tracker::Aubio
-                 : o.tracker == "net" ? audio::Tracker::Net
-                                      : audio::Tracker::Choreoseg;
+    ao.tracker = pipeline::parse_tracker(o.tracker).value_or(audio::Tracker::Choreoseg);
     ao.beat_model = o.beat_model;
     if (!o.beat_model.empty() && o.tracker != "net")
         throw CLI::ValidationError("--beat-model", "needs --tracker net");
     ao.tunables = o.tunables;
     if (o.min_bpm >= o.max_bpm) throw CLI::ValidationError("--min-bpm", "must be below --max-bpm");
-    audio::AudioAnalysis a;
-    try {
-        a = audio::analyze_file(o.song, ao);
-    } catch (const audio::DecodeError& e) {
-        throw InputError(e.what());
-    }
+    const auto a = pipeline::grid_for(pipeline::GridFromAudio{o.song, ao});
     for (const auto& w : a.warnings) std::cerr << "choreoseg beats: " << w << "\n";
 
     std::optional<audio::BpmCheck> check;
@@ -158,7 +153,7 @@ int run_beats(const BeatsOptions& o) {
         if (o.bpm) {
             auto free = ao;
             free.bpm.reset();
-            const auto heard = audio::analyze_file(o.song, free);
+            const auto heard = pipeline::grid_for(pipeline::GridFromAudio{o.song, free});
             est = heard.grid.tempo ? heard.grid.tempo->bpm : 0.0;
         }
         check = audio::check_bpm(*o.check_bpm, est, o.bpm_tolerance_pct);
@@ -166,13 +161,13 @@ int run_beats(const BeatsOptions& o) {
     std::string text;
     const std::string format = o.format.empty() ? default_format(o.output) : o.format;
     if (format == "text") {
-        text = grid_text(rounded_for_output(grid_to_json(a, o.tracker.c_str())));
+        text = grid_text(rounded_for_output(heard_grid_json(a)));
     } else if (format == "beats") {
         text = grid_to_beats_text(a.grid);
     } else if (format == "labels") {
         text = grid_to_labels_text(a.grid);
     } else {
-        auto j = grid_to_json(a, o.tracker.c_str());
+        auto j = heard_grid_json(a);
         if (check) j["check_bpm"] = bpm_check_to_json(*check);
         j["parameters"] = parameters_json(o);
         if (a.evidence) {
@@ -217,10 +212,8 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
            "Output format: json, text (a summary), beats (time<TAB>bar position), labels (Audacity); "
            "default text on a terminal, json otherwise")
         ->check(CLI::IsMember({"json", "text", "beats", "labels"}));
-    cmd->add_option("--tracker", opts->tracker,
-                    "Beat tracker: choreoseg (default), net (learned activation) or aubio "
-                    "(reference)")
-        ->check(CLI::IsMember({"choreoseg", "net", "aubio"}));
+    cmd->add_option("--tracker", opts->tracker, "Beat tracker: " + pipeline::tracker_help())
+        ->check(CLI::IsMember(pipeline::tracker_choices(false)));
     cmd->add_option("--beat-model", opts->beat_model,
                     "--tracker net: weights file to use instead of the shipped model");
     cmd->add_option("--min-bpm", opts->min_bpm, "Slowest tempo considered (default 60)")

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `choreoseg segment MOCAP --audio SONG`: the choreographic primitives of a dance.
-// The pipeline itself is segment_pipeline.cpp; this file is the command's outputs.
+// The pipeline itself is pipeline/run_segmentation.h; this file is the command's outputs.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -13,7 +13,8 @@
 #include "segment_clips.h"
 #include "choreoseg/motion/mocap_formats.h"
 #include "segment_json.h"
-#include "segment_pipeline.h"
+#include "choreoseg/pipeline/run_segmentation.h"
+#include "segment_request_cli.h"
 #include "json_rounding.h"
 #include "text_format.h"
 
@@ -21,7 +22,7 @@ namespace choreoseg::cli {
 
 namespace {
 struct SegmentOptions {
-    SegmentRequest request;
+    SegmentFlags request;
     std::string output;
     std::string format;  // empty: text on a terminal, json otherwise
     std::string clips_dir;
@@ -29,19 +30,18 @@ struct SegmentOptions {
 };
 
 int run(const SegmentOptions& o) {
-    SegmentRun r = run_segment_pipeline(o.request);
-    r.report.include_candidates = o.candidates;
+    const pipeline::SegmentResult r = pipeline::run_segmentation(o.request.to_request());
     std::string out;
     const std::string format = o.format.empty() ? default_format(o.output) : o.format;
     if (format == "text")
-        out = segments_text(rounded_for_output(report_to_json(r.report)));
+        out = segments_text(rounded_for_output(segment_result_json(r, o.candidates)));
     else if (format == "csv")
-        out = segments_csv(r.report);
+        out = segments_csv(r);
     else if (format == "labels")
-        out = segments_labels(r.report);
+        out = segments_labels(r);
     else
-        out = json_output_text(report_to_json(r.report));
-    if (!o.clips_dir.empty()) write_segment_clips(o.clips_dir, r.mocap, r.report);
+        out = json_output_text(segment_result_json(r, o.candidates));
+    if (!o.clips_dir.empty()) write_segment_clips(o.clips_dir, r);
     write_output(o.output, out);
     return kExitOk;
 }
@@ -50,7 +50,7 @@ int run(const SegmentOptions& o) {
 void add_segment_command(CLI::App& app, CommandRunner& selected) {
     auto o = std::make_shared<SegmentOptions>();
     auto* cmd = app.add_subcommand("segment", "Segment a dance into choreographic primitives");
-    cmd->add_option("mocap", o->request.mocap.path, "Mocap file (" + motion::mocap_format_descriptions() + ")")->required();
+    cmd->add_option("mocap", o->request.request.mocap.path, "Mocap file (" + motion::mocap_format_descriptions() + ")")->required();
     cmd->add_option("-o,--output", o->output, "Write the result here instead of stdout");
     cmd->add_option("--format", o->format,
                     "json, text (a table), csv (one segment a row), labels (Audacity regions); "

@@ -7,7 +7,6 @@
 #include <memory>
 #include <sstream>
 
-#include "choreoseg/audio/analyze.h"
 #include "choreoseg/commands.h"
 #include "choreoseg/fusion/primitive_library.h"
 #include "choreoseg/fusion/synth_planner.h"
@@ -16,6 +15,7 @@
 #include "choreoseg/fusion/synth_slots.h"
 #include "choreoseg/motion/bvh_writer.h"
 #include "choreoseg/motion/motion_quality.h"
+#include "choreoseg/pipeline/grid_for.h"
 #include "segment_json.h"
 #include "synth_library.h"
 #include "synth_plan_json.h"
@@ -51,22 +51,21 @@ struct Target {
 Target hear(const SynthOptions& o) {
     Target t;
     if (!o.audio.empty()) {
-        require_readable_file(o.audio);
-        auto a = audio::analyze_file(o.audio);
-        if (a.grid.beats.size() < 2)  // the error says it all; the analysis's own warning would repeat it
+        auto heard = pipeline::grid_for(pipeline::GridFromAudio{o.audio, {}});
+        if (heard.grid.beats.size() < 2)  // the error says it all; the analysis's own warning would repeat it
             throw InputError(o.audio + ": no beats found in the music; nothing to fit a dance to (give --bpm N --beats K)");
-        for (const auto& w : a.warnings) std::cerr << "choreoseg synth: " << w << "\n";
-        t.grid = std::move(a.grid);
+        for (const auto& w : heard.warnings) std::cerr << "choreoseg synth: " << w << "\n";
+        t.grid = std::move(heard.grid);
         t.name = o.audio;
-        t.json = {{"audio", o.audio}, {"duration_s", a.info.duration_s}};
+        t.json = {{"audio", o.audio}, {"duration_s", heard.audio->duration_s}};
     } else {
-        const double period = 60.0 / o.bpm;
-        audio::ManualGridSpec spec;
+        pipeline::GridByHand spec;
         spec.bpm = o.bpm;
         spec.meter = o.meter;
         spec.first_beat_s = o.first_beat_s;
-        spec.end_s = o.first_beat_s + (static_cast<double>(o.beats) + 0.5) * period;
-        t.grid = audio::make_manual_grid(spec);
+        spec.from_s = o.first_beat_s;
+        spec.to_s = o.first_beat_s + (static_cast<double>(o.beats) + 0.5) * (60.0 / o.bpm);
+        t.grid = pipeline::grid_for(spec).grid;
         char bpm[32];
         std::snprintf(bpm, sizeof bpm, "%g", o.bpm);
         t.name = std::string("--bpm ") + bpm + " --beats " + std::to_string(o.beats);

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "json_rounding.h"
+#include "motion_grid_json.h"
 
 namespace choreoseg::cli {
 
@@ -24,13 +25,14 @@ std::string fmt_time(double t) {
 }
 }  // namespace
 
-nlohmann::json grid_to_json(const audio::AudioAnalysis& a, const char* tracker_name) {
+nlohmann::json heard_grid_json(const pipeline::MusicGrid& m) {
     nlohmann::json j;
-    j["audio"] = {{"path", a.info.path},
-                  {"sample_rate", a.info.sample_rate},
-                  {"channels", a.info.channels},
-                  {"duration_s", round_time(a.info.duration_s)}};
-    const auto& g = a.grid;
+    if (m.audio)
+        j["audio"] = {{"path", m.audio->path},
+                      {"sample_rate", m.audio->sample_rate},
+                      {"channels", m.audio->channels},
+                      {"duration_s", round_time(m.audio->duration_s)}};
+    const auto& g = m.grid;
     if (g.tempo)
         j["tempo"] = {{"bpm", round_bpm(g.tempo->bpm)}, {"confidence", round_other(g.tempo->confidence)}};
     else
@@ -39,8 +41,30 @@ nlohmann::json grid_to_json(const audio::AudioAnalysis& a, const char* tracker_n
     j["beats"] = times(g.beats);
     j["downbeats"] = times(g.downbeat_times());
     j["eight_counts"] = times(g.eight_count_times());
-    j["tracker"] = tracker_name;
+    if (!m.tracker.empty()) j["tracker"] = m.tracker;
     return j;
+}
+
+nlohmann::json manual_grid_json(const audio::BeatGrid& g) {
+    nlohmann::json j;
+    j["tempo"] = g.tempo ? nlohmann::json{{"bpm", g.tempo->bpm}, {"confidence", g.tempo->confidence}}
+                         : nlohmann::json(nullptr);
+    j["meter"] = g.meter;
+    j["beats"] = g.beats;
+    j["downbeats"] = g.downbeat_times();
+    j["eight_counts"] = g.eight_count_times();
+    j["tracker"] = "manual";
+    return j;
+}
+
+nlohmann::json music_grid_json(const pipeline::MusicGrid& m, const pipeline::TakeDescription& take, double shift_s) {
+    switch (m.source) {
+        case pipeline::GridSource::Hand: return manual_grid_json(m.grid);
+        case pipeline::GridSource::Motion: return motion_grid_to_json(*m.motion, take, shift_s);
+        case pipeline::GridSource::Audio:
+        case pipeline::GridSource::File: break;
+    }
+    return heard_grid_json(m);
 }
 
 nlohmann::json bpm_check_to_json(const audio::BpmCheck& c) {

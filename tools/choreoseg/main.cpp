@@ -4,6 +4,7 @@
 
 #include "choreoseg/commands.h"
 #include "choreoseg/input_limits.h"
+#include "choreoseg/pipeline/pipeline_error.h"
 #include "number_checks.h"
 #include "usage_errors.h"
 
@@ -44,6 +45,9 @@ int main(int argc, char** argv) {
     try {
         return selected();
     } catch (const CLI::ParseError& e) {  // a subcommand's own late argument check
+        print_run_error(prefix, e.what());
+        return kExitUsageError;
+    } catch (const choreoseg::pipeline::UsageError& e) {  // a request the pipeline refused
         print_run_error(prefix, e.what());
         return kExitUsageError;
     } catch (const std::exception& e) {

@@ -15,7 +15,7 @@ nlohmann::json times(const std::vector<double>& ts, double shift) {
 }
 }  // namespace
 
-nlohmann::json motion_grid_to_json(const motion::MotionGrid& m, const MocapDescription& mocap, double shift) {
+nlohmann::json motion_grid_to_json(const motion::MotionGrid& m, const pipeline::TakeDescription& mocap, double shift) {
     nlohmann::json j;
     j["mocap"] = {{"path", mocap.path},
                   {"format", mocap.format},

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "choreoseg/motion/motion_beat_grid.h"
-#include "segment_json.h"
+#include "choreoseg/pipeline/segment_result.h"
 
 namespace choreoseg::cli {
 
@@ -15,6 +15,6 @@ namespace choreoseg::cli {
 //  "motion", "no_beat_reason" (only without a tempo)}; times on the mocap clock, seconds
 // rounded to 0.1 ms as the audio grid's. `shift_s` is added to every time (the audio time of
 // mocap frame 0, when the grid is laid on the music's clock).
-nlohmann::json motion_grid_to_json(const motion::MotionGrid& grid, const MocapDescription& mocap, double shift_s = 0.0);
+nlohmann::json motion_grid_to_json(const motion::MotionGrid& grid, const pipeline::TakeDescription& mocap, double shift_s = 0.0);
 
 }  // namespace choreoseg::cli

@@ -9,6 +9,8 @@
 #include "choreoseg/fusion/boundary_metrics.h"
 #include "choreoseg/motion/features.h"
 #include "choreoseg/report_truth.h"
+#include "choreoseg/fusion/boundary.h"
+#include "json_rounding.h"
 #include "segment_json.h"
 
 namespace choreoseg::report {
@@ -76,6 +78,39 @@ void fill_from_segmentation(ReportData& d, const json& j, const std::string& sou
     d.duration_s = std::max(d.duration_s, end);
 }
 
+void fill_from_result(ReportData& d, const pipeline::SegmentResult& r) {
+    d.offset_s = r.offset_s;
+    d.method = fusion::method_name(r.method);
+    const auto& g = r.music.grid;
+    // The beats and tempo as the segment JSON states them.
+    d.beats.clear();
+    for (double t : g.beats) d.beats.push_back(cli::round_time_s(t));
+    d.meter = g.meter;
+    d.downbeats = g.downbeat_indices;
+    d.eight_counts = g.eight_count_indices;
+    if (g.tempo)
+        d.bpm = cli::round_bpm(g.tempo->bpm);
+    else if (g.beats.size() >= 2)
+        d.bpm = 60.0 * static_cast<double>(g.beats.size() - 1) / (g.beats.back() - g.beats.front());
+    d.counts = eight_count_numbers(d.beats.size(), d.eight_counts);
+    d.boundaries.clear();
+    for (const auto& b : r.segmentation.boundaries) {
+        ReportBoundary rb;
+        rb.time_s = b.audio_time_s;
+        rb.frame = b.frame;
+        rb.beat = b.beat;
+        for (auto s : b.sources) rb.sources.emplace_back(fusion::source_name(s));
+        d.boundaries.push_back(std::move(rb));
+    }
+    d.segments.clear();
+    for (const auto& s : r.segmentation.segments)
+        d.segments.push_back({s.start_s + d.offset_s, s.end_s + d.offset_s, s.start_frame, s.end_frame, s.beats, s.label});
+    double end = d.segments.empty() ? 0.0 : d.segments.back().end_s;
+    if (r.music.audio && r.music.source != pipeline::GridSource::Motion)
+        end = std::max(end, cli::round_time_s(r.music.audio->duration_s));
+    d.duration_s = std::max(d.duration_s, end);
+}
+
 std::vector<float> y_up_positions(const motion::Motion& m, const motion::BodyMap& map) {
     std::vector<float> out;
     out.reserve(static_cast<std::size_t>(m.positions.size()));
@@ -94,6 +129,13 @@ std::vector<float> y_up_positions(const motion::Motion& m, const motion::BodyMap
 
 void fill_from_motion(ReportData& d, const motion::Motion& m, const motion::BodyMap& map,
                       const motion::DetectorParams& params) {
+    const auto features = motion::compute_features(m, map, params.features);
+    const auto candidates = motion::detect_candidates(features, map, params);
+    const auto symmetry = motion::analyse_symmetry(features, params);
+    fill_from_motion(d, m, map, DetectedMotion{features, candidates, symmetry, params.symmetry.theta_dif_threshold_deg});
+}
+
+void fill_from_motion(ReportData& d, const motion::Motion& m, const motion::BodyMap& map, const DetectedMotion& detected) {
     Skeleton& sk = d.skeleton;
     sk.joint_names = m.joint_names;
     sk.parents = m.parents;
@@ -102,9 +144,7 @@ void fill_from_motion(ReportData& d, const motion::Motion& m, const motion::Body
     sk.units = map.units;
     sk.positions = y_up_positions(m, map);
 
-    const auto features = motion::compute_features(m, map, params.features);
-    const auto candidates = motion::detect_candidates(features, map, params);
-    const auto symmetry = motion::analyse_symmetry(features, params);
+    const auto& features = detected.features;
     const double frame_s = 1.0 / m.fps;
     auto at = [&](std::size_t frame) { return d.offset_s + static_cast<double>(frame) * frame_s; };
 
@@ -112,15 +152,15 @@ void fill_from_motion(ReportData& d, const motion::Motion& m, const motion::Body
     d.theta_dif_deg.step_s = frame_s;
     d.theta_dif_deg.values.assign(features.theta_dif_deg.data(),
                                   features.theta_dif_deg.data() + features.theta_dif_deg.size());
-    d.symmetry_threshold_deg = params.symmetry.theta_dif_threshold_deg;
+    d.symmetry_threshold_deg = detected.symmetry_threshold_deg;
     d.symmetric_runs.clear();
-    for (const auto& r : symmetry.runs)
+    for (const auto& r : detected.symmetry.runs)
         if (r.symmetric) d.symmetric_runs.push_back({at(r.start_frame), at(r.end_frame) + frame_s});
 
     FootLane left{"left", {}, {}}, right{"right", {}, {}};
-    for (const auto& c : candidates.contacts)
+    for (const auto& c : detected.candidates.contacts)
         (c.foot == motion::Side::Left ? left : right).contacts.push_back({at(c.start_frame), at(c.end_frame) + frame_s});
-    for (const auto& f : candidates.footsteps)
+    for (const auto& f : detected.candidates.footsteps)
         (f.foot == motion::Side::Left ? left : right).touchdowns_s.push_back(at(f.frame));
     d.feet = {left, right};
     d.duration_s = std::max(d.duration_s, at(m.frame_count() > 0 ? m.frame_count() - 1 : 0));

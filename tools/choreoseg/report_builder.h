@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Fills a ReportData from the real pipeline: the JSON `choreoseg segment` wrote (boundaries,
-// segments, grid, offset), the mocap with its features and detector output, the soundtrack,
-// the truth. Nothing here segments: it only moves results onto the audio clock.
+// Fills a ReportData from the real pipeline: its result (or the JSON `choreoseg segment` wrote
+// from one: boundaries, segments, grid, offset), the mocap with its features and detector
+// output, the soundtrack, the truth. Nothing here segments: it only moves results onto the
+// audio clock.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -11,7 +12,9 @@
 
 #include "choreoseg/motion/body_map.h"
 #include "choreoseg/motion/detectors.h"
+#include "choreoseg/motion/features.h"
 #include "choreoseg/motion/motion.h"
+#include "choreoseg/pipeline/segment_result.h"
 #include "choreoseg/report_audio.h"
 #include "choreoseg/report_data.h"
 
@@ -21,10 +24,25 @@ namespace choreoseg::report {
 // segment JSON contract (README, Output). `source` names the JSON in error messages.
 void fill_from_segmentation(ReportData& d, const nlohmann::json& segment_json, const std::string& source);
 
+// The same from the pipeline's result, with the take's lanes from what it detected (nothing
+// is computed again).
+void fill_from_result(ReportData& d, const pipeline::SegmentResult& result);
+
 // The skeleton (turned Y-up), the elbow-angle difference with its threshold and symmetric
 // runs, and the feet's contacts and touch-downs, all on the audio clock (uses d.offset_s).
 void fill_from_motion(ReportData& d, const motion::Motion& motion, const motion::BodyMap& map,
                       const motion::DetectorParams& params = {});
+
+// The same lanes from features, candidates and symmetry runs already found (with the
+// symmetry threshold they were found with).
+struct DetectedMotion {
+    const motion::MotionFeatures& features;
+    const motion::MotionCandidates& candidates;
+    const motion::SymmetryAnalysis& symmetry;
+    double symmetry_threshold_deg;
+};
+void fill_from_motion(ReportData& d, const motion::Motion& motion, const motion::BodyMap& map,
+                      const DetectedMotion& detected);
 
 void fill_from_audio(ReportData& d, const AudioTrack& track);
 

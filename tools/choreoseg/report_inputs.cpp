@@ -8,7 +8,8 @@
 #include "choreoseg/report_audio.h"
 #include "choreoseg/motion/mocap_formats.h"
 #include "choreoseg/report_builder.h"
-#include "json_document.h"
+#include "choreoseg/pipeline/json_document.h"
+#include "choreoseg/pipeline/run_segmentation.h"
 #include "segment_json.h"
 #include "number_checks.h"
 
@@ -20,7 +21,7 @@ using json = nlohmann::json;
 }  // namespace
 
 void add_report_input_options(CLI::App* cmd, ReportInputs& in) {
-    cmd->add_option("mocap", in.segment.mocap.path, "Mocap file (" + motion::mocap_format_descriptions() + ")")->required();
+    cmd->add_option("mocap", in.segment.request.mocap.path, "Mocap file (" + motion::mocap_format_descriptions() + ")")->required();
     cmd->add_option("--segments", in.segments_file,
                     "A JSON `choreoseg segment` wrote for this take (default: segment it now, with the segment flags given here)");
     cmd->add_option("--truth", in.truth, "Ground-truth boundaries on the audio timeline (times, CSV with time_s, or segment JSON)");
@@ -56,16 +57,20 @@ ReportData gather_report_data(const ReportInputs& in) {
 
     ReportData d;
     d.title = in.title.empty() ? default_title(in.mocap()) : in.title;
-    std::optional<cli::SegmentRun> run;
+    std::optional<pipeline::SegmentResult> run;
     if (in.segments_file.empty()) {
-        run = cli::run_segment_pipeline(in.segment);
-        fill_from_segmentation(d, cli::report_to_json(run->report), "segment output");
-        fill_from_motion(d, run->mocap.motion, run->body_map);
+        run = pipeline::run_segmentation(in.segment.to_request());
+        fill_from_result(d, *run);
+        fill_from_motion(d, run->take.motion, run->body_map,
+                         DetectedMotion{run->features, run->candidates, run->symmetry,
+                                        run->detectors.symmetry.theta_dif_threshold_deg});
     } else {
-        fill_from_segmentation(d, cli::read_json_document(in.segments_file), in.segments_file);
-        // Read the take the way segment did, so the lanes show what it detected.
-        const auto mocap = cli::load_take(in.segment.mocap);
-        fill_from_motion(d, mocap.motion, cli::resolve_take_body_map(in.segment.mocap, mocap.motion));
+        fill_from_segmentation(d, pipeline::read_json_document(in.segments_file), in.segments_file);
+        // A segment JSON holds no motion: read the take the way segment did, so the lanes show
+        // what it detected.
+        const auto& source = in.segment.request.mocap;
+        const auto mocap = pipeline::load_take(source);
+        fill_from_motion(d, mocap.motion, pipeline::resolve_take_body_map(source, mocap.motion));
     }
     if (!in.audio().empty()) {
         // The segmentation already heard this file: its novelty is reused, not recomputed.

@@ -10,20 +10,20 @@
 #include <vector>
 
 #include "choreoseg/report_data.h"
-#include "segment_pipeline.h"
+#include "segment_request_cli.h"
 
 namespace choreoseg::report {
 
 struct ReportInputs {
     // The take, its soundtrack and how to segment them: the same options `segment` takes.
-    cli::SegmentRequest segment;
+    cli::SegmentFlags segment;
     std::string segments_file;  // a segment JSON written earlier; empty: segment now
     std::string truth;
     double tolerance_beats = 0.5;  // the evaluation tolerance (docs/segmentation-accuracy.md)
     std::string title;
     std::string output;
-    const std::string& mocap() const { return segment.mocap.path; }
-    const std::string& audio() const { return segment.audio; }
+    const std::string& mocap() const { return segment.request.mocap.path; }
+    const std::string& audio() const { return segment.request.audio; }
 };
 
 // Registers the shared options on `cmd` (report or plot).

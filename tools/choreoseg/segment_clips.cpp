@@ -14,7 +14,7 @@
 #include "choreoseg/cli_common.h"
 #include "choreoseg/fusion/boundary.h"
 #include "choreoseg/motion/bvh_writer.h"
-#include "json_document.h"
+#include "choreoseg/pipeline/json_document.h"
 #include "json_rounding.h"
 
 namespace choreoseg::cli {
@@ -89,7 +89,8 @@ std::set<std::string> clips_listed_in(const fs::path& index) {
 
 }  // namespace
 
-void write_segment_clips(const std::string& dir, const motion::LoadedMocap& take, const SegmentReport& report) {
+void write_segment_clips(const std::string& dir, const pipeline::SegmentResult& result) {
+    const motion::LoadedMocap& take = result.take;
     const bool bvh = take.bvh.has_value();
     if (!bvh && take.format != "dwm-json")
         throw InputError(take.path + ": --clips cannot write " + take.format + " takes");
@@ -97,10 +98,10 @@ void write_segment_clips(const std::string& dir, const motion::LoadedMocap& take
     fs::create_directories(dir, ec);
     if (ec || !fs::is_directory(dir)) throw InputError(dir + ": cannot create directory" + (ec ? ": " + ec.message() : ""));
     const fs::path out(dir);
-    const nlohmann::json dwm = bvh ? nlohmann::json() : read_json_document(take.path);
+    const nlohmann::json dwm = bvh ? nlohmann::json() : pipeline::read_json_document(take.path);
 
     std::map<std::size_t, std::string> cues_at;  // frame -> "eight_count+footstep"
-    for (const auto& b : report.segmentation.boundaries) {
+    for (const auto& b : result.segmentation.boundaries) {
         std::string cues;
         for (auto s : b.sources) {
             if (!cues.empty()) cues += "+";
@@ -112,7 +113,7 @@ void write_segment_clips(const std::string& dir, const motion::LoadedMocap& take
     const std::string name = take_name(take);
     std::string index = std::string(kClipIndexHeader) + "\n";
     std::set<std::string> written;
-    const auto& segments = report.segmentation.segments;
+    const auto& segments = result.segmentation.segments;
     for (std::size_t i = 0; i < segments.size(); ++i) {
         const auto& s = segments[i];
         const std::string file = clip_name(name, i, s, bvh ? ".bvh" : ".json");

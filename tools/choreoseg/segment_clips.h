@@ -10,8 +10,7 @@
 
 #include <string>
 
-#include "choreoseg/motion/load.h"
-#include "segment_json.h"
+#include "choreoseg/pipeline/segment_result.h"
 
 namespace choreoseg::cli {
 
@@ -22,6 +21,6 @@ inline constexpr const char* kClipIndexName = "clips.csv";
 inline constexpr const char* kClipIndexHeader = "clip,segment,start_s,end_s,start_frame,end_frame,beats,sources";
 
 // Writes the clips and their index into `dir` (created when missing). Throws InputError.
-void write_segment_clips(const std::string& dir, const motion::LoadedMocap& take, const SegmentReport& report);
+void write_segment_clips(const std::string& dir, const pipeline::SegmentResult& result);
 
 }  // namespace choreoseg::cli

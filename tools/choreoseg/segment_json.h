@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The output of `choreoseg segment` (JSON, CSV, Audacity labels) and reading boundaries back.
+// The output of `choreoseg segment` (JSON, CSV, Audacity labels) written from the pipeline's
+// result, and reading boundaries back.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -9,46 +10,25 @@
 
 #include "choreoseg/audio/beat_grid.h"
 #include "choreoseg/fusion/segmentation.h"
+#include "choreoseg/pipeline/beats_json_reader.h"
+#include "choreoseg/pipeline/segment_result.h"
+#include "grid_json.h"
 
 namespace choreoseg::cli {
 
-struct MocapDescription {
-    std::string path;
-    std::string format;
-    std::size_t frames = 0;
-    double fps = 0.0;
-    // Where fps and offset_s came from: "file" / "--fps" / "config.json", and "--offset" /
-    // "config.json" / "default"; config: the Dance-with-Melody config.json read, if any.
-    std::string fps_source;
-    std::string offset_source;
-    std::string config;
-};
+// What the JSON outputs say about a take (path, format, frames, fps, where fps came from).
+using MocapDescription = pipeline::TakeDescription;
 
-// Everything the segment JSON output contract holds (README, Output).
-struct SegmentReport {
-    MocapDescription mocap;
-    nlohmann::json audio;  // null when the grid was built by hand
-    nlohmann::json grid;   // the beats JSON
-    double offset_s = 0.0;
-    std::optional<nlohmann::json> offset_estimate;  // with --auto-offset
-    std::optional<nlohmann::json> sync;             // the motion's grid against the heard one
-    std::string grid_source;                        // "audio", "grid", "hand", "motion"
-    std::string method;
-    nlohmann::json parameters;
-    fusion::Segmentation segmentation;
-    bool include_candidates = false;  // `boundary_candidates`: the learned decision's features
-};
-
-nlohmann::json report_to_json(const SegmentReport& r);
+// The segment JSON output contract (README, Output) of a run. include_candidates adds
+// `boundary_candidates`: every candidate the learned decision weighed, with its features.
+nlohmann::json segment_result_json(const pipeline::SegmentResult& r, bool include_candidates = false);
 // One segment per row, with a header line.
-std::string segments_csv(const SegmentReport& r);
+std::string segments_csv(const pipeline::SegmentResult& r);
 // Audacity region labels (start TAB end TAB label), on the audio timeline.
-std::string segments_labels(const SegmentReport& r);
+std::string segments_labels(const pipeline::SegmentResult& r);
 
-// The beats JSON of a grid built by hand (--bpm): same shape as `choreoseg beats` writes.
-nlohmann::json manual_grid_json(const audio::BeatGrid& grid);
 // Reads the beats JSON back into a grid (what `eval boundaries` needs for beat tolerances).
-std::optional<audio::BeatGrid> grid_from_json(const nlohmann::json& grid_json);
+using pipeline::grid_from_json;
 
 // Boundary times from a file, read by fusion's time-list reader (so its size, line and
 // nesting limits apply): our segment JSON (`audio_time_s`, or `time_s` with timeline

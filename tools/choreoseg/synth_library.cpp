@@ -12,7 +12,7 @@
 #include "choreoseg/cli_common.h"
 #include "choreoseg/motion/bvh_reader.h"
 #include "segment_json.h"
-#include "json_document.h"
+#include "choreoseg/pipeline/json_document.h"
 
 namespace choreoseg::cli {
 
@@ -70,7 +70,7 @@ std::string find_bvh(const std::string& json_path, const json& mocap) {
 }  // namespace
 
 fusion::LibraryDance read_library_dance(const std::string& path, const std::string& bvh_path) {
-    const json j = read_json_document(path);
+    const json j = pipeline::read_json_document(path);
     if (!is_segment_output(j)) throw InputError(path + ": not a `choreoseg segment` JSON (no \"mocap\" and \"segments\")");
     const json& mocap = j["mocap"];
     if (mocap.contains("format") && mocap["format"] != "bvh")
@@ -103,7 +103,7 @@ std::vector<fusion::LibraryDance> read_library(const std::string& lib) {
             if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
         std::sort(files.begin(), files.end());
         for (const auto& f : files) {
-            if (!is_segment_output(read_json_document(f.string()))) {
+            if (!is_segment_output(pipeline::read_json_document(f.string()))) {
                 std::cerr << "choreoseg synth: " << f.string() << ": not a `segment` output, skipped\n";
                 continue;
             }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "json_document.h"
+#include "choreoseg/pipeline/json_document.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -7,9 +7,9 @@
 
 #include "choreoseg/input_limits.h"
 #include "choreoseg/json_scan.h"
-#include "cli_common.h"
+#include "choreoseg/pipeline/pipeline_error.h"
 
-namespace choreoseg::cli {
+namespace choreoseg::pipeline {
 
 nlohmann::json read_json_document(const std::string& path) {
     require_readable_file(path);
@@ -46,4 +46,4 @@ nlohmann::json read_json_document(const std::string& path) {
     }
 }
 
-}  // namespace choreoseg::cli
+}  // namespace choreoseg::pipeline

@@ -7,11 +7,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace choreoseg::cli {
+namespace choreoseg::pipeline {
 
 // Throws InputError "PATH: ..." for a missing or unreadable file or one over
 // input_limits().max_json_document_bytes, and "PATH:LINE: ..." for JSON nested deeper than
 // input_limits().max_json_depth or not JSON at all.
 nlohmann::json read_json_document(const std::string& path);
 
-}  // namespace choreoseg::cli
+}  // namespace choreoseg::pipeline

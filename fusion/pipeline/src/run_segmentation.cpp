@@ -1,0 +1,212 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "choreoseg/pipeline/run_segmentation.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "choreoseg/fusion/boundary_model.h"
+#include "choreoseg/fusion/grid_sync.h"
+#include "choreoseg/fusion/segmenter.h"
+#include "choreoseg/fusion/timeline.h"
+#include "choreoseg/motion/detectors.h"
+#include "choreoseg/pipeline/pipeline_error.h"
+#include "offset_decision.h"
+#include "warning_text.h"
+
+namespace choreoseg::pipeline {
+
+namespace {
+
+// The take sticks out of the music by more than this before we say so: a frame or two of
+// rounding at the end is not worth a warning.
+constexpr double kOverhangWarnS = 0.1;
+
+// A hand-built grid without a meter counts in 4: the paper's dances and most dance music.
+constexpr int kDefaultMeter = 4;
+
+class Run {
+  public:
+    explicit Run(const SegmentRequest& r) : r_(r) {}
+    SegmentResult go();
+
+  private:
+    void warn(const std::string& w) {
+        out_.warnings.push_back(w);
+        if (r_.on_warning) r_.on_warning(w);
+    }
+    void validate() const;
+    void read_take();
+    void choose_offset();
+    MusicGrid hear(double take_s) const;
+    void decide_offset(bool heard, bool hand);
+    void check_overlap(double take_s);
+    void compare_with_heard(bool use_motion);
+    void segment();
+    fusion::OffsetSearch search() const {
+        fusion::OffsetSearch s;
+        s.center_s = out_.offset_s;
+        s.range_s = r_.offset_range_s;
+        return s;
+    }
+    const std::string& grid_source_path() const { return r_.audio.empty() ? r_.grid_file : r_.audio; }
+
+    const SegmentRequest& r_;
+    SegmentResult out_;
+};
+
+void Run::validate() const {
+    require_readable_file(r_.mocap.path);
+    if (!r_.audio.empty()) require_readable_file(r_.audio);
+    if (!r_.grid_file.empty()) require_readable_file(r_.grid_file);
+    if (!r_.audio.empty() && !r_.grid_file.empty()) throw UsageError("--grid", "give either --audio or --grid, not both");
+    if (r_.grid_from == GridChoice::Heard && r_.audio.empty() && r_.grid_file.empty())
+        throw UsageError("--grid-from", "audio needs the soundtrack (--audio SONG) or a beats JSON (--grid)");
+}
+
+void Run::read_take() {
+    out_.take = load_take(r_.mocap);
+    out_.body_map = resolve_take_body_map(r_.mocap, out_.take.motion);
+    out_.description = describe_take(r_.mocap.path, out_.take);
+    out_.features = motion::compute_features(out_.take.motion, out_.body_map, out_.detectors.features);
+    out_.candidates = motion::detect_candidates(out_.features, out_.body_map, out_.detectors);
+    out_.symmetry = motion::analyse_symmetry(out_.features, out_.detectors);
+    out_.dancer = grid_for(GridFromMotion{&out_.take.motion, &out_.body_map, &out_.features, {}, std::nullopt});
+}
+
+// The caller's offset, else the Dance-with-Melody config.json's, else 0.
+void Run::choose_offset() {
+    if (r_.offset_s) {
+        out_.offset_s = *r_.offset_s;
+        out_.offset_source = OffsetSource::Given;
+    } else if (out_.take.dwm_config) {
+        out_.offset_s = out_.take.dwm_config->offset_s();
+        out_.offset_source = OffsetSource::Config;
+    }
+}
+
+MusicGrid Run::hear(double take_s) const {
+    if (!r_.grid_file.empty()) return grid_for(GridFromFile{r_.grid_file, r_.first_downbeat_s});
+    if (!r_.audio.empty()) {
+        GridFromAudio spec{r_.audio, {}};
+        spec.analysis.bpm = r_.bpm;
+        spec.analysis.meter = r_.meter;
+        spec.analysis.first_downbeat_s = r_.first_downbeat_s;
+        spec.analysis.tracker = r_.tracker;
+        return grid_for(spec);
+    }
+    // The hand grid reaches over every place the offset (or its search) may put the take,
+    // and back to audio time 0 (or earlier, where the take starts before it): beat indices
+    // then count from the first beat of the music, as they do on a heard grid.
+    GridByHand spec;
+    spec.bpm = *r_.bpm;
+    spec.meter = r_.meter.value_or(kDefaultMeter);
+    spec.first_beat_s = r_.first_beat_s;
+    spec.first_downbeat_s = r_.first_downbeat_s;
+    const double period = 60.0 / spec.bpm;
+    const double reach = r_.auto_offset ? r_.offset_range_s : 0.0;
+    spec.from_s = std::min(0.0, std::min(r_.first_beat_s, out_.offset_s - reach) - period);
+    spec.to_s = std::max(r_.first_beat_s, out_.offset_s + reach + take_s) + period;
+    return grid_for(spec);
+}
+
+void Run::decide_offset(bool heard, bool hand) {
+    if (!r_.auto_offset) return;
+    if (heard)
+        out_.offset_decision = decide_offset_on_heard_grid(out_.music, out_.dancer, search(), out_.offset_s,
+                                                           [this](const std::string& w) { warn(w); });
+    else if (hand)
+        out_.offset_decision =
+            decide_offset_on_hand_grid(out_.music, out_.candidates, search(), out_.offset_s, r_.mocap.path);
+    else
+        warn("--auto-offset: no soundtrack or grid to align the motion with; keeping the offset " +
+             fixed_text(out_.offset_s) + " s");
+}
+
+// Fails when the offset leaves no overlap between the take and the music; warns when part of
+// the take lies outside it (those parts get no music boundaries: documented behaviour).
+void Run::check_overlap(double take_s) {
+    if (!out_.music.audio) return;
+    const double audio_s = out_.music.audio->duration_s;
+    const double offset = out_.offset_s;
+    const std::string& src = grid_source_path();
+    if (offset >= audio_s || offset + take_s <= 0.0)
+        throw InputError(src + ": offset " + fixed_text(offset) + " s puts the take (" + fixed_text(take_s) +
+                         " s) outside the audio (" + fixed_text(audio_s) + " s long)");
+    if (offset + take_s > audio_s + kOverhangWarnS)
+        warn(src + ": the audio (" + fixed_text(audio_s) + " s) ends before the take does (offset " +
+             fixed_text(offset) + " s + " + fixed_text(take_s) + " s); its last " +
+             fixed_text(offset + take_s - audio_s) + " s get no beat boundaries, only unsnapped footsteps");
+    if (offset < -kOverhangWarnS)
+        warn(src + ": the take starts " + fixed_text(-offset) + " s before the audio; that part gets no beat boundaries");
+}
+
+void Run::compare_with_heard(bool use_motion) {
+    const auto sync = fusion::compare_grids(out_.music.grid, out_.dancer.grid, search());
+    out_.sync = sync;
+    // A take without a beat of its own says nothing about following (the sync says why).
+    if (!sync.follows_audio && out_.dancer.grid.tempo)
+        warn("the dancer does not follow the music (" + sync.reason + "; motion " + fixed_text(sync.motion_bpm, 1) +
+             " BPM, heard " + fixed_text(sync.audio_bpm, 1) + " BPM): segmenting on the " +
+             (use_motion ? "motion's grid" : "heard grid (--grid-from motion uses the dancer's)"));
+}
+
+void Run::segment() {
+    out_.method = r_.method;
+    out_.params = r_.method == fusion::Method::OkadaPaper ? fusion::paper_params(r_.params) : r_.params;
+    if (!r_.boundary_model_file.empty()) {
+        try {
+            out_.params.boundary_model = fusion::read_boundary_model(r_.boundary_model_file);
+        } catch (const std::invalid_argument& e) {
+            throw InputError(e.what());
+        }
+    }
+    const fusion::Timeline tl{out_.take.motion.fps, out_.take.motion.frame_count(), out_.offset_s};
+    try {
+        out_.segmentation = fusion::segment(out_.music.grid, out_.candidates, tl, out_.method, out_.params);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(r_.mocap.path + ": " + e.what());
+    }
+    out_.auto_offset = r_.auto_offset;
+    out_.offset_range_s = r_.offset_range_s;
+}
+
+SegmentResult Run::go() {
+    validate();
+    read_take();
+    const double take_s = out_.take.motion.duration_s();
+    choose_offset();
+    const bool heard = !r_.audio.empty() || !r_.grid_file.empty();
+    const bool hand = !heard && r_.bpm && *r_.bpm > 0.0;
+    const bool use_motion = r_.grid_from == GridChoice::Motion || (r_.grid_from == GridChoice::Default && !heard && !hand);
+    if (use_motion && !out_.dancer.grid.tempo)
+        throw InputError(r_.mocap.path + ": no beat in the motion (" + out_.dancer.motion->no_beat_reason +
+                         "); give the soundtrack (--audio SONG), a grid (--grid) or the tempo by hand "
+                         "(--bpm N --first-beat S)");
+    if (heard || hand) {
+        out_.music = hear(take_s);
+        if (!r_.audio.empty() && out_.music.grid.beats.size() < 2)
+            throw InputError(r_.audio +
+                             ": no beats found in the music; build the grid by hand from the tempo "
+                             "(segment --bpm N --first-beat S; batch columns bpm, first_beat_s)");
+        for (const auto& w : out_.music.warnings) warn(w);
+    }
+    decide_offset(heard, hand);
+    if (!use_motion) check_overlap(take_s);
+    if (heard) compare_with_heard(use_motion);
+    if (use_motion) {
+        out_.music = out_.dancer;
+        for (double& t : out_.music.grid.beats) t += out_.offset_s;
+        if (r_.grid_from == GridChoice::Default)
+            warn("no soundtrack or grid given: segmenting on the beat seen in the motion (" +
+                 fixed_text(out_.dancer.grid.tempo->bpm, 2) + " BPM, " + std::to_string(out_.dancer.grid.meter) +
+                 " beats a bar, confidence " + fixed_text(out_.dancer.motion->confidence, 2) + ")");
+    }
+    segment();
+    return std::move(out_);
+}
+
+}  // namespace
+
+SegmentResult run_segmentation(const SegmentRequest& request) { return Run(request).go(); }
+
+}  // namespace choreoseg::pipeline
