@@ -38,6 +38,10 @@ choreoseg_test_suite(tools choreoseg_cli)
 if(TARGET choreoseg_gen)
   choreoseg_test_suite(gen choreoseg_gen choreoseg_cli)
 endif()
+# The segmentation pipeline, called with typed requests on a generated sample.
+if(TARGET choreoseg_gen)
+  choreoseg_test_suite(pipeline choreoseg_pipeline choreoseg_gen)
+endif()
 # End-to-end tests run the built binary, so it must exist first.
 choreoseg_test_suite(cli choreoseg_cli nlohmann_json::nlohmann_json)
 if(TARGET choreoseg_cli_tests)
