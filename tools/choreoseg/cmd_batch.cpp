@@ -8,7 +8,9 @@
 #include "choreoseg/commands.h"
 #include "flag_rules.h"
 #include "help_layout.h"
+#include "choreoseg/pipeline/trackers.h"
 #include "segment_params_cli.h"
+#include "segment_request_cli.h"
 #include "number_checks.h"
 
 namespace choreoseg::cli {
@@ -33,7 +35,7 @@ void add_batch_command(CLI::App& app, CommandRunner& selected) {
     cmd->add_flag("-q,--quiet", opts->quiet, "No progress, warnings or final line on stderr");
     auto kind = std::make_shared<batch::KindOptions>();
     cmd->add_option("--method", kind->method, "Segmentation method, as for `segment`")
-        ->check(CLI::IsMember({"okada", "okada-paper", "beats8", "beats4", "symmetry", "footsteps", "shiratori"}))
+        ->check(CLI::IsMember(method_choices()))
         ->capture_default_str();
     cmd->add_flag("--auto-offset", kind->auto_offset,
                   "Estimate each item's offset (searching around its offset_s), as `segment --auto-offset`");
@@ -41,7 +43,7 @@ void add_batch_command(CLI::App& app, CommandRunner& selected) {
         ->check(non_negative_number())
         ->capture_default_str();
     cmd->add_option("--tracker", kind->tracker, "Beat tracker for every item's audio, as for `segment`")
-        ->check(CLI::IsMember({"choreoseg", "aubio"}))
+        ->check(CLI::IsMember(pipeline::tracker_choices(true)))
         ->capture_default_str();
     cmd->add_option("--meter", kind->meter, "Beats per bar for items without a meter column")->check(number_in(1, 16));
     cmd->add_option("--fps", kind->fps, "Segment mode: override every take's frame rate")->check(positive_number());

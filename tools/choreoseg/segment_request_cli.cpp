@@ -13,13 +13,11 @@
 
 namespace choreoseg::cli {
 
-namespace {
 std::vector<std::string> method_choices() {
     std::vector<std::string> out;
     for (auto m : fusion::all_methods()) out.emplace_back(fusion::method_name(m));
     return out;
 }
-}  // namespace
 
 pipeline::SegmentRequest SegmentFlags::to_request() const {
     pipeline::SegmentRequest r = request;

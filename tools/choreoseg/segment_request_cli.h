@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 #include "choreoseg/pipeline/segment_request.h"
 
@@ -26,5 +27,8 @@ struct SegmentFlags {
 };
 
 void add_segment_request_options(CLI::App* cmd, SegmentFlags& flags);
+
+// The --method values, from fusion::all_methods() (`segment`, `report`, `plot`, `batch`).
+std::vector<std::string> method_choices();
 
 }  // namespace choreoseg::cli
