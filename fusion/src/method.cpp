@@ -1,38 +1,44 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "choreoseg/fusion/method.h"
 
+#include <stdexcept>
+
 namespace choreoseg::fusion {
 
-const char* method_name(Method m) {
-    switch (m) {
-        case Method::Okada:
-            return "okada";
-        case Method::OkadaPaper:
-            return "okada-paper";
-        case Method::Beats8:
-            return "beats8";
-        case Method::Beats4:
-            return "beats4";
-        case Method::Symmetry:
-            return "symmetry";
-        case Method::Footsteps:
-            return "footsteps";
-        case Method::Shiratori:
-            return "shiratori";
-    }
-    return "unknown";
+const std::vector<MethodInfo>& method_table() {
+    // okada-paper replaces our additions with the paper's values, so it reads none of them.
+    static const std::vector<MethodInfo> table{
+        {Method::Okada, "okada", true, true, true},
+        {Method::OkadaPaper, "okada-paper", false, true, true},
+        {Method::Beats8, "beats8", false, false, false},
+        {Method::Beats4, "beats4", false, false, false},
+        {Method::Symmetry, "symmetry", false, false, true},
+        {Method::Footsteps, "footsteps", false, true, true},
+        {Method::Shiratori, "shiratori", false, false, true},
+    };
+    return table;
 }
 
+const MethodInfo& method_info(Method m) {
+    for (const auto& i : method_table())
+        if (i.method == m) return i;
+    throw std::logic_error("a method missing from the method table");
+}
+
+const char* method_name(Method m) { return method_info(m).name; }
+
 const std::vector<Method>& all_methods() {
-    static const std::vector<Method> methods{
-        Method::Okada,    Method::OkadaPaper, Method::Beats8,   Method::Beats4,
-        Method::Symmetry, Method::Footsteps,  Method::Shiratori};
+    static const std::vector<Method> methods = [] {
+        std::vector<Method> out;
+        for (const auto& i : method_table()) out.push_back(i.method);
+        return out;
+    }();
     return methods;
 }
 
 std::optional<Method> parse_method(std::string_view name) {
-    for (Method m : all_methods())
-        if (name == method_name(m)) return m;
+    for (const auto& i : method_table())
+        if (name == i.name) return i.method;
     return std::nullopt;
 }
 

@@ -3,19 +3,21 @@
 
 #include <array>
 #include <string>
+#include <vector>
+
+#include "choreoseg/fusion/method.h"
 
 namespace choreoseg::cli {
 
 namespace {
 
-// Tunables of the okada method's own additions; the other methods never read them, and
-// okada-paper replaces them with the paper's values.
+// Tunables of our additions to the paper (fusion::MethodInfo::okada_additions).
 constexpr std::array kOkadaOnly = {
     "--min-segment-beats",     "--merge-window-beats",         "--downbeat-window-beats",
     "--drop-unsnapped-footsteps", "--min-cues",                "--off-bar-min-cues",
     "--repetition-threshold",  "--repetition-gates-cues",      "--repetition-similarity-width",
     "--repetition-min-lag-beats", "--repetition-samples-per-beat"};
-// The footstep rule's tunables: read by okada, okada-paper and footsteps.
+// The footstep rule's tunables (fusion::MethodInfo::footstep_rule).
 constexpr std::array kFootstepRule = {"--footstep-interval-tolerance-beats", "--footstep-min-equal-intervals",
                                       "--footstep-stretch-includes-first-step"};
 // What builds or hears the beat grid and aligns the clocks: nothing to do when the
@@ -36,6 +38,19 @@ std::string method_of(const CLI::App& cmd) {
     const CLI::Option* o = find(cmd, "--method");
     if (!o || o->count() == 0) return "okada";
     return o->as<std::string>();
+}
+
+// "okada, okada-paper and footsteps": the methods whose entry has `what` set.
+std::string methods_where(bool fusion::MethodInfo::*what) {
+    std::vector<const char*> names;
+    for (const auto& i : fusion::method_table())
+        if (i.*what) names.push_back(i.name);
+    std::string out;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+        if (k > 0) out += k + 1 == names.size() ? " and " : ", ";
+        out += names[k];
+    }
+    return out;
 }
 
 [[noreturn]] void refuse(const std::string& flag, const std::string& why) {
@@ -65,11 +80,17 @@ void segmentation_rules(const CLI::App& cmd) {
     if (given(cmd, "--offset-range") && !given(cmd, "--auto-offset"))
         refuse("--offset-range", "bounds the --auto-offset search; without --auto-offset it changes nothing");
     const std::string method = method_of(cmd);
-    if (method != "okada")
-        refuse_any(cmd, kOkadaOnly, "tunes --method okada only; --method " + method + " does not read it");
-    if (method != "okada" && method != "okada-paper" && method != "footsteps")
-        refuse_any(cmd, kFootstepRule, "tunes the footstep rule of okada, okada-paper and footsteps only");
-    if ((method == "beats8" || method == "beats4") && given(cmd, "--snap-window-beats"))
+    const auto m = fusion::parse_method(method);
+    if (!m) return;  // --method's own check refuses it
+    const auto& info = fusion::method_info(*m);
+    if (!info.okada_additions)
+        refuse_any(cmd, kOkadaOnly,
+                   "tunes --method " + methods_where(&fusion::MethodInfo::okada_additions) + " only; --method " +
+                       method + " does not read it");
+    if (!info.footstep_rule)
+        refuse_any(cmd, kFootstepRule,
+                   "tunes the footstep rule of " + methods_where(&fusion::MethodInfo::footstep_rule) + " only");
+    if (!info.snaps && given(cmd, "--snap-window-beats"))
         refuse("--snap-window-beats", "--method " + method + " cuts on the beat grid alone; nothing is snapped");
 }
 

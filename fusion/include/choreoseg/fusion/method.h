@@ -19,6 +19,18 @@ enum class Method {
     Shiratori,   // weight-effort minima snapped to beats (Shiratori et al. 2004)
 };
 
+// The table of methods: one entry each, in help order. Names, the --method values and the
+// rules that refuse a tunable a method would ignore all read it.
+struct MethodInfo {
+    Method method;
+    const char* name;        // the command-line spelling: "okada", "okada-paper", ...
+    bool okada_additions;    // reads our additions' tunables (min_segment_beats, repetition, ...)
+    bool footstep_rule;      // reads the footstep-interval rule's tunables
+    bool snaps;              // snaps candidates to beats (snap_window_beats)
+};
+const std::vector<MethodInfo>& method_table();
+const MethodInfo& method_info(Method m);
+
 // The command-line spelling: "okada", "okada-paper", "beats8", ...
 const char* method_name(Method m);
 std::optional<Method> parse_method(std::string_view name);
