@@ -168,6 +168,10 @@ std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCa
 }
 }  // namespace
 
+SegmentParams applied_params(Method method, const SegmentParams& params) {
+    return method == Method::OkadaPaper ? paper_params(params) : params;
+}
+
 Segmentation segment(const audio::BeatGrid& grid, const motion::MotionCandidates& mc,
                      const Timeline& tl, Method method, const SegmentParams& params) {
     grid.validate();
@@ -180,7 +184,7 @@ Segmentation segment(const audio::BeatGrid& grid, const motion::MotionCandidates
             c = okada(grid, mc, tl, params, s);
             break;
         case Method::OkadaPaper:
-            c = okada(grid, mc, tl, paper_params(params), s);
+            c = okada(grid, mc, tl, applied_params(method, params), s);
             break;
         case Method::Beats8:
             c = eight_counts(grid);

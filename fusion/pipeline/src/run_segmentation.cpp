@@ -152,20 +152,21 @@ void Run::compare_with_heard(bool use_motion) {
 
 void Run::segment() {
     out_.method = r_.method;
-    out_.params = r_.method == fusion::Method::OkadaPaper ? fusion::paper_params(r_.params) : r_.params;
+    fusion::SegmentParams params = r_.params;
     if (!r_.boundary_model_file.empty()) {
         try {
-            out_.params.boundary_model = fusion::read_boundary_model(r_.boundary_model_file);
+            params.boundary_model = fusion::read_boundary_model(r_.boundary_model_file);
         } catch (const std::invalid_argument& e) {
             throw InputError(e.what());
         }
     }
     const fusion::Timeline tl{out_.take.motion.fps, out_.take.motion.frame_count(), out_.offset_s};
     try {
-        out_.segmentation = fusion::segment(out_.music.grid, out_.candidates, tl, out_.method, out_.params);
+        out_.segmentation = fusion::segment(out_.music.grid, out_.candidates, tl, out_.method, params);
     } catch (const std::invalid_argument& e) {
         throw InputError(r_.mocap.path + ": " + e.what());
     }
+    out_.params = fusion::applied_params(out_.method, params);
     out_.auto_offset = r_.auto_offset;
     out_.offset_range_s = r_.offset_range_s;
 }

@@ -11,6 +11,10 @@
 
 namespace choreoseg::fusion {
 
+// The parameters `method` runs with: the paper's (paper_params) for okada-paper, `params`
+// for every other method. segment() applies it; callers that echo the settings ask it.
+SegmentParams applied_params(Method method, const SegmentParams& params);
+
 // Grid times are audio time; candidate frames are mocap frames; timeline.offset_s joins them.
 // Throws std::invalid_argument for a grid that fails validate() or a timeline without frames.
 Segmentation segment(const audio::BeatGrid& grid, const motion::MotionCandidates& candidates,
