@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `choreoseg synth --library LIB (--audio SONG | --bpm N --beats K) -o OUT.bvh`: a new dance
-// for a new song, composed from segmented primitives (Okada et al. section 5.2).
+// for a new song, composed from segmented primitives (Okada et al. section 5.2). The
+// composing is pipeline/synthesize.h; this file reads the library and writes the result.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -8,14 +9,8 @@
 #include <sstream>
 
 #include "choreoseg/commands.h"
-#include "choreoseg/fusion/primitive_library.h"
-#include "choreoseg/fusion/synth_planner.h"
-#include "choreoseg/fusion/synth_quality.h"
-#include "choreoseg/fusion/synth_render.h"
-#include "choreoseg/fusion/synth_slots.h"
 #include "choreoseg/motion/bvh_writer.h"
-#include "choreoseg/motion/motion_quality.h"
-#include "choreoseg/pipeline/grid_for.h"
+#include "choreoseg/pipeline/synthesize.h"
 #include "segment_json.h"
 #include "synth_library.h"
 #include "synth_plan_json.h"
@@ -42,38 +37,35 @@ struct SynthOptions {
     fusion::RenderParams render;
 };
 
-struct Target {
-    audio::BeatGrid grid;
-    std::string name;  // the song, or "--bpm N --beats K"
-    nlohmann::json json;
-};
+// What the plan says of the target: the song and its length, or the silent grid's settings;
+// and its grid.
+nlohmann::json target_json(const SynthOptions& o, const pipeline::SynthResult& r) {
+    nlohmann::json j;
+    if (!o.audio.empty())
+        j = {{"audio", o.audio}, {"duration_s", r.target.audio->duration_s}};
+    else
+        j = {{"audio", nullptr}, {"bpm", o.bpm}, {"beats", o.beats}, {"first_beat_s", o.first_beat_s}};
+    j["grid"] = manual_grid_json(r.target.grid);
+    if (!o.audio.empty()) j["grid"]["tracker"] = r.target.tracker;
+    return j;
+}
 
-Target hear(const SynthOptions& o) {
-    Target t;
-    if (!o.audio.empty()) {
-        auto heard = pipeline::grid_for(pipeline::GridFromAudio{o.audio, {}});
-        if (heard.grid.beats.size() < 2)  // the error says it all; the analysis's own warning would repeat it
-            throw InputError(o.audio + ": no beats found in the music; nothing to fit a dance to (give --bpm N --beats K)");
-        for (const auto& w : heard.warnings) std::cerr << "choreoseg synth: " << w << "\n";
-        t.grid = std::move(heard.grid);
-        t.name = o.audio;
-        t.json = {{"audio", o.audio}, {"duration_s", heard.audio->duration_s}};
-    } else {
-        pipeline::GridByHand spec;
-        spec.bpm = o.bpm;
-        spec.meter = o.meter;
-        spec.first_beat_s = o.first_beat_s;
-        spec.from_s = o.first_beat_s;
-        spec.to_s = o.first_beat_s + (static_cast<double>(o.beats) + 0.5) * (60.0 / o.bpm);
-        t.grid = pipeline::grid_for(spec).grid;
-        char bpm[32];
-        std::snprintf(bpm, sizeof bpm, "%g", o.bpm);
-        t.name = std::string("--bpm ") + bpm + " --beats " + std::to_string(o.beats);
-        t.json = {{"audio", nullptr}, {"bpm", o.bpm}, {"beats", o.beats}, {"first_beat_s", o.first_beat_s}};
-    }
-    t.json["grid"] = manual_grid_json(t.grid);
-    if (!o.audio.empty()) t.json["grid"]["tracker"] = "choreoseg";
-    return t;
+pipeline::SynthRequest request_of(const SynthOptions& o) {
+    pipeline::SynthRequest r;
+    r.library = o.library;
+    r.audio = o.audio;
+    r.bpm = o.bpm;
+    r.beats = o.beats;
+    r.first_beat_s = o.first_beat_s;
+    r.meter = o.meter;
+    r.offset_s = o.offset_s;
+    r.order = o.order == "random" ? pipeline::SynthOrder::Random : pipeline::SynthOrder::Match;
+    r.seed = o.seed;
+    r.library_params = o.library_params;
+    r.planner = o.planner;
+    r.render = o.render;
+    r.on_warning = [](const std::string& w) { std::cerr << "choreoseg synth: " << w << "\n"; };
+    return r;
 }
 
 nlohmann::json params_json(const SynthOptions& o) {
@@ -90,48 +82,31 @@ nlohmann::json params_json(const SynthOptions& o) {
 }
 
 int run(const SynthOptions& o) {
-    if (o.audio.empty() == !(o.bpm > 0.0))
-        throw CLI::ValidationError("synth", "give the new song (--audio SONG) or a silent grid (--bpm N --beats K), one of them");
-    if (o.bpm > 0.0 && o.beats == 0) throw CLI::ValidationError("--beats", "--bpm needs --beats K (K >= 1)");
-
-    auto library = fusion::build_library(read_library(o.library), o.library, o.library_params);
-    const Target target = hear(o);
-    const auto slots = fusion::slots_from_grid(target.grid, o.offset_s);
-    if (slots.empty()) throw InputError(target.name + ": no beats after --offset " + std::to_string(o.offset_s) + " s");
-    std::vector<double> periods;
-    for (std::size_t b = 1; b < target.grid.beats.size(); ++b) periods.push_back(target.grid.beats[b] - target.grid.beats[b - 1]);
-    fusion::rate_beat_alignment(library, motion::median(periods));
-    fusion::SynthPlan plan;
-    try {
-        plan = o.order == "random" ? fusion::plan_random(library.primitives, slots, o.seed, o.planner)
-                                   : fusion::plan_match(library.primitives, slots, o.planner);
-    } catch (const fusion::PlanError& e) {
-        throw InputError(o.library + ": primitives too long for " + target.name + ": " + e.what());
-    }
-    for (std::size_t h : plan.held_slots)
-        std::cerr << "choreoseg synth: " << target.name << ": no combination of primitive lengths fills the "
-                  << slots[h].beats << "-beat slot at " << slots[h].start_s << " s; the dancer holds still there\n";
-    fusion::RenderParams render = o.render;
-    render.hold_until_s = slots.back().end_s;  // a held slot at the end is danced too (standing)
-    const auto dance = fusion::render_plan(library, plan, target.grid, o.offset_s, render);
-    const auto quality = fusion::measure_synth(library, plan, dance, target.grid);
+    const pipeline::SynthRequest request = request_of(o);
+    pipeline::check_synth_target(request);  // before the library is read
+    const pipeline::SynthResult r = pipeline::synthesize(request, read_library(o.library));
+    const auto& library = r.library;
+    const auto& slots = r.slots;
+    const auto& plan = r.plan;
+    const auto& dance = r.dance;
+    const auto& quality = r.quality;
 
     std::ostringstream bvh;
     motion::write_bvh(dance.bvh, bvh);
     if (!o.plan.empty()) {
-        SynthReport r;
-        r.library = o.library;
-        r.target = target.json;
-        r.order = o.order;
-        r.seed = o.seed;
-        r.parameters = params_json(o);
-        r.lib = &library;
-        r.slots = &slots;
-        r.plan = &plan;
-        r.dance = &dance;
-        r.quality = &quality;
-        r.grid = &target.grid;
-        write_output(o.plan, json_output_text(synth_report_to_json(r)));
+        SynthReport report;
+        report.library = o.library;
+        report.target = target_json(o, r);
+        report.order = o.order;
+        report.seed = o.seed;
+        report.parameters = params_json(o);
+        report.lib = &library;
+        report.slots = &slots;
+        report.plan = &plan;
+        report.dance = &dance;
+        report.quality = &quality;
+        report.grid = &r.target.grid;
+        write_output(o.plan, json_output_text(synth_report_to_json(report)));
     }
     write_output(o.output, bvh.str());
     // With the dance on stdout (-o -), the figures go to stderr so the BVH stays clean.
