@@ -93,11 +93,8 @@ int run_motion_beats(const BeatsOptions& o) {
     if (o.bpm) throw CLI::ValidationError("--bpm", "not available with --mocap (use --min-bpm/--max-bpm)");
     if (o.tracker != "choreoseg") throw CLI::ValidationError("--tracker", "not available with --mocap");
     if (o.min_bpm >= o.max_bpm) throw CLI::ValidationError("--min-bpm", "must be below --max-bpm");
-    require_readable_file(o.mocap.path);
-    const auto take = pipeline::load_take(o.mocap);
-    const auto map = pipeline::resolve_take_body_map(o.mocap, take.motion);
-    const auto features = motion::compute_features(take.motion, map);
-    pipeline::GridFromMotion spec{&take.motion, &map, &features, o.motion, o.first_downbeat};
+    const auto t = pipeline::read_take(o.mocap);
+    pipeline::GridFromMotion spec{&t.take.motion, &t.body_map, &t.features, o.motion, o.first_downbeat};
     spec.params.min_bpm = o.min_bpm;
     spec.params.max_bpm = o.max_bpm;
     spec.params.meter = o.meter;
@@ -115,7 +112,7 @@ int run_motion_beats(const BeatsOptions& o) {
     } else if (format == "labels") {
         text = grid_to_labels_text(mg.grid);
     } else {
-        auto j = motion_grid_to_json(mg, pipeline::describe_take(o.mocap.path, take));
+        auto j = motion_grid_to_json(mg, t.description);
         if (check) j["check_bpm"] = bpm_check_to_json(*check);
         text = format == "text" ? grid_text(rounded_for_output(j)) : json_output_text(j);
     }

@@ -35,7 +35,7 @@ class Run {
         if (r_.on_warning) r_.on_warning(w);
     }
     void validate() const;
-    void read_take();
+    void read_and_detect();
     void choose_offset();
     MusicGrid hear(double take_s) const;
     void decide_offset(bool heard, bool hand);
@@ -63,11 +63,12 @@ void Run::validate() const {
         throw UsageError("--grid-from", "audio needs the soundtrack (--audio SONG) or a beats JSON (--grid)");
 }
 
-void Run::read_take() {
-    out_.take = load_take(r_.mocap);
-    out_.body_map = resolve_take_body_map(r_.mocap, out_.take.motion);
-    out_.description = describe_take(r_.mocap.path, out_.take);
-    out_.features = motion::compute_features(out_.take.motion, out_.body_map, out_.detectors.features);
+void Run::read_and_detect() {
+    auto t = pipeline::read_take(r_.mocap, out_.detectors.features);
+    out_.take = std::move(t.take);
+    out_.description = std::move(t.description);
+    out_.body_map = std::move(t.body_map);
+    out_.features = std::move(t.features);
     out_.candidates = motion::detect_candidates(out_.features, out_.body_map, out_.detectors);
     out_.symmetry = motion::analyse_symmetry(out_.features, out_.detectors);
     out_.dancer = grid_for(GridFromMotion{&out_.take.motion, &out_.body_map, &out_.features, {}, std::nullopt});
@@ -173,7 +174,7 @@ void Run::segment() {
 
 SegmentResult Run::go() {
     validate();
-    read_take();
+    read_and_detect();
     const double take_s = out_.take.motion.duration_s();
     choose_offset();
     const bool heard = !r_.audio.empty() || !r_.grid_file.empty();

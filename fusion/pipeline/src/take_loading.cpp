@@ -4,6 +4,7 @@
 
 #include "choreoseg/motion/mocap_formats.h"
 #include "choreoseg/motion/parse_error.h"
+#include "choreoseg/motion/features.h"
 #include "choreoseg/pipeline/pipeline_error.h"
 #include "choreoseg/pipeline/run_segmentation.h"
 
@@ -56,6 +57,16 @@ TakeDescription describe_take(const std::string& path, const motion::LoadedMocap
     d.fps_source = take.fps_source;
     if (take.dwm_config) d.config = take.dwm_config->path;
     return d;
+}
+
+ReadTake read_take(const MocapSource& source, const motion::FeatureParams& features) {
+    require_readable_file(source.path);
+    ReadTake t;
+    t.take = load_take(source);
+    t.body_map = resolve_take_body_map(source, t.take.motion);
+    t.description = describe_take(source.path, t.take);
+    t.features = motion::compute_features(t.take.motion, t.body_map, features);
+    return t;
 }
 
 }  // namespace choreoseg::pipeline

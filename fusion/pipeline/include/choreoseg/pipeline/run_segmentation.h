@@ -4,6 +4,7 @@
 #pragma once
 
 #include "choreoseg/motion/body_map.h"
+#include "choreoseg/motion/features.h"
 #include "choreoseg/motion/load.h"
 #include "choreoseg/pipeline/segment_request.h"
 #include "choreoseg/pipeline/segment_result.h"
@@ -14,8 +15,16 @@ namespace choreoseg::pipeline {
 // grid file) and InputError, naming the file, for inputs that cannot be processed.
 SegmentResult run_segmentation(const SegmentRequest& request);
 
-// The take and its body map alone, read the way the pipeline reads them (inspect, beats
-// --mocap, report --segments).
+// A take read the way the pipeline reads it: loaded, its body mapped, its features found.
+struct ReadTake {
+    motion::LoadedMocap take;
+    TakeDescription description;
+    motion::BodyMap body_map;
+    motion::MotionFeatures features;
+};
+ReadTake read_take(const MocapSource& source, const motion::FeatureParams& features = {});
+
+// The steps of read_take alone (report --segments needs no features of its own).
 motion::LoadedMocap load_take(const MocapSource& source);
 motion::BodyMap resolve_take_body_map(const MocapSource& source, const motion::Motion& motion);
 TakeDescription describe_take(const std::string& path, const motion::LoadedMocap& take);
