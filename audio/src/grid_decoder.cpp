@@ -8,6 +8,7 @@
 #include "beat_tracker.h"
 #include "onset_gate.h"
 #include "tempo.h"
+#include "tempo_level_model.h"
 
 namespace choreoseg::audio {
 
@@ -67,6 +68,13 @@ DecodedGrid manual_fallback(const AnalysisOptions& opts, double duration_s, cons
 }
 }  // namespace
 
+TempoBands tempo_bands(const OnsetFeatures& f) {
+    const TempoCandidateParams cp;
+    const auto window = static_cast<int>(cp.detrend_window_s * f.frame_rate_hz);
+    return {band_onsets(f, cp.low_first_band, cp.low_last_band, window),
+            band_onsets(f, cp.high_first_band, cp.high_last_band, window)};
+}
+
 DecodedGrid decode_grid(const std::vector<float>& activation, const OnsetFeatures& f,
                         const AnalysisOptions& opts, const GridDecoderParams& p) {
     const double fps = f.frame_rate_hz;
@@ -77,8 +85,10 @@ DecodedGrid decode_grid(const std::vector<float>& activation, const OnsetFeature
     d.evidence.onset_flux = gate.onset_flux;
     d.evidence.flux_peakiness = gate.flux_peakiness;
     const auto& tun = opts.tunables;
-    const TempoEstimator tempo(fps, opts.min_bpm, opts.max_bpm, tempo_params(opts.tunables));
-    const auto est = tempo.global(activation, opts.bpm, p.hold_global_pct);
+    const auto model = opts.tempo_model.empty() ? TempoLevelModel::shipped()
+                                                : TempoLevelModel::from_file(opts.tempo_model);
+    const TempoEstimator tempo(fps, opts.min_bpm, opts.max_bpm, tempo_params(opts.tunables), &model);
+    const auto est = tempo.global(activation, opts.bpm, p.hold_global_pct, tempo_bands(f));
     if (!est) {
         if (opts.bpm) return manual_fallback(opts, duration_s, "too short");
         d.warnings.push_back("no beat found (too short for a tempo)");

@@ -10,6 +10,7 @@
 
 #include "choreoseg/audio/analyze.h"
 #include "onset_features.h"
+#include "tempo.h"
 
 namespace choreoseg::audio {
 
@@ -34,6 +35,9 @@ struct DecodedGrid {
     BeatEvidence evidence;              // what the no-beat gate judged
     std::vector<std::string> warnings;  // without the file name; the caller prefixes it
 };
+
+// The low- and high-band onset curves the tempo-level features read (tempo_candidates.h).
+TempoBands tempo_bands(const OnsetFeatures& f);
 
 // `activation`: beat strength per frame at features.frame_rate_hz (frame k centred at
 // k / frame_rate_hz s), non-negative, mean about 1 where there is music. `features` supply

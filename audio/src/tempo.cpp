@@ -29,99 +29,141 @@ std::vector<double> autocorrelation(const float* x, std::size_t n, std::size_t m
 }
 
 TempoEstimator::TempoEstimator(double frame_rate_hz, double min_bpm, double max_bpm,
-                               const TempoParams& p)
-    : fps_(frame_rate_hz), min_bpm_(min_bpm), max_bpm_(max_bpm), p_(p) {}
+                               const TempoParams& p, const TempoLevelModel* level_model)
+    : fps_(frame_rate_hz), min_bpm_(min_bpm), max_bpm_(max_bpm), p_(p), level_model_(level_model) {}
 
 namespace {
-double acf_at(const std::vector<double>& acf, double lag) {
-    if (lag < 0 || lag > static_cast<double>(acf.size() - 1)) return 0.0;
-    // The better of the two neighbouring lags: beat periods are rarely a whole number of frames.
-    const auto i = static_cast<std::size_t>(lag);
-    return i + 1 < acf.size() ? std::max(acf[i], acf[i + 1]) : acf[i];
-}
 double acf_linear(const std::vector<double>& acf, double lag) {
     const auto i = static_cast<std::size_t>(lag);
     if (i + 1 >= acf.size()) return i < acf.size() ? acf[i] : 0.0;
     const double f = lag - static_cast<double>(i);
     return (1 - f) * acf[i] + f * acf[i + 1];
 }
+// The metrical relatives of the periodicity peak the level decision chooses among.
+constexpr double kLevelRatios[] = {1.0, 2.0, 0.5, 1.5, 2.0 / 3.0, 3.0, 1.0 / 3.0, 4.0 / 3.0, 0.75};
+// Two refined candidates closer than this are one (the first ratio listed keeps it).
+constexpr double kSameCandidatePct = 2.0;
 }  // namespace
-
-double TempoEstimator::comb(const std::vector<double>& acf, double lag, int harmonics) const {
-    double s = 0, w = 0;
-    for (int k = 1; k <= harmonics; ++k) {
-        const double l = lag * k;
-        if (l > static_cast<double>(acf.size() - 1)) break;
-        s += acf_at(acf, l);
-        w += 1;
-    }
-    return w > 0 ? s / w : 0.0;
-}
 
 double TempoEstimator::prior(double bpm) const {
     const double z = std::log2(bpm / p_.prior_center_bpm) / p_.prior_sigma_octaves;
     return std::exp(-0.5 * z * z);
 }
 
+std::vector<double> TempoEstimator::novelty_acf(const std::vector<float>& novelty,
+                                                double lo) const {
+    const double max_lag_f = 60.0 * fps_ / std::min(lo, min_bpm_) * p_.comb_harmonics + 2;
+    const auto max_lag = static_cast<std::size_t>(max_lag_f);
+    return autocorrelation(novelty.data(), novelty.size(), std::min(max_lag, novelty.size() - 1));
+}
+
+double TempoEstimator::strongest_under_prior(const std::vector<double>& acf, double lo, double hi,
+                                             bool use_prior) const {
+    const double step = 1 + p_.grid_step_pct / 100;
+    double best_bpm = 0, best = -1;
+    for (double bpm = lo; bpm <= hi * 1.0001; bpm *= step) {
+        const double s =
+            comb_at(acf, 60.0 * fps_ / bpm, p_.comb_harmonics) * (use_prior ? prior(bpm) : 1.0);
+        if (s > best) best = s, best_bpm = bpm;
+    }
+    return best_bpm;
+}
+
+// A ratio candidate moved to the best comb value nearby; 0 when none lies in [lo, hi].
+double TempoEstimator::refine(const std::vector<double>& acf, double bpm, double lo,
+                              double hi) const {
+    double b = bpm, bs = -1;
+    const double r = 1 + p_.candidate_refine_pct / 100;
+    for (double x = bpm / r; x <= bpm * r; x *= 1.002) {
+        if (x < lo || x > hi) continue;
+        const double s = comb_at(acf, 60.0 * fps_ / x, p_.comb_harmonics);
+        if (s > bs) bs = s, b = x;
+    }
+    return bs < 0 ? 0.0 : b;
+}
+
+std::vector<TempoCandidate> TempoEstimator::candidates_from(const std::vector<float>& novelty,
+                                                            const std::vector<double>& acf,
+                                                            double base,
+                                                            const TempoBands& bands) const {
+    std::vector<TempoCandidate> out;
+    for (double r : kLevelRatios) {
+        const double c = refine(acf, base * r, min_bpm_, max_bpm_);
+        if (c <= 0) continue;
+        const bool dup = std::any_of(out.begin(), out.end(), [&](const TempoCandidate& o) {
+            return std::abs(c / o.bpm - 1) * 100 < kSameCandidatePct;
+        });
+        if (!dup) out.push_back({c, {}});
+    }
+    const TempoEvidence ev(novelty, acf, bands.low, bands.high, fps_);
+    for (auto& c : out)
+        c.features = ev.features(c.bpm, p_.prior_center_bpm, p_.prior_sigma_octaves);
+    return out;
+}
+
+std::vector<TempoCandidate> TempoEstimator::level_candidates(const std::vector<float>& novelty,
+                                                             const TempoBands& bands) const {
+    if (novelty.size() < static_cast<std::size_t>(3 * 60.0 * fps_ / max_bpm_)) return {};
+    const auto acf = novelty_acf(novelty, min_bpm_);
+    const double base = strongest_under_prior(acf, min_bpm_, max_bpm_, true);
+    if (base <= 0) return {};
+    return candidates_from(novelty, acf, base, bands);
+}
+
+// The hand-made level rule, kept for the learned activation, whose peaks hold no
+// subdivision evidence: odd ratios judged by subdivision (dance beats split in two, so
+// eighths at T/2 should outweigh triplets at T/3), then the octave by comb strength under
+// the prior.
+double TempoEstimator::rule_choice(const std::vector<double>& acf, double best_bpm) const {
+    auto lag_of = [&](double bpm) { return 60.0 * fps_ / bpm; };
+    static const double kOddRatios[] = {1.0, 1.5, 2.0 / 3.0, 4.0 / 3.0, 0.75};
+    double chosen = best_bpm, chosen_score = -std::numeric_limits<double>::infinity();
+    for (double r : kOddRatios) {
+        const double c = refine(acf, best_bpm * r, min_bpm_, max_bpm_);
+        if (c <= 0) continue;
+        const double T = lag_of(c);
+        const double periodic = comb_at(acf, T, p_.comb_harmonics);
+        if (periodic <= 0) continue;
+        const double sub = acf_at(acf, T / 2) - acf_at(acf, T / 3);
+        const double score =
+            std::log(periodic) + std::log(prior(c)) + p_.subdivision_weight * sub;
+        if (score > chosen_score) chosen_score = score, chosen = c;
+    }
+    const double base = chosen;
+    double oct_score = comb_at(acf, lag_of(base), p_.comb_harmonics) * prior(base);
+    for (double r : {2.0, 0.5}) {
+        const double c = refine(acf, base * r, min_bpm_, max_bpm_);
+        if (c <= 0) continue;
+        const double s = comb_at(acf, lag_of(c), p_.comb_harmonics) * prior(c);
+        if (s > oct_score) oct_score = s, chosen = c;
+    }
+    return chosen;
+}
+
 std::optional<TempoEstimate> TempoEstimator::global(const std::vector<float>& novelty,
                                                     std::optional<double> hold_bpm,
-                                                    double hold_pct) const {
+                                                    double hold_pct,
+                                                    const TempoBands& bands) const {
     double lo = min_bpm_, hi = max_bpm_;
     if (hold_bpm) {
         lo = *hold_bpm / (1 + hold_pct / 100);
         hi = *hold_bpm * (1 + hold_pct / 100);
     }
-    const double max_lag_f = 60.0 * fps_ / std::min(lo, min_bpm_) * p_.comb_harmonics + 2;
-    const auto max_lag = static_cast<std::size_t>(max_lag_f);
     if (novelty.size() < static_cast<std::size_t>(3 * 60.0 * fps_ / hi)) return std::nullopt;
-    const auto acf =
-        autocorrelation(novelty.data(), novelty.size(), std::min(max_lag, novelty.size() - 1));
-
-    const double step = 1 + p_.grid_step_pct / 100;
+    const auto acf = novelty_acf(novelty, lo);
     auto lag_of = [&](double bpm) { return 60.0 * fps_ / bpm; };
-    // Strongest comb peak under the prior.
-    double best_bpm = 0, best = -1;
-    for (double bpm = lo; bpm <= hi * 1.0001; bpm *= step) {
-        const double s = comb(acf, lag_of(bpm), p_.comb_harmonics) * (hold_bpm ? 1.0 : prior(bpm));
-        if (s > best) best = s, best_bpm = bpm;
-    }
+    const double best_bpm = strongest_under_prior(acf, lo, hi, !hold_bpm);
     if (best_bpm <= 0) return std::nullopt;
-    // Local refine of a ratio candidate to the best comb value nearby.
-    auto refine = [&](double bpm) {
-        double b = bpm, bs = -1;
-        const double r = 1 + p_.candidate_refine_pct / 100;
-        for (double x = bpm / r; x <= bpm * r; x *= 1.002) {
-            if (x < lo || x > hi) continue;
-            const double s = comb(acf, lag_of(x), p_.comb_harmonics);
-            if (s > bs) bs = s, b = x;
+    // A held tempo has one level, the given one.
+    double chosen = best_bpm;
+    if (!hold_bpm && level_model_) {
+        double best_score = -std::numeric_limits<double>::infinity();
+        for (const auto& c : candidates_from(novelty, acf, best_bpm, bands)) {
+            const double s = level_model_->score(c.features);
+            if (s > best_score) best_score = s, chosen = c.bpm;
         }
-        return bs < 0 ? 0.0 : b;
-    };
-    // Odd-ratio candidates, judged by how the beat subdivides: dance beats split in two,
-    // so eighths at T/2 should outweigh triplets at T/3 (3:2 and 4:3 errors fail this).
-    static const double kOddRatios[] = {1.0, 1.5, 2.0 / 3.0, 4.0 / 3.0, 0.75};
-    double chosen = best_bpm, chosen_score = -std::numeric_limits<double>::infinity();
-    for (double r : kOddRatios) {
-        const double c = refine(best_bpm * r);
-        if (c <= 0) continue;
-        const double T = lag_of(c);
-        const double periodic = comb(acf, T, p_.comb_harmonics);
-        if (periodic <= 0) continue;
-        const double sub = acf_at(acf, T / 2) - acf_at(acf, T / 3);
-        const double score = std::log(periodic) + (hold_bpm ? 0.0 : std::log(prior(c))) +
-                             p_.subdivision_weight * sub;
-        if (score > chosen_score) chosen_score = score, chosen = c;
-    }
-    // Octave: comb strength under the dance prior decides between T, T/2 and 2T.
-    if (!hold_bpm) {
-        const double base = chosen;
-        double oct_score = comb(acf, lag_of(base), p_.comb_harmonics) * prior(base);
-        for (double r : {2.0, 0.5}) {
-            const double c = refine(base * r);
-            if (c <= 0) continue;
-            const double s = comb(acf, lag_of(c), p_.comb_harmonics) * prior(c);
-            if (s > oct_score) oct_score = s, chosen = c;
-        }
+    } else if (!hold_bpm) {
+        chosen = rule_choice(acf, best_bpm);
     }
     // Precise tempo: linear interpolation and every harmonic the autocorrelation holds, so
     // the reported BPM is not stuck on the 10 ms frame grid (the coarse search, which
@@ -145,6 +187,7 @@ std::optional<TempoEstimate> TempoEstimator::global(const std::vector<float>& no
     if (hold_bpm) est.periodicity = std::max(est.periodicity, acf_at(acf, 2 * lag_of(chosen)));
     // Confidence: how far the chosen period's autocorrelation stands above the typical
     // value over the tempo range.
+    const double step = 1 + p_.grid_step_pct / 100;
     double mean = 0;
     int cnt = 0;
     for (double bpm = lo; bpm <= hi; bpm *= step) mean += acf_at(acf, lag_of(bpm)), ++cnt;
@@ -185,10 +228,10 @@ std::vector<double> TempoEstimator::local_period(const std::vector<float>& novel
         std::vector<double> e(grid.size());
         double mx = 1e-9;
         for (std::size_t i = 0; i < grid.size(); ++i) {
-            e[i] = std::max(0.0, comb(acf, 60.0 * fps_ / grid[i], 2));
+            e[i] = std::max(0.0, comb_at(acf, 60.0 * fps_ / grid[i], 2));
             mx = std::max(mx, e[i]);
         }
-        const double held = std::clamp(comb(acf, T0, 2) / mx, 0.0, 1.0);
+        const double held = std::clamp(comb_at(acf, T0, 2) / mx, 0.0, 1.0);
         for (std::size_t i = 0; i < grid.size(); ++i)
             if (std::abs(std::log2(grid[i] / bpm)) > p_.local_free_octaves) e[i] *= 1.0 - held;
         for (auto& v : e) v = std::log(0.05 + v / mx);  // floor: a weak window cannot veto

@@ -6,6 +6,9 @@
 #include <optional>
 #include <vector>
 
+#include "tempo_candidates.h"
+#include "tempo_level_model.h"
+
 namespace choreoseg::audio {
 
 struct TempoParams {
@@ -29,6 +32,17 @@ struct TempoParams {
     double local_smooth_pct = 3.0;  // changes up to this are drift, beyond it a jump
 };
 
+// The band onset curves the metrical-level features read (tempo_candidates.h); empty when
+// the activation has none.
+struct TempoBands {
+    std::vector<float> low, high;
+};
+
+struct TempoCandidate {
+    double bpm = 0;
+    TempoFeatures features{};
+};
+
 struct TempoEstimate {
     double bpm = 0;
     double confidence = 0;   // 0..1
@@ -40,24 +54,41 @@ std::vector<double> autocorrelation(const float* x, std::size_t n, std::size_t m
 
 class TempoEstimator {
   public:
-    TempoEstimator(double frame_rate_hz, double min_bpm, double max_bpm, const TempoParams& p = {});
+    // With `level_model` the metrical level of free listening (octave, 3:2, 4:3) is the
+    // model's best-scoring candidate; without it, the comb-and-prior rule below decides.
+    TempoEstimator(double frame_rate_hz, double min_bpm, double max_bpm, const TempoParams& p = {},
+                   const TempoLevelModel* level_model = nullptr);
 
     // Global tempo of the novelty and its periodicity (the no-beat gate's statistic, judged by
     // the caller); nullopt only when the novelty is too short for three beats.
     // With `hold_bpm` the tempo is searched only within +-hold_pct of it.
     std::optional<TempoEstimate> global(const std::vector<float>& novelty,
                                         std::optional<double> hold_bpm = std::nullopt,
-                                        double hold_pct = 6.0) const;
+                                        double hold_pct = 6.0, const TempoBands& bands = {}) const;
+
+    // The metrical-level candidates of free listening: the strongest comb peak under the
+    // prior and its x2, x1/2, x3/2, x2/3, x3, x1/3, x4/3, x3/4 relatives inside the tempo range,
+    // each moved to the best comb value within candidate_refine_pct, with their features.
+    std::vector<TempoCandidate> level_candidates(const std::vector<float>& novelty,
+                                                 const TempoBands& bands = {}) const;
 
     // Beat period in frames for every frame, following drift and tempo changes around `bpm`.
     std::vector<double> local_period(const std::vector<float>& novelty, double bpm,
                                      std::optional<double> hold_pct = std::nullopt) const;
 
   private:
-    double comb(const std::vector<double>& acf, double lag, int harmonics) const;
+    std::vector<double> novelty_acf(const std::vector<float>& novelty, double lo) const;
+    double strongest_under_prior(const std::vector<double>& acf, double lo, double hi,
+                                 bool use_prior) const;
+    double refine(const std::vector<double>& acf, double bpm, double lo, double hi) const;
+    std::vector<TempoCandidate> candidates_from(const std::vector<float>& novelty,
+                                                const std::vector<double>& acf, double base,
+                                                const TempoBands& bands) const;
+    double rule_choice(const std::vector<double>& acf, double best_bpm) const;
     double prior(double bpm) const;
     double fps_, min_bpm_, max_bpm_;
     TempoParams p_;
+    const TempoLevelModel* level_model_;
 };
 
 }  // namespace choreoseg::audio

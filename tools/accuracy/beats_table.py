@@ -289,10 +289,17 @@ def setting_key(flags):
     return ','.join(f'{k}={v}' for k, v in sorted(flags.items())) or 'defaults'
 
 
+def file_hash(path):
+    with open(path, 'rb') as f:
+        return hashlib.sha1(f.read()).hexdigest()[:12]
+
+
 def run_cached(binary, cache, clip, flags, extra=()):
     """One `choreoseg beats` run (JSON, or {'exit': code, 'stderr': ...} on failure), cached."""
     # A per-clip --bpm is "the annotated tempo": one cache folder for all clips.
     key = setting_key(flags) + ('--bpm=annotated' if '--bpm' in extra else ''.join(extra))
+    if 'tempo-model' in flags:  # the weights file's content, not only its name
+        key += ' tempo-model-sha1=' + file_hash(flags['tempo-model'])
     d = os.path.join(cache, hashlib.sha1(key.encode()).hexdigest()[:16])
     path = os.path.join(d, clip['name'] + '.json')
     if os.path.exists(path):
@@ -455,6 +462,9 @@ def cv_main(argv):
     ap.add_argument('--bpm-obey', action='store_true', help='also run --bpm <annotated> with the shipped setting')
     ap.add_argument('--bpm-obey-only', action='store_true', help='only the --bpm measurement, with the first '
                     'setting of the grids (no cross-validation)')
+    ap.add_argument('--per-fold', default='', help="an option whose value depends on the clip's fold, "
+                    "e.g. 'tempo-model=build/tempo_level/dsp/fold{fold}.txt' (a model fitted without that "
+                    "fold): the out-of-fold figures run with it, the in-fold ones with the shipped default")
     ap.add_argument('--jobs', type=int, default=2)
     a = ap.parse_args(argv)
     if a.cv != 5:
@@ -480,12 +490,23 @@ def cv_main(argv):
         flags.update({k: float(v) for k, v in gates[0].items()})
         return bpm_obey(a, cache, clips, flags)
     # Every tracker run, in parallel (cached).
-    preds = {}
+    preds, preds_oof = {}, {}
+    per_fold = dict(p.split('=', 1) for p in a.per_fold.split(';')) if a.per_fold else {}
+
+    def fold_flags(r, c):
+        return dict(r, **{k: v.format(fold=c['fold']) for k, v in per_fold.items()})
+
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
         futs = {(ri, ci): pool.submit(run_cached, a.bin, cache, c, r) for ri, r in enumerate(runs)
                 for ci, c in enumerate(clips)}
+        futs_oof = {(ri, ci): pool.submit(run_cached, a.bin, cache, c, fold_flags(r, c))
+                    for ri, r in enumerate(runs) for ci, c in enumerate(clips)} if per_fold else {}
         for (ri, ci), fu in futs.items():
             preds[ri, ci] = fu.result()
+        for (ri, ci), fu in futs_oof.items():
+            preds_oof[ri, ci] = fu.result()
+    if not per_fold:
+        preds_oof = preds
     settings = [(ri, gi) for ri in range(len(runs)) for gi in range(len(gates))]
 
     def label(s):
@@ -496,15 +517,18 @@ def cv_main(argv):
         return setting_key(d)
 
     scores = {s: [cv_score(c, apply_gate(preds[s[0], ci], gates[s[1]])) for ci, c in enumerate(clips)] for s in settings}
+    scores_oof = scores if not per_fold else {
+        s: [cv_score(c, apply_gate(preds_oof[s[0], ci], gates[s[1]])) for ci, c in enumerate(clips)]
+        for s in settings}
     metrics = a.objective.split(',')
     folds = sorted({c['fold'] for c in clips})
     # Nested: each fold's setting is chosen on the other folds, then scored on the fold.
     chosen = {}
     for k in folds:
         idx = [i for i, c in enumerate(clips) if c['fold'] != k]
-        chosen[k] = select(settings, lambda s: objective([clips[i] for i in idx], [scores[s][i] for i in idx], metrics))
+        chosen[k] = select(settings, lambda s: objective([clips[i] for i in idx], [scores_oof[s][i] for i in idx], metrics))
     shipped = select(settings, lambda s: objective(clips, scores[s], metrics))
-    oof = [scores[chosen[c['fold']]][i] for i, c in enumerate(clips)]
+    oof = [scores_oof[chosen[c['fold']]][i] for i, c in enumerate(clips)]
     infold = scores[shipped]
     A, B = aggregate(clips, oof), aggregate(clips, infold)
     cols = METRICS
@@ -548,7 +572,7 @@ def cv_main(argv):
         print('|---|---|---|---|---|---|---|')
         for c, s, ci in zip(clips, oof, range(len(clips))):
             if s.get('kind') != 'ok':
-                p = apply_gate(preds[chosen[c['fold']][0], ci], gates[chosen[c['fold']][1]])
+                p = apply_gate(preds_oof[chosen[c['fold']][0], ci], gates[chosen[c['fold']][1]])
                 bpm = (p.get('tempo') or {}).get('bpm') if p else None
                 bpm = f'{bpm:.2f}' if bpm else 'null'
                 print(f"| {c['name']} | {c['fold']} | {c.get('bpm') or '–'} | {bpm} | "

@@ -27,6 +27,7 @@ struct BeatsOptions {
     std::string format;  // empty: text on a terminal, json otherwise
     std::string tracker = "choreoseg";
     std::string beat_model;  // --tracker net: weights file instead of the shipped ones
+    std::string tempo_model;  // tempo-level weights file instead of the shipped ones
     double min_bpm = 60, max_bpm = 200;
     std::optional<double> bpm, check_bpm, first_downbeat;
     std::optional<int> meter;
@@ -139,6 +140,7 @@ int run_beats(const BeatsOptions& o) {
                  : o.tracker == "net" ? audio::Tracker::Net
                                       : audio::Tracker::Choreoseg;
     ao.beat_model = o.beat_model;
+    ao.tempo_model = o.tempo_model;
     if (!o.beat_model.empty() && o.tracker != "net")
         throw CLI::ValidationError("--beat-model", "needs --tracker net");
     ao.tunables = o.tunables;
@@ -223,6 +225,9 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
         ->check(CLI::IsMember({"choreoseg", "net", "aubio"}));
     cmd->add_option("--beat-model", opts->beat_model,
                     "--tracker net: weights file to use instead of the shipped model");
+    cmd->add_option("--tempo-model", opts->tempo_model,
+                    "Tempo-level (octave, 3:2) weights file to use instead of the shipped ones "
+                    "(tools/train/fit_tempo_level.py)");
     cmd->add_option("--min-bpm", opts->min_bpm, "Slowest tempo considered (default 60)")
         ->check(number_in(10.0, 1000.0));
     cmd->add_option("--max-bpm", opts->max_bpm, "Fastest tempo considered (default 200)")

@@ -5,3 +5,10 @@ target_include_directories(choreoseg-features PRIVATE ${PROJECT_SOURCE_DIR}/audi
 target_link_libraries(choreoseg-features PRIVATE choreoseg_audio)
 choreoseg_target_defaults(choreoseg-features)
 set_target_properties(choreoseg-features PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# choreoseg-tempo-candidates: dumps the tempo-level candidates and their features, as the
+# tracker computes them, for the level model's fit (fit_tempo_level.py).
+add_executable(choreoseg-tempo-candidates dump_tempo_candidates.cpp)
+target_include_directories(choreoseg-tempo-candidates PRIVATE ${PROJECT_SOURCE_DIR}/audio/src)
+target_link_libraries(choreoseg-tempo-candidates PRIVATE choreoseg_audio)
+choreoseg_target_defaults(choreoseg-tempo-candidates)
+set_target_properties(choreoseg-tempo-candidates PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -25,8 +25,11 @@ enum class Tracker { Choreoseg, Aubio, Net };  // Net: learned activation (beat_
 struct TrackerTunables {
     // Gaussian smoothing (standard deviation) of the onset curve: soft onsets spread out.
     double novelty_smooth_s = 0.02;
-    double tempo_prior_center_bpm = 130.0;     // centre of the log-normal tempo prior
-    double tempo_prior_width_octaves = 0.9;    // its standard deviation
+    // Centre and standard deviation of the log-normal tempo prior: the comb peak the level
+    // candidates come from is the strongest under it, and the level model's log-tempo terms
+    // are measured in it (its weights were fitted at 130 BPM, 0.9 octave).
+    double tempo_prior_center_bpm = 130.0;
+    double tempo_prior_width_octaves = 0.9;
     // No beat below this normalised autocorrelation of the onset curve at the beat period
     // (-1: never).
     double min_periodicity = -1.0;
@@ -47,6 +50,9 @@ struct AnalysisOptions {
     Tracker tracker = Tracker::Choreoseg;
     // Tracker::Net only: weights file to use instead of the shipped ones (empty: shipped).
     std::string beat_model;
+    // Weights file of the tempo-level decision (tools/train/fit_tempo_level.py) to use
+    // instead of the shipped ones (empty: shipped); the cross-validation's per-fold models.
+    std::string tempo_model;
 };
 
 // The no-beat gate's statistics (see TrackerTunables).
