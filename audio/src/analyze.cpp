@@ -64,6 +64,7 @@ AudioAnalysis analyse_features(AudioAnalysis a, OnsetFeatures f, const AnalysisO
     auto d = decode_grid(a.novelty, f, opts);
     a.grid = std::move(d.grid);
     a.evidence = d.evidence;
+    if (!a.grid.empty()) a.tempo_levels = std::move(d.tempo_levels);
     for (auto& w : d.warnings) a.warnings.push_back(a.info.path + ": " + w);
     return a;
 }

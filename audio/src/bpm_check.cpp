@@ -24,7 +24,8 @@ const char* to_string(BpmRelation r) {
     return "other";
 }
 
-BpmCheck check_bpm(double manual_bpm, double estimated_bpm, double tolerance_pct) {
+BpmCheck check_bpm(double manual_bpm, double estimated_bpm, double tolerance_pct,
+                   const std::vector<TempoLevel>& levels, double min_level_probability) {
     BpmCheck c;
     c.manual_bpm = manual_bpm;
     c.estimated_bpm = estimated_bpm > 0 ? estimated_bpm : 0;
@@ -41,6 +42,17 @@ BpmCheck check_bpm(double manual_bpm, double estimated_bpm, double tolerance_pct
         if (std::abs(c.ratio / r - 1.0) <= tol) {
             c.relation = rel;
             break;
+        }
+    }
+    if (c.relation != BpmRelation::Same) {
+        for (const auto& l : levels) {
+            if (l.probability >= min_level_probability && l.bpm > 0 &&
+                std::abs(l.bpm / manual_bpm - 1.0) <= tol) {
+                c.estimated_bpm = l.bpm;
+                c.ratio = l.bpm / manual_bpm;
+                c.relation = BpmRelation::Same;
+                break;
+            }
         }
     }
     c.agrees = c.relation == BpmRelation::Same;

@@ -95,6 +95,7 @@ DecodedGrid decode_grid(const std::vector<float>& activation, const OnsetFeature
         return d;
     }
     d.evidence.periodicity = est->periodicity;
+    d.tempo_levels = est->levels;
     // The gate judges free listening only: a given tempo is obeyed on any onsets at all.
     if (!opts.bpm) {
         const char* why = nullptr;

@@ -33,6 +33,7 @@ struct GridDecoderParams {
 struct DecodedGrid {
     BeatGrid grid;                      // empty, tempo nullopt: no beat
     BeatEvidence evidence;              // what the no-beat gate judged
+    std::vector<TempoLevel> tempo_levels;  // the level model's candidates (free listening)
     std::vector<std::string> warnings;  // without the file name; the caller prefixes it
 };
 

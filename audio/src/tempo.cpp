@@ -156,12 +156,20 @@ std::optional<TempoEstimate> TempoEstimator::global(const std::vector<float>& no
     if (best_bpm <= 0) return std::nullopt;
     // A held tempo has one level, the given one.
     double chosen = best_bpm;
+    std::vector<TempoLevel> levels;
     if (!hold_bpm && level_model_) {
         double best_score = -std::numeric_limits<double>::infinity();
         for (const auto& c : candidates_from(novelty, acf, best_bpm, bands)) {
             const double s = level_model_->score(c.features);
+            levels.push_back({c.bpm, s});
             if (s > best_score) best_score = s, chosen = c.bpm;
         }
+        double sum = 0;
+        for (auto& l : levels) sum += l.probability = std::exp(l.probability - best_score);
+        for (auto& l : levels) l.probability /= sum;
+        std::stable_sort(levels.begin(), levels.end(), [](const TempoLevel& a, const TempoLevel& b) {
+            return a.probability > b.probability;
+        });
     } else if (!hold_bpm) {
         chosen = rule_choice(acf, best_bpm);
     }
@@ -182,6 +190,7 @@ std::optional<TempoEstimate> TempoEstimator::global(const std::vector<float>& no
     }
     TempoEstimate est;
     est.bpm = chosen;
+    est.levels = std::move(levels);
     est.periodicity = acf_at(acf, lag_of(chosen));
     // A held tempo may be a double-time count of the music: its pulse is then at 2T.
     if (hold_bpm) est.periodicity = std::max(est.periodicity, acf_at(acf, 2 * lag_of(chosen)));

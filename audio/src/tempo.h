@@ -8,6 +8,7 @@
 
 #include "tempo_candidates.h"
 #include "tempo_level_model.h"
+#include "choreoseg/audio/bpm_check.h"
 
 namespace choreoseg::audio {
 
@@ -47,6 +48,9 @@ struct TempoEstimate {
     double bpm = 0;
     double confidence = 0;   // 0..1
     double periodicity = 0;  // normalised autocorrelation at the beat period
+    // Free listening with a level model: every candidate and its softmax probability, most
+    // probable first.
+    std::vector<TempoLevel> levels;
 };
 
 // Normalised autocorrelation (1 at lag 0, unbiased) of the mean-removed signal, lags 0..max_lag.

@@ -109,8 +109,10 @@ TEST(BeatsCli, CheckBpmAgreesOrExitsThreeWithTheRelation) {
         const char* relation;
         int exit;
     };
+    // Not 60: a click every 0.5 s is a 60 BPM pulse too, and the tempo-level model gives that
+    // level enough probability to agree (BeatsCli.CheckBpmAgreesWithAnotherProbableLevel).
     for (const Case c :
-         {Case{"120", "same", 0}, Case{"60", "double", 3}, Case{"240", "half", 3},
+         {Case{"120", "same", 0}, Case{"240", "half", 3},
           Case{"80", "three_halves", 3}, Case{"180", "two_thirds", 3}, Case{"100", "other", 3}}) {
         const auto r = run_cli({"beats", song(), "--check-bpm", c.manual});
         ASSERT_EQ(r.exit_code, c.exit) << c.manual << ": " << r.err;
@@ -175,12 +177,29 @@ TEST(BeatsCli, GtzanClipsGetTheirAnnotatedTempo) {
 }
 
 TEST(BeatsCli, CheckBpmComparesWithTheFreelyHeardTempoEvenWithBpm) {
-    // --bpm 60 holds the tracker at half the music's tempo; the check still hears 120.
-    const auto r = run_cli({"beats", song(), "--bpm", "60", "--check-bpm", "60"});
+    // --bpm 240 holds the tracker at twice the music's tempo; the check still hears 120.
+    const auto r = run_cli({"beats", song(), "--bpm", "240", "--check-bpm", "240"});
     EXPECT_EQ(r.exit_code, 3) << r.err;
     const auto j = nlohmann::json::parse(r.out);
-    EXPECT_EQ(j["check_bpm"]["relation"], "double");
-    EXPECT_NEAR(j["tempo"]["bpm"].get<double>(), 60, 2.4);
+    EXPECT_EQ(j["check_bpm"]["relation"], "half");
+    EXPECT_NEAR(j["tempo"]["bpm"].get<double>(), 240, 4.8);
+}
+
+TEST(BeatsCli, CheckBpmAgreesWithAnotherProbableLevel) {
+    // The heard tempo is 120; its half is a level the music supports (every other click), and
+    // the tempo-level model gives it at least kMinLevelProbability: the check agrees and names
+    // that level. 240 (no onset between the clicks) it does not support.
+    const auto r = run_cli({"beats", song(), "--check-bpm", "60"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["check_bpm"]["relation"], "same");
+    EXPECT_NEAR(j["check_bpm"]["estimated_bpm"].get<double>(), 60, 1.2);
+    EXPECT_NEAR(j["tempo"]["bpm"].get<double>(), 120, 2.4) << "the heard tempo is unchanged";
+    bool listed = false;
+    for (const auto& l : j["tempo"]["levels"])
+        listed = listed || (std::abs(l["bpm"].get<double>() - 60) < 1.2 &&
+                            l["probability"].get<double>() >= 0.05);
+    EXPECT_TRUE(listed) << j["tempo"].dump();
 }
 
 TEST(BeatsCli, GtzanClipsGetTheirAnnotatedBeats) {
@@ -209,11 +228,11 @@ TEST(BeatsCli, GtzanClipsGetTheirAnnotatedBeats) {
 }
 
 TEST(BeatsCli, CheckBpmSaysTheRelationInRoundedWords) {
-    const auto r = run_cli({"beats", song(), "--check-bpm", "60"});
+    const auto r = run_cli({"beats", song(), "--check-bpm", "240"});
     ASSERT_EQ(r.exit_code, 3) << r.err;
     const auto heard = nlohmann::json::parse(r.out)["tempo"]["bpm"].get<double>();
     char want[64];
-    std::snprintf(want, sizeof want, "given 60 BPM is half the heard %.2f", heard);
+    std::snprintf(want, sizeof want, "given 240 BPM is double the heard %.2f", heard);
     std::string expected = want;
     while (expected.back() == '0') expected.pop_back();  // 120.10 reads 120.1
     if (expected.back() == '.') expected.pop_back();

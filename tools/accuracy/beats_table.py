@@ -462,6 +462,7 @@ def cv_main(argv):
     ap.add_argument('--bpm-obey', action='store_true', help='also run --bpm <annotated> with the shipped setting')
     ap.add_argument('--bpm-obey-only', action='store_true', help='only the --bpm measurement, with the first '
                     'setting of the grids (no cross-validation)')
+    ap.add_argument('--check-levels', action='store_true', help='choose the --check-bpm level floor out of fold')
     ap.add_argument('--per-fold', default='', help="an option whose value depends on the clip's fold, "
                     "e.g. 'tempo-model=build/tempo_level/dsp/fold{fold}.txt' (a model fitted without that "
                     "fold): the out-of-fold figures run with it, the in-fold ones with the shipped default")
@@ -577,10 +578,68 @@ def cv_main(argv):
                 bpm = f'{bpm:.2f}' if bpm else 'null'
                 print(f"| {c['name']} | {c['fold']} | {c.get('bpm') or '–'} | {bpm} | "
                       f"{s.get('F', float('nan')):.2f} | {s.get('DbF', float('nan')):.2f} | {s['kind']} |")
+    if a.check_levels:
+        check_levels(clips, preds_oof, lambda c: chosen[c['fold']][0])
     if a.bpm_obey:
         flags = dict(runs[shipped[0]])
         flags.update(gates[shipped[1]])
         bpm_obey(a, cache, clips, flags)
+
+
+CHECK_TOLERANCE = 0.02  # --bpm-tolerance's default
+LEVEL_PROBABILITIES = [0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 1.01]  # 1.01: the heard tempo only
+
+
+def check_agrees(pred, given, min_prob, tol=CHECK_TOLERANCE):
+    """audio::check_bpm on a run's JSON: the heard tempo, or a level at least min_prob probable,
+    within tol of the given BPM."""
+    t = (pred or {}).get('tempo') or {}
+    if t.get('bpm') and abs(t['bpm'] / given - 1) <= tol:
+        return True
+    return any(lv['probability'] >= min_prob and abs(lv['bpm'] / given - 1) <= tol for lv in t.get('levels', []))
+
+
+def check_levels(clips, preds, chosen_run):
+    """--check-bpm with the level floor (audio::kMinLevelProbability) chosen out of fold: right
+    when the annotated BPM agrees and its 3:2 and 2:3 (never the same beat) do not."""
+    real = [(i, c) for i, c in enumerate(clips) if c.get('real') and c.get('bpm')]
+
+    def figures(pmin, idx):
+        per = {}
+        for i, c in idx:
+            p = preds[chosen_run(c), i]
+            b = c['bpm']
+            r = per.setdefault(c['genre'], dict(same=[], odd=[], octave=[]))
+            r['same'].append(float(check_agrees(p, b, pmin)))
+            r['odd'].append(np.mean([check_agrees(p, b * k, pmin) for k in (1.5, 2 / 3)]))
+            r['octave'].append(np.mean([check_agrees(p, b * k, pmin) for k in (2, 0.5)]))
+        return {m: float(np.mean([np.mean(per[g][m]) for g in GENRES if g in per])) for m in ('same', 'odd', 'octave')}
+
+    obj = lambda f: 0.5 * (f['same'] + 1 - f['odd'])
+    chosen = {}
+    for k in sorted({c['fold'] for _, c in real}):
+        train = [(i, c) for i, c in real if c['fold'] != k]
+        vals = [obj(figures(pm, train)) for pm in LEVEL_PROBABILITIES]
+        chosen[k] = LEVEL_PROBABILITIES[int(np.argmax(vals))]
+    per = {}
+    for i, c in real:
+        f = figures(chosen[c['fold']], [(i, c)])
+        r = per.setdefault(c['genre'], dict(same=[], odd=[], octave=[]))
+        for m in r:
+            r[m].append(f[m])
+    oof = {m: float(np.mean([np.mean(per[g][m]) for g in GENRES if g in per])) for m in ('same', 'odd', 'octave')}
+    print('\n### --check-bpm with other probable levels (genre-balanced; given = annotated BPM, or x3/2 and x2/3 '
+          'of it, or x2 and x1/2)\n')
+    print('| level floor | annotated agrees | x3/2, x2/3 agree | x2, x1/2 agree | objective |')
+    print('|---|---|---|---|---|')
+    for pm in LEVEL_PROBABILITIES:
+        f = figures(pm, real)
+        label = 'heard tempo only' if pm > 1 else f'{pm}'
+        print(f"| {label} | {f['same']:.3f} | {f['odd']:.3f} | {f['octave']:.3f} | {obj(f):.3f} |")
+    print(f"| **out of fold** | **{oof['same']:.3f}** | {oof['odd']:.3f} | {oof['octave']:.3f} | {obj(oof):.3f} |")
+    best = LEVEL_PROBABILITIES[int(np.argmax([obj(figures(pm, real)) for pm in LEVEL_PROBABILITIES]))]
+    print('\nFloor chosen per fold: ' + ', '.join(f'fold {k}: {v}' for k, v in chosen.items()) +
+          f'; on all clips (audio::kMinLevelProbability): {best}')
 
 
 def bpm_obey(a, cache, clips, flags):

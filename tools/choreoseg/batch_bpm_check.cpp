@@ -15,13 +15,23 @@ std::optional<double> tempo_of(const nlohmann::json& grid_json) {
     if (it == grid_json.end() || !it->is_object()) return std::nullopt;
     return it->at("bpm").get<double>();
 }
+// The metrical levels the grid's "tempo" lists (absent for aubio, --bpm and old results).
+std::vector<audio::TempoLevel> levels_of(const nlohmann::json& grid_json) {
+    std::vector<audio::TempoLevel> out;
+    const auto it = grid_json.find("tempo");
+    if (it == grid_json.end() || !it->is_object() || !it->contains("levels")) return out;
+    for (const auto& l : it->at("levels"))
+        out.push_back({l.at("bpm").get<double>(), l.at("probability").get<double>()});
+    return out;
+}
 }  // namespace
 
 void apply_bpm_check(const BatchItem& item, double tolerance_pct, nlohmann::json& grid_json, ItemResult& r) {
     r.tempo_bpm = tempo_of(grid_json);
     r.status = ItemStatus::Ok;
     if (!item.check_bpm) return;
-    const auto check = audio::check_bpm(*item.check_bpm, r.tempo_bpm.value_or(0.0), tolerance_pct);
+    const auto check =
+        audio::check_bpm(*item.check_bpm, r.tempo_bpm.value_or(0.0), tolerance_pct, levels_of(grid_json));
     grid_json["check_bpm"] = bpm_check_to_json(check);
     r.manual_bpm = check.manual_bpm;
     r.bpm_relation = audio::to_string(check.relation);

@@ -28,7 +28,8 @@ struct BeatsOptions {
     std::string tracker = "choreoseg";
     std::string beat_model;  // --tracker net: weights file instead of the shipped ones
     std::string tempo_model;  // tempo-level weights file instead of the shipped ones
-    double min_bpm = 60, max_bpm = 200;
+    // Unset: the song's range (audio::AnalysisOptions) or the dancer's (motion::MotionGridParams).
+    std::optional<double> min_bpm, max_bpm;
     std::optional<double> bpm, check_bpm, first_downbeat;
     std::optional<int> meter;
     double bpm_tolerance_pct = 2.0;  // a manual BPM within 2% of the heard one agrees
@@ -41,8 +42,9 @@ struct BeatsOptions {
 // script's cross-validation can tell its cached runs apart).
 nlohmann::json parameters_json(const BeatsOptions& o) {
     nlohmann::json j;
-    j["min_bpm"] = o.min_bpm;
-    j["max_bpm"] = o.max_bpm;
+    const audio::AnalysisOptions song;
+    j["min_bpm"] = o.min_bpm.value_or(song.min_bpm);
+    j["max_bpm"] = o.max_bpm.value_or(song.max_bpm);
     j["bpm"] = o.bpm ? nlohmann::json(*o.bpm) : nlohmann::json(nullptr);
     j["novelty_smooth_s"] = o.tunables.novelty_smooth_s;
     j["tempo_prior_center_bpm"] = o.tunables.tempo_prior_center_bpm;
@@ -91,14 +93,15 @@ int run_motion_beats(const BeatsOptions& o) {
     if (!o.song.empty()) throw CLI::ValidationError("--mocap", "give a song or --mocap, not both");
     if (o.bpm) throw CLI::ValidationError("--bpm", "not available with --mocap (use --min-bpm/--max-bpm)");
     if (o.tracker != "choreoseg") throw CLI::ValidationError("--tracker", "not available with --mocap");
-    if (o.min_bpm >= o.max_bpm) throw CLI::ValidationError("--min-bpm", "must be below --max-bpm");
+    if (o.min_bpm.value_or(o.motion.min_bpm) >= o.max_bpm.value_or(o.motion.max_bpm))
+        throw CLI::ValidationError("--min-bpm", "must be below --max-bpm");
     require_readable_file(o.mocap.path);
     const auto take = load_take(o.mocap);
     const auto map = resolve_take_body_map(o.mocap, take.motion);
     const auto features = motion::compute_features(take.motion, map);
     motion::MotionGridParams mp = o.motion;
-    mp.min_bpm = o.min_bpm;
-    mp.max_bpm = o.max_bpm;
+    mp.min_bpm = o.min_bpm.value_or(mp.min_bpm);
+    mp.max_bpm = o.max_bpm.value_or(mp.max_bpm);
     mp.meter = o.meter;
     auto mg = motion::motion_beat_grid(take.motion, map, features, mp);
     if (!mg.grid.tempo)
@@ -131,8 +134,8 @@ int run_beats(const BeatsOptions& o) {
     if (o.song.empty()) throw CLI::ValidationError("song", "give a song (or --mocap TAKE)");
     require_readable_file(o.song);
     audio::AnalysisOptions ao;
-    ao.min_bpm = o.min_bpm;
-    ao.max_bpm = o.max_bpm;
+    ao.min_bpm = o.min_bpm.value_or(ao.min_bpm);
+    ao.max_bpm = o.max_bpm.value_or(ao.max_bpm);
     ao.bpm = o.bpm;
     ao.meter = o.meter;
     ao.first_downbeat_s = o.first_downbeat;
@@ -144,7 +147,7 @@ int run_beats(const BeatsOptions& o) {
     if (!o.beat_model.empty() && o.tracker != "net")
         throw CLI::ValidationError("--beat-model", "needs --tracker net");
     ao.tunables = o.tunables;
-    if (o.min_bpm >= o.max_bpm) throw CLI::ValidationError("--min-bpm", "must be below --max-bpm");
+    if (ao.min_bpm >= ao.max_bpm) throw CLI::ValidationError("--min-bpm", "must be below --max-bpm");
     audio::AudioAnalysis a;
     try {
         a = audio::analyze_file(o.song, ao);
@@ -157,13 +160,15 @@ int run_beats(const BeatsOptions& o) {
     if (o.check_bpm) {
         // The check compares with the tempo heard freely, not one held near --bpm.
         double est = a.grid.tempo ? a.grid.tempo->bpm : 0.0;
+        auto levels = a.tempo_levels;
         if (o.bpm) {
             auto free = ao;
             free.bpm.reset();
             const auto heard = audio::analyze_file(o.song, free);
             est = heard.grid.tempo ? heard.grid.tempo->bpm : 0.0;
+            levels = heard.tempo_levels;
         }
-        check = audio::check_bpm(*o.check_bpm, est, o.bpm_tolerance_pct);
+        check = audio::check_bpm(*o.check_bpm, est, o.bpm_tolerance_pct, levels);
     }
     std::string text;
     const std::string format = o.format.empty() ? default_format(o.output) : o.format;
@@ -228,9 +233,9 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
     cmd->add_option("--tempo-model", opts->tempo_model,
                     "Tempo-level (octave, 3:2) weights file to use instead of the shipped ones "
                     "(tools/train/fit_tempo_level.py)");
-    cmd->add_option("--min-bpm", opts->min_bpm, "Slowest tempo considered (default 60)")
+    cmd->add_option("--min-bpm", opts->min_bpm, "Slowest tempo considered (default 50 for a song, 60 for --mocap)")
         ->check(number_in(10.0, 1000.0));
-    cmd->add_option("--max-bpm", opts->max_bpm, "Fastest tempo considered (default 200)")
+    cmd->add_option("--max-bpm", opts->max_bpm, "Fastest tempo considered (default 250 for a song, 200 for --mocap)")
         ->check(number_in(10.0, 1000.0));
     cmd->add_option("--bpm", opts->bpm, "Track beats with the tempo held near this BPM")
         ->check(number_in(10.0, 1000.0));

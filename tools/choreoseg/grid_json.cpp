@@ -35,6 +35,11 @@ nlohmann::json grid_to_json(const audio::AudioAnalysis& a, const char* tracker_n
         j["tempo"] = {{"bpm", round_bpm(g.tempo->bpm)}, {"confidence", round_other(g.tempo->confidence)}};
     else
         j["tempo"] = nullptr;
+    if (g.tempo && !a.tempo_levels.empty()) {
+        auto& levels = j["tempo"]["levels"] = nlohmann::json::array();
+        for (const auto& l : a.tempo_levels)
+            levels.push_back({{"bpm", round_bpm(l.bpm)}, {"probability", round_other(l.probability)}});
+    }
     j["meter"] = g.meter;
     j["beats"] = times(g.beats);
     j["downbeats"] = times(g.downbeat_times());

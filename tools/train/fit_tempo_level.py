@@ -180,8 +180,8 @@ def main():
     ap.add_argument('--synthetic', default=os.path.join(ROOT, 'build', 'beats_cache', 'synthetic'))
     ap.add_argument('--out', default=os.path.join(ROOT, 'build', 'tempo_level'))
     ap.add_argument('--activation', default='dsp', choices=['dsp', 'net'])
-    ap.add_argument('--min-bpm', type=float, default=60.0, help='tempo range, as choreoseg beats --min-bpm')
-    ap.add_argument('--max-bpm', type=float, default=200.0)
+    ap.add_argument('--min-bpm', type=float, default=50.0, help='tempo range: the song defaults of choreoseg beats')
+    ap.add_argument('--max-bpm', type=float, default=250.0)
     ap.add_argument('--header', help='write the all-folds weights as the C++ defaults here')
     a = ap.parse_args()
     if not os.path.exists(os.path.join(a.synthetic, 'index.json')):
@@ -234,7 +234,7 @@ def main():
 // Written by tools/train/fit_tempo_level.py --header; do not edit by hand.
 // The shipped weights of the tempo-level decision (tempo_level_model.h), {a.activation} activation.
 // Data: gtzan_dev (338) + gtzan_beats/audio16k (11) + the generated corpus (seed 1), every clip
-// weighted by 1 / clips of its genre; code at {git_head()}. L2 {l2_all}, chosen by leave-one-fold-out
+// weighted by 1 / clips of its genre, candidates in {a.min_bpm:g}-{a.max_bpm:g} BPM; code at {git_head()}. L2 {l2_all}, chosen by leave-one-fold-out
 // over the five genre-stratified folds (docs/beat-accuracy.md).
 // Acc1 of the choice, genre-balanced: out of fold {bal(A):.3f}, in fold {bal(B):.3f}, ceiling {bal(O):.3f}.
 // Out of fold per genre: {per}.

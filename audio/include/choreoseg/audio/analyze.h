@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/audio/bpm_check.h"
 
 namespace choreoseg::audio {
 
@@ -42,7 +43,10 @@ struct TrackerTunables {
 };
 
 struct AnalysisOptions {
-    double min_bpm = 60, max_bpm = 200;
+    // 13% of the annotated GTZAN dev clips lie outside 60-200 BPM (fast swing up to 270,
+    // ballads near 50); 50-250 lets the tempo-level model reach 97% of them, and it chose
+    // well enough there to raise Acc1 out of fold (docs/beat-accuracy.md).
+    double min_bpm = 50, max_bpm = 250;
     TrackerTunables tunables;
     std::optional<double> bpm;  // hold the tempo near this value (the paper's setting)
     std::optional<int> meter;   // beats per bar; decided from the music when absent
@@ -70,6 +74,10 @@ struct AudioAnalysis {
     // reports that want to draw it. Empty for the aubio tracker.
     std::vector<float> novelty;
     double frame_rate_hz = 0;
+    // The metrical levels of free listening with the tempo-level model's probabilities, most
+    // probable first (its BPM is grid.tempo's before the fine refinement); empty when the
+    // tempo was given (--bpm) or the tracker has no level model (aubio, net).
+    std::vector<TempoLevel> tempo_levels;
     // What the no-beat gate judged; nullopt when it was never reached (silence, aubio).
     std::optional<BeatEvidence> evidence;
 };
