@@ -116,6 +116,11 @@ TempoFeatures TempoEvidence::features(double bpm, double prior_center_bpm,
     const double per_beat = std::max(onsets_per_s_, p_.min_onsets_per_s) * 60.0 / bpm;
     set(TempoFeature::OnsetsPerBeatSq, std::pow(std::log2(per_beat), 2));
     set(TempoFeature::BeatContrast, beat_contrast(T));
+    auto get = [&](TempoFeature f) { return x[static_cast<std::size_t>(f)]; };
+    set(TempoFeature::TempoZxComb, z * get(TempoFeature::Comb));
+    set(TempoFeature::TempoZxLowComb, z * get(TempoFeature::LowComb));
+    set(TempoFeature::TempoZxHighComb, z * get(TempoFeature::HighComb));
+    set(TempoFeature::TempoZxBeatContrast, z * get(TempoFeature::BeatContrast));
     return x;
 }
 

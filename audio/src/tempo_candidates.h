@@ -28,6 +28,12 @@ enum class TempoFeature : std::size_t {
     TempoZ2,          // its square
     OnsetsPerBeatSq,  // (log2 of novelty peaks per candidate beat)^2
     BeatContrast,     // log of on-beat over off-beat (half a beat later) novelty, phase folded
+    // The log tempo times the evidence: how much a fast or slow candidate needs (a strong
+    // comb at a slow tempo is a bar, at a fast one hi-hats).
+    TempoZxComb,
+    TempoZxLowComb,
+    TempoZxHighComb,
+    TempoZxBeatContrast,
     Count
 };
 inline constexpr std::size_t kTempoFeatureCount = static_cast<std::size_t>(TempoFeature::Count);
@@ -36,7 +42,8 @@ using TempoFeatures = std::array<double, kTempoFeatureCount>;
 // Names as written in weights files and dumps, in TempoFeature order.
 inline constexpr std::array<std::string_view, kTempoFeatureCount> kTempoFeatureNames = {
     "comb",      "acf_beat",  "acf_half", "acf_third",         "acf_double",   "acf_triple",
-    "low_comb",  "high_comb", "tempo_z",  "tempo_z2",          "onsets_per_beat_sq", "beat_contrast"};
+    "low_comb",  "high_comb", "tempo_z",  "tempo_z2",          "onsets_per_beat_sq", "beat_contrast",
+    "tempo_z_x_comb", "tempo_z_x_low_comb", "tempo_z_x_high_comb", "tempo_z_x_beat_contrast"};
 
 struct TempoCandidateParams {
     int comb_harmonics = 4;  // beat, half bar, 3 beats, bar: as the tempo search's comb

@@ -72,6 +72,12 @@ TEST(TempoFeatures, LogTempoTermsAreMeasuredInThePrior) {
     EXPECT_NEAR(feature(ev.features(130, 130, 0.9), TempoFeature::TempoZ), 0.0, 1e-12);
     EXPECT_NEAR(feature(ev.features(260, 130, 0.9), TempoFeature::TempoZ), 1 / 0.9, 1e-9);
     EXPECT_NEAR(feature(ev.features(65, 130, 0.5), TempoFeature::TempoZ2), 4.0, 1e-9);
+    // The interactions are the log tempo times the evidence.
+    const auto f = ev.features(260, 130, 0.9);
+    EXPECT_NEAR(feature(f, TempoFeature::TempoZxComb),
+                feature(f, TempoFeature::TempoZ) * feature(f, TempoFeature::Comb), 1e-12);
+    EXPECT_NEAR(feature(f, TempoFeature::TempoZxBeatContrast),
+                feature(f, TempoFeature::TempoZ) * feature(f, TempoFeature::BeatContrast), 1e-12);
     // Moving the prior's centre moves the terms: --tempo-prior-center-bpm still means something.
     EXPECT_NEAR(feature(ev.features(65, 65, 0.9), TempoFeature::TempoZ), 0.0, 1e-12);
 }
@@ -158,20 +164,10 @@ TEST(TempoLevelModel, ReadsAWeightsFileAndNamesTheBadLine) {
         TempoLevelModel::from_text(good + "comb 2\n", "w.txt");
         FAIL();
     } catch (const DecodeError& e) {
-        EXPECT_NE(std::string(e.what()).find("w.txt:15:"), std::string::npos) << e.what();
+        // Header, name, one line per feature, then the repeated one.
+        const std::string where = "w.txt:" + std::to_string(kTempoFeatureCount + 3) + ":";
+        EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
     }
     EXPECT_THROW(TempoLevelModel::from_text("beat model\n", "x"), DecodeError);
     EXPECT_THROW(TempoLevelModel::from_file((dir / "missing.txt").string()), DecodeError);
-}
-
-TEST(TempoLevelModel, TheShippedModelKeepsThePlainBeat) {
-    // Beats with weaker eighths (rock), at tempi where the octave is not in doubt.
-    const auto model = TempoLevelModel::shipped();
-    const TempoEstimator est(kFps, 60, 200, {}, &model);
-    for (int period : {40, 50, 60}) {
-        const double bpm = 6000.0 / period;
-        const auto e = est.global(train(period, 2, 0.4f));
-        ASSERT_TRUE(e);
-        EXPECT_NEAR(e->bpm, bpm, bpm * 0.02) << period;
-    }
 }

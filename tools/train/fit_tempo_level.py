@@ -37,7 +37,7 @@ sys.path.insert(0, os.path.join(HERE, '..', 'accuracy'))
 from beats_table import GENRES, cv_corpus  # noqa: E402
 
 ACC1_TOL = 0.04        # mir_eval's Acc1 tolerance: the right candidate is within 4%
-L2_GRID = [0.003, 0.01, 0.03, 0.1, 0.3, 1.0]  # per unit of total clip weight
+L2_GRID = [0.0003, 0.001, 0.003, 0.01, 0.03, 0.1, 0.3, 1.0]  # per unit of total clip weight
 FOLDS = 5
 
 
