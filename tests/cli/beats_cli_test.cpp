@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "choreoseg/audio/bpm_check.h"
 #include "audio/test_signals.h"
 #include "support/test_support.h"
 
@@ -109,10 +110,8 @@ TEST(BeatsCli, CheckBpmAgreesOrExitsThreeWithTheRelation) {
         const char* relation;
         int exit;
     };
-    // Not 60: a click every 0.5 s is a 60 BPM pulse too, and the tempo-level model gives that
-    // level enough probability to agree (BeatsCli.CheckBpmAgreesWithAnotherProbableLevel).
     for (const Case c :
-         {Case{"120", "same", 0}, Case{"240", "half", 3},
+         {Case{"120", "same", 0}, Case{"60", "double", 3}, Case{"240", "half", 3},
           Case{"80", "three_halves", 3}, Case{"180", "two_thirds", 3}, Case{"100", "other", 3}}) {
         const auto r = run_cli({"beats", song(), "--check-bpm", c.manual});
         ASSERT_EQ(r.exit_code, c.exit) << c.manual << ": " << r.err;
@@ -177,29 +176,12 @@ TEST(BeatsCli, GtzanClipsGetTheirAnnotatedTempo) {
 }
 
 TEST(BeatsCli, CheckBpmComparesWithTheFreelyHeardTempoEvenWithBpm) {
-    // --bpm 240 holds the tracker at twice the music's tempo; the check still hears 120.
-    const auto r = run_cli({"beats", song(), "--bpm", "240", "--check-bpm", "240"});
+    // --bpm 60 holds the tracker at half the music's tempo; the check still hears 120.
+    const auto r = run_cli({"beats", song(), "--bpm", "60", "--check-bpm", "60"});
     EXPECT_EQ(r.exit_code, 3) << r.err;
     const auto j = nlohmann::json::parse(r.out);
-    EXPECT_EQ(j["check_bpm"]["relation"], "half");
-    EXPECT_NEAR(j["tempo"]["bpm"].get<double>(), 240, 4.8);
-}
-
-TEST(BeatsCli, CheckBpmAgreesWithAnotherProbableLevel) {
-    // The heard tempo is 120; its half is a level the music supports (every other click), and
-    // the tempo-level model gives it at least kMinLevelProbability: the check agrees and names
-    // that level. 240 (no onset between the clicks) it does not support.
-    const auto r = run_cli({"beats", song(), "--check-bpm", "60"});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    const auto j = nlohmann::json::parse(r.out);
-    EXPECT_EQ(j["check_bpm"]["relation"], "same");
-    EXPECT_NEAR(j["check_bpm"]["estimated_bpm"].get<double>(), 60, 1.2);
-    EXPECT_NEAR(j["tempo"]["bpm"].get<double>(), 120, 2.4) << "the heard tempo is unchanged";
-    bool listed = false;
-    for (const auto& l : j["tempo"]["levels"])
-        listed = listed || (std::abs(l["bpm"].get<double>() - 60) < 1.2 &&
-                            l["probability"].get<double>() >= 0.05);
-    EXPECT_TRUE(listed) << j["tempo"].dump();
+    EXPECT_EQ(j["check_bpm"]["relation"], "double");
+    EXPECT_NEAR(j["tempo"]["bpm"].get<double>(), 60, 2.4);
 }
 
 TEST(BeatsCli, GtzanClipsGetTheirAnnotatedBeats) {
@@ -228,11 +210,11 @@ TEST(BeatsCli, GtzanClipsGetTheirAnnotatedBeats) {
 }
 
 TEST(BeatsCli, CheckBpmSaysTheRelationInRoundedWords) {
-    const auto r = run_cli({"beats", song(), "--check-bpm", "240"});
+    const auto r = run_cli({"beats", song(), "--check-bpm", "60"});
     ASSERT_EQ(r.exit_code, 3) << r.err;
     const auto heard = nlohmann::json::parse(r.out)["tempo"]["bpm"].get<double>();
     char want[64];
-    std::snprintf(want, sizeof want, "given 240 BPM is double the heard %.2f", heard);
+    std::snprintf(want, sizeof want, "given 60 BPM is half the heard %.2f", heard);
     std::string expected = want;
     while (expected.back() == '0') expected.pop_back();  // 120.10 reads 120.1
     if (expected.back() == '.') expected.pop_back();
@@ -265,4 +247,23 @@ TEST(BeatsCli, GivenBpmIsObeyedAndEchoedWithTheTunables) {
     EXPECT_DOUBLE_EQ(p["min_flux_peakiness"].get<double>(), 1.3);
     EXPECT_DOUBLE_EQ(p["novelty_smooth_s"].get<double>(), 0.01);
     EXPECT_EQ(run_cli({"beats", song(), "--tempo-prior-width-octaves", "0"}).exit_code, 2);
+}
+
+TEST(BeatsCli, CheckBpmAgreesWithEveryProbableLevelAndOnlyThose) {
+    // The JSON lists the tempo levels the model weighed; a given BPM at a level of at least
+    // kMinLevelProbability agrees (the music supports that count), one at a less probable
+    // level is judged against the heard tempo alone.
+    const auto r = run_cli({"beats", song()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto tempo = nlohmann::json::parse(r.out)["tempo"];
+    ASSERT_TRUE(tempo.contains("levels")) << tempo.dump();
+    ASSERT_GE(tempo["levels"].size(), 3u);
+    EXPECT_NEAR(tempo["levels"][0]["bpm"].get<double>(), 120, 2.4) << "most probable first";
+    for (const auto& l : tempo["levels"]) {
+        const double bpm = l["bpm"].get<double>();
+        if (std::abs(bpm / tempo["bpm"].get<double>() - 1) <= 0.02) continue;  // the heard one
+        const auto c = run_cli({"beats", song(), "--check-bpm", std::to_string(bpm)});
+        const bool probable = l["probability"].get<double>() >= choreoseg::audio::kMinLevelProbability;
+        EXPECT_EQ(c.exit_code, probable ? 0 : 3) << bpm << " p " << l["probability"];
+    }
 }

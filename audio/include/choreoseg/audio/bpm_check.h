@@ -18,7 +18,7 @@ struct TempoLevel {
 // probable: the music is ambiguous between them (a slow swing counted in halves, a fast one
 // in wholes). Chosen by cross-validation on the GTZAN dev clips against their annotated BPM
 // (docs/beat-accuracy.md, `--check-bpm`).
-inline constexpr double kMinLevelProbability = 0.05;
+inline constexpr double kMinLevelProbability = 0.1;
 
 // Relation of the estimate to the manual value: Double means estimate = 2 x manual.
 enum class BpmRelation { Same, Double, Half, ThreeHalves, TwoThirds, Other };
