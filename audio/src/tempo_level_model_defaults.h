@@ -2,10 +2,12 @@
 // Written by tools/train/fit_tempo_level.py --header; do not edit by hand.
 // The shipped weights of the tempo-level decision (tempo_level_model.h), dsp activation.
 // Data: gtzan_dev (338) + gtzan_beats/audio16k (11) + the generated corpus (seed 1), every clip
-// weighted by 1 / clips of its genre, candidates in 50-250 BPM; code at c3cd6c9. L2 0.001, chosen by leave-one-fold-out
-// over the five genre-stratified folds (docs/beat-accuracy.md).
+// weighted by 1 / clips of its genre; candidates in 50-250 BPM; code at 5a26f33.
+// L2 0.001, chosen by leave-one-fold-out over the five genre-stratified folds
+// (docs/beat-accuracy.md).
 // Acc1 of the choice, genre-balanced: out of fold 0.844, in fold 0.866, ceiling 0.968.
-// Out of fold per genre: blues 0.82, classical 0.42, country 0.89, disco 0.82, hiphop 0.91, jazz 0.76, metal 1.00, pop 0.92, reggae 0.90, rock 1.00.
+// Out of fold per genre: blues 0.82, classical 0.42, country 0.89, disco 0.82, hiphop
+//  0.91, jazz 0.76, metal 1.00, pop 0.92, reggae 0.90, rock 1.00.
 #pragma once
 
 #include "tempo_candidates.h"

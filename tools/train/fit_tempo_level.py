@@ -234,10 +234,12 @@ def main():
 // Written by tools/train/fit_tempo_level.py --header; do not edit by hand.
 // The shipped weights of the tempo-level decision (tempo_level_model.h), {a.activation} activation.
 // Data: gtzan_dev (338) + gtzan_beats/audio16k (11) + the generated corpus (seed 1), every clip
-// weighted by 1 / clips of its genre, candidates in {a.min_bpm:g}-{a.max_bpm:g} BPM; code at {git_head()}. L2 {l2_all}, chosen by leave-one-fold-out
-// over the five genre-stratified folds (docs/beat-accuracy.md).
+// weighted by 1 / clips of its genre; candidates in {a.min_bpm:g}-{a.max_bpm:g} BPM; code at {git_head()}.
+// L2 {l2_all}, chosen by leave-one-fold-out over the five genre-stratified folds
+// (docs/beat-accuracy.md).
 // Acc1 of the choice, genre-balanced: out of fold {bal(A):.3f}, in fold {bal(B):.3f}, ceiling {bal(O):.3f}.
-// Out of fold per genre: {per}.
+// Out of fold per genre: {per[:60]}
+// {per[60:]}.
 #pragma once
 
 #include "tempo_candidates.h"
