@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "choreoseg/audio/bpm_check.h"
 #include "audio/test_signals.h"
 #include "support/test_support.h"
 
@@ -246,4 +247,23 @@ TEST(BeatsCli, GivenBpmIsObeyedAndEchoedWithTheTunables) {
     EXPECT_DOUBLE_EQ(p["min_flux_peakiness"].get<double>(), 1.3);
     EXPECT_DOUBLE_EQ(p["novelty_smooth_s"].get<double>(), 0.01);
     EXPECT_EQ(run_cli({"beats", song(), "--tempo-prior-width-octaves", "0"}).exit_code, 2);
+}
+
+TEST(BeatsCli, CheckBpmAgreesWithEveryProbableLevelAndOnlyThose) {
+    // The JSON lists the tempo levels the model weighed; a given BPM at a level of at least
+    // kMinLevelProbability agrees (the music supports that count), one at a less probable
+    // level is judged against the heard tempo alone.
+    const auto r = run_cli({"beats", song()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto tempo = nlohmann::json::parse(r.out)["tempo"];
+    ASSERT_TRUE(tempo.contains("levels")) << tempo.dump();
+    ASSERT_GE(tempo["levels"].size(), 3u);
+    EXPECT_NEAR(tempo["levels"][0]["bpm"].get<double>(), 120, 2.4) << "most probable first";
+    for (const auto& l : tempo["levels"]) {
+        const double bpm = l["bpm"].get<double>();
+        if (std::abs(bpm / tempo["bpm"].get<double>() - 1) <= 0.02) continue;  // the heard one
+        const auto c = run_cli({"beats", song(), "--check-bpm", std::to_string(bpm)});
+        const bool probable = l["probability"].get<double>() >= choreoseg::audio::kMinLevelProbability;
+        EXPECT_EQ(c.exit_code, probable ? 0 : 3) << bpm << " p " << l["probability"];
+    }
 }

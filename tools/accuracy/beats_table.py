@@ -289,10 +289,17 @@ def setting_key(flags):
     return ','.join(f'{k}={v}' for k, v in sorted(flags.items())) or 'defaults'
 
 
+def file_hash(path):
+    with open(path, 'rb') as f:
+        return hashlib.sha1(f.read()).hexdigest()[:12]
+
+
 def run_cached(binary, cache, clip, flags, extra=()):
     """One `choreoseg beats` run (JSON, or {'exit': code, 'stderr': ...} on failure), cached."""
     # A per-clip --bpm is "the annotated tempo": one cache folder for all clips.
     key = setting_key(flags) + ('--bpm=annotated' if '--bpm' in extra else ''.join(extra))
+    if 'tempo-model' in flags:  # the weights file's content, not only its name
+        key += ' tempo-model-sha1=' + file_hash(flags['tempo-model'])
     d = os.path.join(cache, hashlib.sha1(key.encode()).hexdigest()[:16])
     path = os.path.join(d, clip['name'] + '.json')
     if os.path.exists(path):
@@ -455,6 +462,10 @@ def cv_main(argv):
     ap.add_argument('--bpm-obey', action='store_true', help='also run --bpm <annotated> with the shipped setting')
     ap.add_argument('--bpm-obey-only', action='store_true', help='only the --bpm measurement, with the first '
                     'setting of the grids (no cross-validation)')
+    ap.add_argument('--check-levels', action='store_true', help='choose the --check-bpm level floor out of fold')
+    ap.add_argument('--per-fold', default='', help="an option whose value depends on the clip's fold, "
+                    "e.g. 'tempo-model=build/tempo_level/dsp/fold{fold}.txt' (a model fitted without that "
+                    "fold): the out-of-fold figures run with it, the in-fold ones with the shipped default")
     ap.add_argument('--jobs', type=int, default=2)
     a = ap.parse_args(argv)
     if a.cv != 5:
@@ -480,12 +491,23 @@ def cv_main(argv):
         flags.update({k: float(v) for k, v in gates[0].items()})
         return bpm_obey(a, cache, clips, flags)
     # Every tracker run, in parallel (cached).
-    preds = {}
+    preds, preds_oof = {}, {}
+    per_fold = dict(p.split('=', 1) for p in a.per_fold.split(';')) if a.per_fold else {}
+
+    def fold_flags(r, c):
+        return dict(r, **{k: v.format(fold=c['fold']) for k, v in per_fold.items()})
+
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
         futs = {(ri, ci): pool.submit(run_cached, a.bin, cache, c, r) for ri, r in enumerate(runs)
                 for ci, c in enumerate(clips)}
+        futs_oof = {(ri, ci): pool.submit(run_cached, a.bin, cache, c, fold_flags(r, c))
+                    for ri, r in enumerate(runs) for ci, c in enumerate(clips)} if per_fold else {}
         for (ri, ci), fu in futs.items():
             preds[ri, ci] = fu.result()
+        for (ri, ci), fu in futs_oof.items():
+            preds_oof[ri, ci] = fu.result()
+    if not per_fold:
+        preds_oof = preds
     settings = [(ri, gi) for ri in range(len(runs)) for gi in range(len(gates))]
 
     def label(s):
@@ -496,15 +518,18 @@ def cv_main(argv):
         return setting_key(d)
 
     scores = {s: [cv_score(c, apply_gate(preds[s[0], ci], gates[s[1]])) for ci, c in enumerate(clips)] for s in settings}
+    scores_oof = scores if not per_fold else {
+        s: [cv_score(c, apply_gate(preds_oof[s[0], ci], gates[s[1]])) for ci, c in enumerate(clips)]
+        for s in settings}
     metrics = a.objective.split(',')
     folds = sorted({c['fold'] for c in clips})
     # Nested: each fold's setting is chosen on the other folds, then scored on the fold.
     chosen = {}
     for k in folds:
         idx = [i for i, c in enumerate(clips) if c['fold'] != k]
-        chosen[k] = select(settings, lambda s: objective([clips[i] for i in idx], [scores[s][i] for i in idx], metrics))
+        chosen[k] = select(settings, lambda s: objective([clips[i] for i in idx], [scores_oof[s][i] for i in idx], metrics))
     shipped = select(settings, lambda s: objective(clips, scores[s], metrics))
-    oof = [scores[chosen[c['fold']]][i] for i, c in enumerate(clips)]
+    oof = [scores_oof[chosen[c['fold']]][i] for i, c in enumerate(clips)]
     infold = scores[shipped]
     A, B = aggregate(clips, oof), aggregate(clips, infold)
     cols = METRICS
@@ -548,15 +573,73 @@ def cv_main(argv):
         print('|---|---|---|---|---|---|---|')
         for c, s, ci in zip(clips, oof, range(len(clips))):
             if s.get('kind') != 'ok':
-                p = apply_gate(preds[chosen[c['fold']][0], ci], gates[chosen[c['fold']][1]])
+                p = apply_gate(preds_oof[chosen[c['fold']][0], ci], gates[chosen[c['fold']][1]])
                 bpm = (p.get('tempo') or {}).get('bpm') if p else None
                 bpm = f'{bpm:.2f}' if bpm else 'null'
                 print(f"| {c['name']} | {c['fold']} | {c.get('bpm') or '–'} | {bpm} | "
                       f"{s.get('F', float('nan')):.2f} | {s.get('DbF', float('nan')):.2f} | {s['kind']} |")
+    if a.check_levels:
+        check_levels(clips, preds_oof, lambda c: chosen[c['fold']][0])
     if a.bpm_obey:
         flags = dict(runs[shipped[0]])
         flags.update(gates[shipped[1]])
         bpm_obey(a, cache, clips, flags)
+
+
+CHECK_TOLERANCE = 0.02  # --bpm-tolerance's default
+LEVEL_PROBABILITIES = [0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 1.01]  # 1.01: the heard tempo only
+
+
+def check_agrees(pred, given, min_prob, tol=CHECK_TOLERANCE):
+    """audio::check_bpm on a run's JSON: the heard tempo, or a level at least min_prob probable,
+    within tol of the given BPM."""
+    t = (pred or {}).get('tempo') or {}
+    if t.get('bpm') and abs(t['bpm'] / given - 1) <= tol:
+        return True
+    return any(lv['probability'] >= min_prob and abs(lv['bpm'] / given - 1) <= tol for lv in t.get('levels', []))
+
+
+def check_levels(clips, preds, chosen_run):
+    """--check-bpm with the level floor (audio::kMinLevelProbability) chosen out of fold: right
+    when the annotated BPM agrees and its 3:2 and 2:3 (never the same beat) do not."""
+    real = [(i, c) for i, c in enumerate(clips) if c.get('real') and c.get('bpm')]
+
+    def figures(pmin, idx):
+        per = {}
+        for i, c in idx:
+            p = preds[chosen_run(c), i]
+            b = c['bpm']
+            r = per.setdefault(c['genre'], dict(same=[], odd=[], octave=[]))
+            r['same'].append(float(check_agrees(p, b, pmin)))
+            r['odd'].append(np.mean([check_agrees(p, b * k, pmin) for k in (1.5, 2 / 3)]))
+            r['octave'].append(np.mean([check_agrees(p, b * k, pmin) for k in (2, 0.5)]))
+        return {m: float(np.mean([np.mean(per[g][m]) for g in GENRES if g in per])) for m in ('same', 'odd', 'octave')}
+
+    obj = lambda f: 0.5 * (f['same'] + 1 - f['odd'])
+    chosen = {}
+    for k in sorted({c['fold'] for _, c in real}):
+        train = [(i, c) for i, c in real if c['fold'] != k]
+        vals = [obj(figures(pm, train)) for pm in LEVEL_PROBABILITIES]
+        chosen[k] = LEVEL_PROBABILITIES[int(np.argmax(vals))]
+    per = {}
+    for i, c in real:
+        f = figures(chosen[c['fold']], [(i, c)])
+        r = per.setdefault(c['genre'], dict(same=[], odd=[], octave=[]))
+        for m in r:
+            r[m].append(f[m])
+    oof = {m: float(np.mean([np.mean(per[g][m]) for g in GENRES if g in per])) for m in ('same', 'odd', 'octave')}
+    print('\n### --check-bpm with other probable levels (genre-balanced; given = annotated BPM, or x3/2 and x2/3 '
+          'of it, or x2 and x1/2)\n')
+    print('| level floor | annotated agrees | x3/2, x2/3 agree | x2, x1/2 agree | objective |')
+    print('|---|---|---|---|---|')
+    for pm in LEVEL_PROBABILITIES:
+        f = figures(pm, real)
+        label = 'heard tempo only' if pm > 1 else f'{pm}'
+        print(f"| {label} | {f['same']:.3f} | {f['odd']:.3f} | {f['octave']:.3f} | {obj(f):.3f} |")
+    print(f"| **out of fold** | **{oof['same']:.3f}** | {oof['odd']:.3f} | {oof['octave']:.3f} | {obj(oof):.3f} |")
+    best = LEVEL_PROBABILITIES[int(np.argmax([obj(figures(pm, real)) for pm in LEVEL_PROBABILITIES]))]
+    print('\nFloor chosen per fold: ' + ', '.join(f'fold {k}: {v}' for k, v in chosen.items()) +
+          f'; on all clips (audio::kMinLevelProbability): {best}')
 
 
 def bpm_obey(a, cache, clips, flags):

@@ -37,6 +37,11 @@ nlohmann::json heard_grid_json(const pipeline::MusicGrid& m) {
         j["tempo"] = {{"bpm", round_bpm(g.tempo->bpm)}, {"confidence", round_other(g.tempo->confidence)}};
     else
         j["tempo"] = nullptr;
+    if (g.tempo && !m.tempo_levels.empty()) {
+        auto& levels = j["tempo"]["levels"] = nlohmann::json::array();
+        for (const auto& l : m.tempo_levels)
+            levels.push_back({{"bpm", round_bpm(l.bpm)}, {"probability", round_other(l.probability)}});
+    }
     j["meter"] = g.meter;
     j["beats"] = times(g.beats);
     j["downbeats"] = times(g.downbeat_times());

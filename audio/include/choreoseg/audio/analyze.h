@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/audio/bpm_check.h"
 
 namespace choreoseg::audio {
 
@@ -25,8 +26,11 @@ enum class Tracker { Choreoseg, Aubio, Net };  // Net: learned activation (beat_
 struct TrackerTunables {
     // Gaussian smoothing (standard deviation) of the onset curve: soft onsets spread out.
     double novelty_smooth_s = 0.02;
-    double tempo_prior_center_bpm = 130.0;     // centre of the log-normal tempo prior
-    double tempo_prior_width_octaves = 0.9;    // its standard deviation
+    // Centre and standard deviation of the log-normal tempo prior: the comb peak the level
+    // candidates come from is the strongest under it, and the level model's log-tempo terms
+    // are measured in it (its weights were fitted at 130 BPM, 0.9 octave).
+    double tempo_prior_center_bpm = 130.0;
+    double tempo_prior_width_octaves = 0.9;
     // No beat below this normalised autocorrelation of the onset curve at the beat period
     // (-1: never).
     double min_periodicity = -1.0;
@@ -39,7 +43,10 @@ struct TrackerTunables {
 };
 
 struct AnalysisOptions {
-    double min_bpm = 60, max_bpm = 200;
+    // 13% of the annotated GTZAN dev clips lie outside 60-200 BPM (fast swing up to 270,
+    // ballads near 50); 50-250 lets the tempo-level model reach 97% of them, and it chose
+    // well enough there to raise Acc1 out of fold (docs/beat-accuracy.md).
+    double min_bpm = 50, max_bpm = 250;
     TrackerTunables tunables;
     std::optional<double> bpm;  // hold the tempo near this value (the paper's setting)
     std::optional<int> meter;   // beats per bar; decided from the music when absent
@@ -47,6 +54,9 @@ struct AnalysisOptions {
     Tracker tracker = Tracker::Choreoseg;
     // Tracker::Net only: weights file to use instead of the shipped ones (empty: shipped).
     std::string beat_model;
+    // Weights file of the tempo-level decision (tools/train/fit_tempo_level.py) to use
+    // instead of the shipped ones (empty: shipped); the cross-validation's per-fold models.
+    std::string tempo_model;
 };
 
 // The no-beat gate's statistics (see TrackerTunables).
@@ -64,6 +74,10 @@ struct AudioAnalysis {
     // reports that want to draw it. Empty for the aubio tracker.
     std::vector<float> novelty;
     double frame_rate_hz = 0;
+    // The metrical levels of free listening with the tempo-level model's probabilities, most
+    // probable first (its BPM is grid.tempo's before the fine refinement); empty when the
+    // tempo was given (--bpm) or the tracker has no level model (aubio, net).
+    std::vector<TempoLevel> tempo_levels;
     // What the no-beat gate judged; nullopt when it was never reached (silence, aubio).
     std::optional<BeatEvidence> evidence;
 };

@@ -11,6 +11,7 @@
 
 #include "choreoseg/audio/analyze.h"
 #include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/audio/bpm_check.h"
 #include "choreoseg/motion/body_map.h"
 #include "choreoseg/motion/features.h"
 #include "choreoseg/motion/motion.h"
@@ -70,6 +71,9 @@ struct MusicGrid {
     std::vector<float> novelty;
     double novelty_rate_hz = 0.0;
     std::optional<audio::BeatEvidence> evidence;
+    // Audio only: the tempo levels the tempo-level model weighs (the chosen one among them),
+    // which `--check-bpm` accepts; empty for aubio and a held --bpm.
+    std::vector<audio::TempoLevel> tempo_levels;
     // Motion only: the whole analysis (meter confidence, danced span, why no beat).
     std::optional<motion::MotionGrid> motion;
     // What the tracker had to say ("no beat found", ...), in order; the caller shows them.
