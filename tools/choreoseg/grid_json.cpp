@@ -10,11 +10,9 @@
 namespace choreoseg::cli {
 
 namespace {
-double round_time(double t) { return round_time_s(t); }
-
 nlohmann::json times(const std::vector<double>& ts) {
     auto arr = nlohmann::json::array();
-    for (double t : ts) arr.push_back(round_time(t));
+    for (double t : ts) arr.push_back(round_time_s(t));
     return arr;
 }
 
@@ -31,7 +29,7 @@ nlohmann::json heard_grid_json(const pipeline::MusicGrid& m) {
         j["audio"] = {{"path", m.audio->path},
                       {"sample_rate", m.audio->sample_rate},
                       {"channels", m.audio->channels},
-                      {"duration_s", round_time(m.audio->duration_s)}};
+                      {"duration_s", round_time_s(m.audio->duration_s)}};
     const auto& g = m.grid;
     if (g.tempo)
         j["tempo"] = {{"bpm", round_bpm(g.tempo->bpm)}, {"confidence", round_other(g.tempo->confidence)}};

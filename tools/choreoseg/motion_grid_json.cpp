@@ -3,14 +3,14 @@
 
 #include <cmath>
 
+#include "json_rounding.h"
+
 namespace choreoseg::cli {
 
 namespace {
-double round_time(double t) { return std::round(t * 1e4) / 1e4; }
-
-nlohmann::json times(const std::vector<double>& ts, double shift) {
+nlohmann::json shifted_times(const std::vector<double>& ts, double shift) {
     auto arr = nlohmann::json::array();
-    for (double t : ts) arr.push_back(round_time(t + shift));
+    for (double t : ts) arr.push_back(round_time_s(t + shift));
     return arr;
 }
 }  // namespace
@@ -21,7 +21,7 @@ nlohmann::json motion_grid_to_json(const motion::MotionGrid& m, const pipeline::
                   {"format", mocap.format},
                   {"frames", mocap.frames},
                   {"fps", mocap.fps},
-                  {"danced_s", {round_time(m.active_start_s), round_time(m.active_end_s)}}};
+                  {"danced_s", {round_time_s(m.active_start_s), round_time_s(m.active_end_s)}}};
     if (!mocap.fps_source.empty()) j["mocap"]["fps_source"] = mocap.fps_source;
     if (!mocap.config.empty()) j["mocap"]["config"] = mocap.config;
     const auto& g = m.grid;
@@ -32,9 +32,9 @@ nlohmann::json motion_grid_to_json(const motion::MotionGrid& m, const pipeline::
         j["tempo"] = nullptr;
     j["meter"] = g.meter;
     j["meter_confidence"] = std::round(m.meter_confidence * 1000) / 1000;
-    j["beats"] = times(g.beats, shift);
-    j["downbeats"] = times(g.downbeat_times(), shift);
-    j["eight_counts"] = times(g.eight_count_times(), shift);
+    j["beats"] = shifted_times(g.beats, shift);
+    j["downbeats"] = shifted_times(g.downbeat_times(), shift);
+    j["eight_counts"] = shifted_times(g.eight_count_times(), shift);
     j["tracker"] = "motion";
     if (!g.tempo) j["no_beat_reason"] = m.no_beat_reason;
     return j;
