@@ -9,6 +9,7 @@
 #include "choreoseg/batch_item.h"
 #include "choreoseg/batch_manifest.h"
 #include "choreoseg/fusion/segment_params.h"
+#include "choreoseg/motion/detectors.h"
 
 namespace choreoseg::cli::batch {
 
@@ -19,6 +20,7 @@ struct KindOptions {
     bool auto_offset = false;           // as `segment --auto-offset`, around each item's offset_s
     double offset_range_s = 30.0;       // as `segment --offset-range`
     fusion::SegmentParams params;       // as `segment`'s tunables
+    motion::DetectorParams detectors;   // as `segment`'s detector tunables
     std::optional<double> fps;          // as `segment --fps`: overrides every take's frame rate
     std::vector<std::string> joints;    // as `segment --joint ROLE=NAME`
     std::string tracker = "choreoseg";  // as `segment --tracker`

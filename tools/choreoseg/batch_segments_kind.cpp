@@ -12,6 +12,7 @@
 #include "grid_json.h"
 #include "segment_json.h"
 #include "segment_clips.h"
+#include "detector_params_cli.h"
 #include "segment_params_cli.h"
 #include "choreoseg/pipeline/run_segmentation.h"
 #include "choreoseg/pipeline/trackers.h"
@@ -59,6 +60,7 @@ ItemResult run_segment(const BatchItem& item, const KindOptions& options) {
     request.offset_range_s = options.offset_range_s;
     request.method = *fusion::parse_method(options.method);  // checked by segments_kind
     request.params = options.params;
+    request.detectors = options.detectors;
     std::vector<std::string> warnings;
     request.on_warning = [&warnings](const std::string& w) { warnings.push_back(w); };
     const pipeline::SegmentResult run = pipeline::run_segmentation(request);
@@ -88,6 +90,7 @@ ItemKind segments_kind(const KindOptions& options) {
                     {"bpm_tolerance_pct", options.bpm_tolerance_pct},
                     {"truth_tolerance_beats", options.truth_tolerance_beats},
                     {"segment_params", segment_params_json(options.params)},
+                    {"detector_params", detector_params_json(options.detectors)},
                     {"fps", options.fps ? nlohmann::json(*options.fps) : nlohmann::json(nullptr)},
                     {"joints", options.joints},
                     {"tracker", options.tracker},

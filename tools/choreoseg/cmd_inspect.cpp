@@ -13,6 +13,7 @@
 #include "choreoseg/motion/load.h"
 #include "choreoseg/motion/mocap_formats.h"
 #include "choreoseg/motion/plausibility.h"
+#include "detector_params_cli.h"
 #include "number_checks.h"
 #include "json_rounding.h"
 #include "text_format.h"
@@ -32,6 +33,7 @@ struct InspectOptions {
     std::optional<double> fps;
     std::vector<std::string> joints;
     std::string profile;
+    mo::DetectorParams detectors;
 };
 
 // Rounded for people reading the JSON; the candidates' frames are exact.
@@ -42,24 +44,6 @@ double rounded(double v, int decimals = 4) {
 
 const char* axis_name(mo::Axis a) { return a == mo::Axis::X ? "x" : a == mo::Axis::Y ? "y" : "z"; }
 const char* side_name(mo::Side s) { return s == mo::Side::Left ? "left" : "right"; }
-
-ordered_json params_json(const mo::DetectorParams& p) {
-    return {{"theta_dif_threshold_deg", p.symmetry.theta_dif_threshold_deg},
-            {"min_run_s", p.symmetry.min_run_s},
-            {"agreement_half_window_s", p.symmetry.agreement_half_window_s},
-            {"backtrack_max_s", p.symmetry.backtrack_max_s},
-            {"contact_speed_hps", p.footsteps.contact_speed_hps},
-            {"release_speed_factor", p.footsteps.release_speed_factor},
-            {"liftoff_accel_hps2", p.footsteps.liftoff_accel_hps2},
-            {"floor_contact_height_h", p.footsteps.floor_contact_height_h},
-            {"max_contact_height_h", p.footsteps.max_contact_height_h},
-            {"min_contact_s", p.footsteps.min_contact_s},
-            {"min_swing_s", p.footsteps.min_swing_s},
-            {"motion_beat_smoothing_s", p.motion_beats.smoothing_s},
-            {"motion_beat_half_window_s", p.motion_beats.half_window_s},
-            {"motion_beat_min_prominence_rad_s", p.motion_beats.min_prominence_rad_s},
-            {"feature_smoothing_s", p.features.smoothing_s}};
-}
 
 // Frames the file had no position for, per joint that had any (marker gaps the reader filled).
 ordered_json gaps_json(const mo::Motion& m, const std::vector<std::size_t>& gap_frames) {
@@ -90,7 +74,7 @@ ordered_json inspect(const InspectOptions& o) {
     } catch (const mo::BodyMapError& e) {
         throw InputError(o.mocap + ": " + e.what());
     }
-    const mo::DetectorParams params;
+    const mo::DetectorParams& params = o.detectors;
     const mo::MotionFeatures features = mo::compute_features(m, map, params.features);
     const mo::MotionCandidates c = mo::detect_candidates(features, map, params);
     const mo::SymmetryAnalysis sym = mo::analyse_symmetry(features, params);
@@ -134,7 +118,7 @@ ordered_json inspect(const InspectOptions& o) {
             {"height", rounded(map.height, 3)},
             {"floor", features.floor.size() ? rounded(features.floor.mean(), 3) : 0.0},
             {"detectors",
-             {{"params", params_json(params)},
+             {{"params", param_json_ordered(detector_param_table(), params)},
               {"symmetry", {{"runs", runs}, {"candidates", sym_candidates}}},
               {"footsteps", {{"candidates", steps}, {"contacts", contacts}}},
               {"motion_beats", {{"candidates", beats}}}}},
@@ -158,6 +142,7 @@ void add_inspect_command(CLI::App& app, CommandRunner& selected) {
     cmd->add_option("--joint", opts->joints, "Name a body role's joint: ROLE=JOINT (e.g. left_elbow=LeftForeArm)");
     cmd->add_option("--profile", opts->profile,
                     "JSON body profile {\"left_elbow\": \"NAME\", ...}, or the built-in dance-with-melody-23");
+    add_detector_param_options(cmd, opts->detectors);
     cmd->callback([opts, &selected] {
         selected = [opts] {
             require_readable_file(opts->mocap);

@@ -16,6 +16,7 @@ void add_batch_command(CLI::App& app, CommandRunner& selected);
 void add_report_command(CLI::App& app, CommandRunner& selected);
 void add_plot_command(CLI::App& app, CommandRunner& selected);
 void add_synth_command(CLI::App& app, CommandRunner& selected);
+void add_help_parameters_command(CLI::App& app, CommandRunner& selected);
 
 // `eval` has one subcommand per kind of truth; each lives in its own file.
 void add_eval_beats_command(CLI::App& eval, CommandRunner& selected);

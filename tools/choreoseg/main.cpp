@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
     add_report_command(app, selected);
     add_plot_command(app, selected);
     add_synth_command(app, selected);
+    add_help_parameters_command(app, selected);
 
     try {
         app.parse(argc, argv);

@@ -7,6 +7,7 @@
 
 #include "choreoseg/fusion/boundary.h"
 #include "choreoseg/fusion/boundary_features.h"
+#include "detector_params_cli.h"
 #include "segment_params_cli.h"
 
 namespace choreoseg::cli {
@@ -156,6 +157,7 @@ json segment_result_json(const pipeline::SegmentResult& r, bool include_candidat
     j["parameters"] = segment_params_json(r.params);
     j["parameters"]["auto_offset"] = r.auto_offset;
     j["parameters"]["offset_range_s"] = r.offset_range_s;
+    j["parameters"]["detectors"] = detector_params_json(r.detectors);
     j["boundaries"] = boundaries_json(r.segmentation);
     j["segments"] = segments_json(r.segmentation);
     if (!r.segmentation.repetition_change.empty()) {

@@ -1,100 +1,81 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "segment_params_cli.h"
-#include "number_checks.h"
 
 namespace choreoseg::cli {
 
+namespace {
+
+using SP = fusion::SegmentParams;
+
+// Help order. Each reason is the short form of the member's comment in segment_params.h.
+const ParamRow<SP> kSegmentParamRows[] = {
+    {"snap-window-beats", "snap_window_beats", "beats", [](SP& p) -> ParamField { return &p.snap_window_beats; },
+     {0.0, 0.5}, "A beat within +-this many beats pulls a candidate in"},
+    {"footstep-interval-tolerance-beats", "footstep_interval_tolerance_beats", "beats",
+     [](SP& p) -> ParamField { return &p.footstep_interval_tolerance_beats; }, kZeroOrMore,
+     "Footstep intervals this close (beats) count as equal"},
+    {"footstep-min-equal-intervals", "footstep_min_equal_intervals", "intervals",
+     [](SP& p) -> ParamField { return &p.footstep_min_equal_intervals; }, {2, 64},
+     "Equal intervals that make one primitive"},
+    {"footstep-stretch-includes-first-step", "footstep_stretch_includes_first_step", "switch",
+     [](SP& p) -> ParamField { return &p.footstep_stretch_includes_first_step; }, kAnySwitch,
+     "A stretch of equal steps starts one interval before its first landing"},
+    {"min-segment-beats", "min_segment_beats", "beats", [](SP& p) -> ParamField { return &p.min_segment_beats; },
+     kZeroOrMore, "okada: of two boundaries closer than this, keep the better supported (0 = off)"},
+    {"merge-window-beats", "merge_window_beats", "beats", [](SP& p) -> ParamField { return &p.merge_window_beats; },
+     kZeroOrMore, "okada: cues this close to an 8-count merge into it (0 = off)"},
+    {"downbeat-window-beats", "downbeat_window_beats", "beats",
+     [](SP& p) -> ParamField { return &p.downbeat_window_beats; }, kZeroOrMore,
+     "okada: cues this close to a downbeat move onto it (0 = off)"},
+    {"drop-unsnapped-footsteps", "drop_unsnapped_footsteps", "switch",
+     [](SP& p) -> ParamField { return &p.drop_unsnapped_footsteps; }, kAnySwitch,
+     "okada: drop footstep boundaries that found no beat, for whole-beat segments"},
+    {"min-cues", "min_cues", "cues", [](SP& p) -> ParamField { return &p.min_cues; }, {1, 2},
+     "okada: cues (symmetry, footstep) a boundary off the 8-counts needs"},
+    {"off-bar-min-cues", "off_bar_min_cues", "cues", [](SP& p) -> ParamField { return &p.off_bar_min_cues; }, {1, 2},
+     "okada: cues a boundary off the bar lines (neither 8-count nor downbeat) needs"},
+    {"repetition-threshold", "repetition_threshold", "change (0-1)",
+     [](SP& p) -> ParamField { return &p.repetition_threshold; }, kZeroOrMore,
+     "okada: repetition change (0-1) that makes a bar line a boundary (> 1 = off)"},
+    {"repetition-gates-cues", "repetition_gates_cues", "switch",
+     [](SP& p) -> ParamField { return &p.repetition_gates_cues; }, kAnySwitch,
+     "okada: symmetry/footstep boundaries off the 8-counts need the repetition change too"},
+    {"learned-decision", "learned_decision", "switch", [](SP& p) -> ParamField { return &p.learned_decision; },
+     kAnySwitch, "okada: decide boundaries with the fitted model (false: the hand-set rules)"},
+    {"min-confidence", "min_confidence", "probability", [](SP& p) -> ParamField { return &p.min_confidence; },
+     {-1.0, 1.0}, "okada: a boundary needs at least this probability (0-1; < 0: the model's threshold)"},
+    {"boundaries", "boundaries", "boundaries", [](SP& p) -> ParamField { return &p.boundaries; }, kZeroOrMore,
+     "okada: aim for this many boundaries instead of a confidence threshold (0 = off)"},
+    {"repetition-similarity-width", "repetition_similarity_width", "median beat distances",
+     [](SP& p) -> ParamField { return &p.repetition.similarity_width; }, kAboveZero,
+     "Width of beat similarity, as a fraction of the take's median beat distance"},
+    {"repetition-min-lag-beats", "repetition_min_lag_beats", "beats",
+     [](SP& p) -> ParamField { return &p.repetition.min_lag_beats; }, {1.0, 1024.0},
+     "A repeat lies at least this many beats away"},
+    {"repetition-samples-per-beat", "repetition_samples_per_beat", "poses per beat",
+     [](SP& p) -> ParamField { return &p.repetition.samples_per_beat; }, {1, 32},
+     "Poses sampled per beat to compare beats"},
+};
+
+const ParamTable<SP> kSegmentParamTable{
+    "Segmentation (`segment`, `report`, `plot`, `batch segments`)",
+    "The tunables of the segmentation methods (fusion/include/choreoseg/fusion/segment_params.h). "
+    "`okada:` rows are our additions to the paper; `--method okada-paper` replaces them with the paper's values.",
+    kSegmentParamRows};
+
+}  // namespace
+
+const ParamTable<fusion::SegmentParams>& segment_param_table() { return kSegmentParamTable; }
+
 void add_segment_param_options(CLI::App* cmd, fusion::SegmentParams& p) {
-    cmd->add_option("--snap-window-beats", p.snap_window_beats,
-                    "A beat within +-this many beats pulls a candidate in")
-        ->check(number_in(0.0, 0.5))
-        ->capture_default_str();
-    cmd->add_option("--footstep-interval-tolerance-beats", p.footstep_interval_tolerance_beats,
-                    "Footstep intervals this close (beats) count as equal")
-        ->check(non_negative_number())
-        ->capture_default_str();
-    cmd->add_option("--footstep-min-equal-intervals", p.footstep_min_equal_intervals,
-                    "Equal intervals that make one primitive")
-        ->check(number_in(2, 64))
-        ->capture_default_str();
-    cmd->add_option("--footstep-stretch-includes-first-step", p.footstep_stretch_includes_first_step,
-                    "A stretch of equal steps starts one interval before its first landing")
-        ->capture_default_str();
-    cmd->add_option("--min-segment-beats", p.min_segment_beats,
-                    "okada: of two boundaries closer than this, keep the better supported (0 = off)")
-        ->check(non_negative_number())
-        ->capture_default_str();
-    cmd->add_option("--merge-window-beats", p.merge_window_beats,
-                    "okada: cues this close to an 8-count merge into it (0 = off)")
-        ->check(non_negative_number())
-        ->capture_default_str();
-    cmd->add_option("--downbeat-window-beats", p.downbeat_window_beats,
-                    "okada: cues this close to a downbeat move onto it (0 = off)")
-        ->check(non_negative_number())
-        ->capture_default_str();
-    cmd->add_option("--drop-unsnapped-footsteps", p.drop_unsnapped_footsteps,
-                    "okada: drop footstep boundaries that found no beat, for whole-beat segments")
-        ->capture_default_str();
-    cmd->add_option("--min-cues", p.min_cues,
-                    "okada: cues (symmetry, footstep) a boundary off the 8-counts needs")
-        ->check(number_in(1, 2))
-        ->capture_default_str();
-    cmd->add_option("--off-bar-min-cues", p.off_bar_min_cues,
-                    "okada: cues a boundary off the bar lines (neither 8-count nor downbeat) needs")
-        ->check(number_in(1, 2))
-        ->capture_default_str();
-    cmd->add_option("--repetition-threshold", p.repetition_threshold,
-                    "okada: repetition change (0-1) that makes a bar line a boundary (> 1 = off)")
-        ->check(non_negative_number())
-        ->capture_default_str();
-    cmd->add_option("--repetition-gates-cues", p.repetition_gates_cues,
-                    "okada: symmetry/footstep boundaries off the 8-counts need the repetition change too")
-        ->capture_default_str();
-    cmd->add_option("--learned-decision", p.learned_decision,
-                    "okada: decide boundaries with the fitted model (false: the hand-set rules)")
-        ->capture_default_str();
-    cmd->add_option("--min-confidence", p.min_confidence,
-                    "okada: a boundary needs at least this probability (0-1; < 0: the model's threshold)")
-        ->check(CLI::Range(-1.0, 1.0))
-        ->capture_default_str();
-    cmd->add_option("--boundaries", p.boundaries,
-                    "okada: aim for this many boundaries instead of a confidence threshold (0 = off)")
-        ->check(CLI::NonNegativeNumber)
-        ->capture_default_str();
-    cmd->add_option("--repetition-similarity-width", p.repetition.similarity_width,
-                    "Width of beat similarity, as a fraction of the take's median beat distance")
-        ->check(positive_number())
-        ->capture_default_str();
-    cmd->add_option("--repetition-min-lag-beats", p.repetition.min_lag_beats,
-                    "A repeat lies at least this many beats away")
-        ->check(number_in(1.0, 1024.0))
-        ->capture_default_str();
-    cmd->add_option("--repetition-samples-per-beat", p.repetition.samples_per_beat,
-                    "Poses sampled per beat to compare beats")
-        ->check(number_in(1, 32))
-        ->capture_default_str();
+    add_param_options(cmd, kSegmentParamTable, p);
 }
 
 nlohmann::json segment_params_json(const fusion::SegmentParams& p) {
-    return {{"snap_window_beats", p.snap_window_beats},
-            {"footstep_interval_tolerance_beats", p.footstep_interval_tolerance_beats},
-            {"footstep_min_equal_intervals", p.footstep_min_equal_intervals},
-            {"footstep_stretch_includes_first_step", p.footstep_stretch_includes_first_step},
-            {"min_segment_beats", p.min_segment_beats},
-            {"merge_window_beats", p.merge_window_beats},
-            {"downbeat_window_beats", p.downbeat_window_beats},
-            {"drop_unsnapped_footsteps", p.drop_unsnapped_footsteps},
-            {"min_cues", p.min_cues},
-            {"off_bar_min_cues", p.off_bar_min_cues},
-            {"repetition_threshold", p.repetition_threshold},
-            {"repetition_gates_cues", p.repetition_gates_cues},
-            {"repetition_similarity_width", p.repetition.similarity_width},
-            {"repetition_min_lag_beats", p.repetition.min_lag_beats},
-            {"repetition_samples_per_beat", p.repetition.samples_per_beat},
-            {"learned_decision", p.learned_decision},
-            {"min_confidence", p.min_confidence >= 0.0 ? p.min_confidence : p.boundary_model.threshold},
-            {"boundaries", p.boundaries},
-            {"boundary_model", p.boundary_model.name}};
+    nlohmann::json j = param_json(kSegmentParamTable, p);
+    j["min_confidence"] = p.min_confidence >= 0.0 ? p.min_confidence : p.boundary_model.threshold;
+    j["boundary_model"] = p.boundary_model.name;
+    return j;
 }
 
 }  // namespace choreoseg::cli

@@ -1,19 +1,23 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// fusion::SegmentParams at the command line: one flag per tunable, and the same names in
-// the "parameters" object of the segment JSON. Adding a tunable means adding it here once.
+// fusion::SegmentParams at the command line: the table declaring each tunable once (flag,
+// JSON key, unit, range, reason; the default is the struct's), and what is read from it.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "choreoseg/fusion/segment_params.h"
+#include "param_table.h"
 
 namespace choreoseg::cli {
+
+const ParamTable<fusion::SegmentParams>& segment_param_table();
 
 // Flags spelled like the fields (--snap-window-beats); help shows each default.
 void add_segment_param_options(CLI::App* cmd, fusion::SegmentParams& params);
 
-// {"snap_window_beats": 0.25, ...}: every field, under its own name.
+// {"snap_window_beats": 0.25, ...}: every row under its key, min_confidence as the threshold
+// in force, and the boundary model's name.
 nlohmann::json segment_params_json(const fusion::SegmentParams& params);
 
 }  // namespace choreoseg::cli

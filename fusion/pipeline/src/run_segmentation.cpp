@@ -64,6 +64,7 @@ void Run::validate() const {
 }
 
 void Run::read_and_detect() {
+    out_.detectors = r_.detectors;
     auto t = pipeline::read_take(r_.mocap, out_.detectors.features);
     out_.take = std::move(t.take);
     out_.description = std::move(t.description);

@@ -12,6 +12,7 @@
 #include "choreoseg/audio/analyze.h"
 #include "choreoseg/fusion/method.h"
 #include "choreoseg/fusion/segment_params.h"
+#include "choreoseg/motion/detectors.h"
 
 namespace choreoseg::pipeline {
 
@@ -50,6 +51,7 @@ struct SegmentRequest {
     double offset_range_s = 30.0;  // a take rarely starts later than that
     fusion::Method method = fusion::Method::Okada;
     fusion::SegmentParams params;
+    motion::DetectorParams detectors;  // how features and candidates are found in the take
     std::string boundary_model_file;  // replaces params.boundary_model when given
     // Receives each warning as it arises (the result keeps them too), so a command can show
     // it at once, before an error that may follow.
