@@ -11,14 +11,14 @@
 
 namespace choreoseg::cli {
 
-namespace {
-
-// Shortest spelling that reads back as the same number ("0.5", "300", "1e-06").
-std::string show(double x) {
+std::string shortest_number_text(double x) {
     char buf[32];
     const auto r = std::to_chars(buf, buf + sizeof buf, x);
     return std::string(buf, r.ptr);
 }
+
+namespace {
+
 
 std::optional<double> parse_number(const std::string& s) {
     if (s.empty()) return std::nullopt;
@@ -52,7 +52,7 @@ CLI::Validator non_negative_number() {
 }
 
 CLI::Validator number_in(double lo, double hi) {
-    const std::string range = show(lo) + " to " + show(hi);
+    const std::string range = shortest_number_text(lo) + " to " + shortest_number_text(hi);
     return number_check("[" + range + "]", [lo, hi, range](double v) {
         return v >= lo && v <= hi ? std::string() : "must be " + range;
     });

@@ -6,7 +6,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+
 namespace choreoseg::cli {
+
+// The shortest spelling that reads back as the same number ("0.5", "300", "1e-06"), as a
+// range or a default is shown in help and refusals.
+std::string shortest_number_text(double x);
 
 CLI::Validator positive_number();      // > 0
 CLI::Validator non_negative_number();  // >= 0

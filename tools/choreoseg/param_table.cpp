@@ -8,17 +8,6 @@
 
 namespace choreoseg::cli {
 
-namespace {
-
-// Shortest spelling that reads back as the same number ("0.5", "300", "1e-06").
-std::string param_number_text(double x) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, x);
-    return std::string(buf, r.ptr);
-}
-
-}  // namespace
-
 CLI::Validator range_check(const ParamRange& r) {
     const bool low = std::isfinite(r.min), high = std::isfinite(r.max);
     if (low && high) return number_in(r.min, r.max);
@@ -30,8 +19,8 @@ CLI::Validator range_check(const ParamRange& r) {
 std::string range_text(const ParamRange& r, const ParamField& field) {
     if (std::holds_alternative<bool*>(field)) return "true or false";
     const bool low = std::isfinite(r.min), high = std::isfinite(r.max);
-    if (low && high) return param_number_text(r.min) + " to " + param_number_text(r.max);
-    if (low) return (r.above_min ? "more than " : "") + param_number_text(r.min) + (r.above_min ? "" : " or more");
+    if (low && high) return shortest_number_text(r.min) + " to " + shortest_number_text(r.max);
+    if (low) return (r.above_min ? "more than " : "") + shortest_number_text(r.min) + (r.above_min ? "" : " or more");
     return "any";
 }
 
@@ -42,7 +31,7 @@ nlohmann::json field_json(const ParamField& field) {
 std::string field_text(const ParamField& field) {
     if (const auto* b = std::get_if<bool*>(&field)) return **b ? "true" : "false";
     if (const auto* i = std::get_if<int*>(&field)) return std::to_string(**i);
-    return param_number_text(*std::get<double*>(field));
+    return shortest_number_text(*std::get<double*>(field));
 }
 
 std::string param_markdown_header(const char* title, const char* intro) {
