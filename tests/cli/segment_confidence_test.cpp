@@ -41,7 +41,9 @@ TEST(SegmentConfidence, EveryOkadaBoundaryCarriesItsConfidenceAndTheThresholdIsE
     }
     EXPECT_FALSE(j.contains("boundary_candidates"));  // only on request
     // Methods that decide by rules say they have no confidence.
-    for (const auto& b : segment(d, {"--method", "beats4"})["boundaries"]) EXPECT_TRUE(b["confidence"].is_null());
+    // Named: a range-for over operator[] of a temporary would read the destroyed document.
+    const auto rules = segment(d, {"--method", "beats4"});
+    for (const auto& b : rules["boundaries"]) EXPECT_TRUE(b["confidence"].is_null());
 }
 
 TEST(SegmentConfidence, MinConfidenceAndBoundariesTradePrecisionForRecall) {
