@@ -49,6 +49,13 @@ deb $mirror bookworm-updates main
 deb http://deb.debian.org/debian-security bookworm-security main
 EOF
 cp /etc/resolv.conf "$root/etc/resolv.conf"
+# The host's own certificate authorities (/usr/local/share/ca-certificates): a network whose
+# egress re-signs TLS needs them for npm's registry, as the host does. Nothing else is copied.
+if compgen -G "/usr/local/share/ca-certificates/*.crt" >/dev/null; then
+  cp /usr/local/share/ca-certificates/*.crt "$root/usr/local/share/ca-certificates/"
+  chroot "$root" update-ca-certificates >/dev/null 2>&1 ||
+    echo "fresh_root_ci: update-ca-certificates failed in the root" >&2
+fi
 echo "fresh_root_ci: debootstrap took $((SECONDS - start)) s" >&2
 
 mount_into "$root/proc" -t proc proc

@@ -44,6 +44,13 @@ function expectedSegmentStarts(expect, offset) {
   return expect.segments.map(s => s.audio_start_s !== undefined ? s.audio_start_s : s.start_s + offset);
 }
 
+// The take's span in audio time: the fixture states it, a `segment` JSON gives its clock.
+function expectedTakeSpan(expect, duration) {
+  if (expect.take_span) return expect.take_span;
+  const m = expect.mocap, off = expect.offset_s || 0;
+  return [Math.max(0, off), Math.min(duration, off + (m.frames - 1) / m.fps)];
+}
+
 async function openPage(spec) {
   const page = await browser.newPage();
   const errors = [];
@@ -67,6 +74,33 @@ for (const spec of pages) describe(spec.name, () => {
     assert.deepEqual(errors, []);
     const remote = requests.filter(u => !u.startsWith('file:') && !u.startsWith('data:') && !u.startsWith('blob:'));
     assert.deepEqual(remote, []);
+  });
+
+  test(spec.name + ': the timeline opens on the take, not the whole song', async () => {
+    const r = await page.evaluate(() => ({ view: window.choreoseg.view, duration: window.choreoseg.data.duration_s }));
+    const want = expectedTakeSpan(expect, r.duration);
+    assert.ok(Math.abs(r.view.t0 - want[0]) <= kTimeTolerance_s && Math.abs(r.view.t1 - want[1]) <= kTimeTolerance_s,
+      `view ${r.view.t0}-${r.view.t1} s, take ${want[0]}-${want[1]} s`);
+  });
+
+  test(spec.name + ': the figure and the timeline say what blue, orange and the shading mean', async () => {
+    const keys = await page.$$eval('.view .key', els => els.map(e => e.textContent));
+    assert.equal(keys.length, 2);
+    for (const k of keys) assert.match(k, /left.*right/);
+    const timelineKey = await page.$eval('#timeline-key', e => e.textContent);
+    assert.match(timelineKey, /symmetric/);
+    assert.match(timelineKey, /foot/);
+  });
+
+  test(spec.name + ': before the first beat the count is blank and says so', async () => {
+    const first = await page.evaluate(() => window.choreoseg.data.beats[0]);
+    if (!(first > 0.05)) return;  // a grid from time 0 (or before it): no moment without a count
+    await page.evaluate(t => window.choreoseg.seek(t), first / 2);
+    await page.waitForTimeout(100);
+    const hud = await page.evaluate(() => ({ count: document.getElementById('count').textContent,
+      phrase: document.getElementById('phrase').textContent }));
+    assert.equal(hud.count.trim(), '');
+    assert.equal(hud.phrase, 'before the first beat');
   });
 
   test(spec.name + ': one boundary mark per boundary of the JSON, at its time', async () => {

@@ -189,6 +189,8 @@ int main(int argc, char** argv) {
     expect["segments"] = nlohmann::json::array();
     for (const auto& s : d.segments) expect["segments"].push_back({{"audio_start_s", s.start_s}, {"audio_end_s", s.end_s}});
     expect["joints"] = kJointCount;
+    // The hand-built take starts at audio time 0 and lasts its frames.
+    expect["take_span"] = {0.0, static_cast<double>(d.skeleton.frame_count - 1) / kFps};
     std::ofstream(dir + "/fixture.expect.json") << expect.dump(1) << "\n";
     return 0;
 }

@@ -4,6 +4,7 @@
 // tested on hand-built data and filled from the real pipeline by report_builder.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -50,6 +51,15 @@ struct ReportSegment {
 
 // World positions of every joint per frame, already turned Y-up (x right, y up, z toward
 // the viewer of the front view). Frame i plays at audio time offset_s + i / fps.
+// Unit horizontal vectors of the y-up frame the page draws in: a joint's screen x in a figure
+// view is the dot product of its position with that view's vector (report_view.h).
+struct ViewAxes {
+    // The defaults are the BVH convention (the dancer faces +Z, their left is +X).
+    std::array<double, 3> front{1.0, 0.0, 0.0};  // towards the dancer's left
+    std::array<double, 3> side{0.0, 0.0, -1.0};  // backwards: the dancer faces screen left
+    bool from_body = false;                      // false: the defaults, no facing could be read
+};
+
 struct Skeleton {
     std::vector<std::string> joint_names;
     std::vector<int> parents;  // -1 for a root; empty when the layout has no hierarchy
@@ -57,6 +67,7 @@ struct Skeleton {
     std::size_t frame_count = 0;
     std::vector<float> positions;  // frame-major: (frame * joints + joint) * 3 + axis
     std::string units = "unknown";
+    ViewAxes view;
 
     std::size_t joint_count() const { return joint_names.size(); }
 };

@@ -19,11 +19,13 @@ header.top h1 { font-size: 19px; margin: 0; font-weight: 650; letter-spacing: .0
 header.top .meta { color: var(--muted); font-size: 13px; }
 header.top .score { font-size: 13px; padding: 3px 9px; border-radius: 11px; background: #e8f4ec; color: #14532d; font-variant-numeric: tabular-nums; }
 header.top .legend { margin-left: auto; display: flex; flex-wrap: wrap; gap: 4px 12px; font-size: 12px; color: var(--muted); }
-.legend span.sw { display: inline-block; width: 10px; height: 10px; border-radius: 2px; margin-right: 5px; vertical-align: -1px; }
+.legend span.sw, .key span.sw { display: inline-block; width: 10px; height: 10px; border-radius: 2px; margin-right: 5px; vertical-align: -1px; }
 .stage { display: grid; grid-template-columns: 1fr 1fr 230px; gap: 0; background: var(--stage); color: var(--stage-ink); border-radius: 10px; overflow: hidden; height: 340px; }
 .view { position: relative; min-width: 0; border-right: 1px solid #262c35; }
 .view canvas { display: block; width: 100%; height: 100%; }
 .view .tag { position: absolute; left: 10px; top: 8px; font-size: 11px; letter-spacing: .08em; text-transform: uppercase; color: #8a94a3; }
+.view .tag.key { top: auto; bottom: 8px; text-transform: none; letter-spacing: 0; }
+.key span.sw { margin-left: 6px; }
 .hud { display: flex; flex-direction: column; align-items: center; justify-content: center; gap: 6px; padding: 10px; text-align: center; }
 .hud .count { font-size: 112px; line-height: 1; font-weight: 750; font-variant-numeric: tabular-nums; color: #fff; transition: transform .08s ease-out, color .08s; }
 .hud .count.one { color: #5ab4ff; }
@@ -41,6 +43,7 @@ header.top .legend { margin-left: auto; display: flex; flex-wrap: wrap; gap: 4px
 .timeline { background: var(--panel); border: 1px solid var(--line); border-radius: 10px; padding: 4px 0 2px; user-select: none; }
 .timeline svg { display: block; width: 100%; cursor: grab; }
 .timeline svg.dragging { cursor: grabbing; }
+.timeline .key { font-size: 11px; color: var(--muted); margin: 0 0 4px 118px; }
 .timeline input[type=range] { width: calc(100% - 130px); margin: 2px 0 4px 118px; display: block; }
 svg text { font-family: inherit; }
 svg .lane-label { font-size: 11px; fill: var(--muted); }

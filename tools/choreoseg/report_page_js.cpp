@@ -99,15 +99,21 @@ const header = h('header', { class: 'top' }, [
 if (scoreText) header.appendChild(h('span', { class: 'score', id: 'score', text: scoreText }));
 header.appendChild(legend);
 
+// Bones of the dancer's left side blue, right side orange, as in the foot lanes below.
+const boneColour = { L: '#5ab4ff', R: '#ff9b54', C: '#e9edf2' };
+const figureKey = () => h('span', { class: 'tag key', html: '<span class="sw" style="background:' + boneColour.L +
+  '"></span>left <span class="sw" style="background:' + boneColour.R + '"></span>right' });
 const front = h('canvas', { id: 'front' });
 const side = h('canvas', { id: 'side' });
-const countEl = h('div', { class: 'count', id: 'count', text: '–' });
+// Before the first beat there is no count: a blank of the digits' height, and a word below.
+const kNoCount = '\u00a0';
+const countEl = h('div', { class: 'count', id: 'count', text: kNoCount });
 const phraseEl = h('div', { class: 'sub', id: 'phrase', text: '' });
 const clockEl = h('div', { class: 'clock', id: 'clock', text: fmtTime(0) });
 const segEl = h('div', { class: 'seg', id: 'seginfo', text: '' });
 const stage = h('section', { class: 'stage' }, [
-  h('div', { class: 'view' }, [front, h('span', { class: 'tag', text: 'front' })]),
-  h('div', { class: 'view' }, [side, h('span', { class: 'tag', text: 'side' })]),
+  h('div', { class: 'view' }, [front, h('span', { class: 'tag', text: 'front' }), figureKey()]),
+  h('div', { class: 'view' }, [side, h('span', { class: 'tag', text: 'side' }), figureKey()]),
   h('div', { class: 'hud' }, [h('div', { class: 'sub', text: 'count' }), countEl, phraseEl, clockEl, segEl]),
 ]);
 
@@ -124,7 +130,11 @@ const controls = h('section', { class: 'controls' }, [playBtn, zoomOut, zoomIn, 
 const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
 svg.setAttribute('id', 'timeline');
 const scroll = h('input', { type: 'range', id: 'scroll', min: '0', max: '1000', value: '0' });
-const timeline = h('section', { class: 'timeline' }, [svg, scroll]);
+const timelineKey = h('div', { class: 'key', id: 'timeline-key', html:
+  '<span class="sw" style="background:' + esc(C.symmetric) + '"></span>arms symmetric (elbow Δθ below the threshold) · ' +
+  '<span class="sw" style="background:' + esc(C.left) + '"></span>left / ' +
+  '<span class="sw" style="background:' + esc(C.right) + '"></span>right foot on the floor, ▼ where it lands' });
+const timeline = h('section', { class: 'timeline' }, [svg, scroll, timelineKey]);
 const footer = h('footer', { html: 'Click a segment to play it · click elsewhere to seek · wheel to zoom, drag or shift+wheel to scroll · ' +
   '<kbd>Space</kbd> play/pause · <kbd>+</kbd>/<kbd>−</kbd> zoom · <kbd>0</kbd> fit · <kbd>←</kbd>/<kbd>→</kbd> one beat' });
 app.append(header, stage, controls, timeline, footer);
@@ -192,6 +202,11 @@ for (const l of lanes) laneOf[l.id] = l;
 const H = laneY;
 svg.setAttribute('height', H);
 
+// The timeline opens on the take (audio time of its first to its last frame), not the song.
+const takeSpan = SK.frames > 0
+  ? [Math.max(0, D.offset_s), Math.min(duration, D.offset_s + (SK.frames - 1) / SK.fps)]
+  : [0, duration];
+if (!(takeSpan[1] > takeSpan[0])) takeSpan.splice(0, 2, 0, duration);
 let view = { t0: 0, t1: duration };
 let W = 800;
 function plotW() { return Math.max(50, W - GUTTER - RIGHT); }
@@ -445,7 +460,7 @@ scroll.addEventListener('input', () => {
 });
 zoomIn.addEventListener('click', () => zoomBy(0.5, playing() ? now() : undefined));
 zoomOut.addEventListener('click', () => zoomBy(2));
-zoomFit.addEventListener('click', () => setView(0, duration));
+zoomFit.addEventListener('click', () => setView(takeSpan[0], takeSpan[1]));
 function beatStep(dir) {
   const t = now();
   const i = lastAtOrBefore(D.beats, t + (dir > 0 ? 1e-3 : -1e-3));
@@ -457,7 +472,7 @@ document.addEventListener('keydown', e => {
   if (e.key === ' ') { e.preventDefault(); stopAt = null; playing() ? pause() : play(); }
   else if (e.key === '+' || e.key === '=') zoomBy(0.5, now());
   else if (e.key === '-' || e.key === '_') zoomBy(2, now());
-  else if (e.key === '0') setView(0, duration);
+  else if (e.key === '0') setView(takeSpan[0], takeSpan[1]);
   else if (e.key === 'ArrowRight') { e.preventDefault(); beatStep(1); }
   else if (e.key === 'ArrowLeft') { e.preventDefault(); beatStep(-1); }
 });
@@ -469,7 +484,6 @@ const sideOf = SK.joints.map(n => {
   if (l.includes('right') || /^r[A-Z_]/.test(n) || /^r_|_r$|\.r$/.test(l)) return 'R';
   return 'C';
 });
-const boneColour = { L: '#5ab4ff', R: '#ff9b54', C: '#e9edf2' };
 const yMin = SK.min[1], yMax = SK.max[1];
 const figH = Math.max(1e-6, yMax - yMin);
 const stats = { rafIntervals: [], drawn: 0, jointsDrawn: { front: 0, side: 0 }, lastRaf: 0 };
@@ -493,7 +507,11 @@ function posesAt(f) {
 // The root's horizontal position, which the camera follows.
 function rootIndex() { const r = SK.parents.indexOf(-1); return r >= 0 ? r : 0; }
 const ROOT = rootIndex();
-function drawView(c, axis, name) {
+// Screen x of a joint in each view: its position along the view's horizontal axis (the C++
+// side reads the dancer's mean facing; older data without one gets the BVH convention).
+const VIEW = SK.view || { front: [1, 0, 0], side: [0, 0, -1] };
+function drawView(c, axisVec, name) {
+  const along = j => pos[3 * j] * axisVec[0] + pos[3 * j + 2] * axisVec[2];
   const dpr = sizeCanvas(c);
   const ctx = c.getContext('2d');
   const w = c.width, hh = c.height;
@@ -505,8 +523,8 @@ function drawView(c, axis, name) {
   }
   const s = hh * 0.78 / figH;
   const floorY = hh * 0.9;
-  const cx = pos[3 * ROOT + axis];
-  const px = v => w / 2 + (v - cx) * s * (axis === 2 ? -1 : 1);
+  const cx = along(ROOT);
+  const px = v => w / 2 + (v - cx) * s;
   const py = v => floorY - (v - yMin) * s;
   // floor with marks that slide as the dancer travels
   ctx.strokeStyle = '#39414d'; ctx.lineWidth = dpr;
@@ -515,7 +533,7 @@ function drawView(c, axis, name) {
   ctx.strokeStyle = '#2b323c';
   for (let g = Math.floor((cx - w / s) / gap) * gap; g < cx + w / s; g += gap) {
     const x = px(g);
-    ctx.beginPath(); ctx.moveTo(x, floorY); ctx.lineTo(x - 12 * dpr * (axis === 2 ? -1 : 1), floorY + 10 * dpr); ctx.stroke();
+    ctx.beginPath(); ctx.moveTo(x, floorY); ctx.lineTo(x - 12 * dpr, floorY + 10 * dpr); ctx.stroke();
   }
   // shadow under the figure
   ctx.fillStyle = 'rgba(0,0,0,0.35)';
@@ -527,14 +545,14 @@ function drawView(c, axis, name) {
     if (p === undefined || p < 0) continue;
     ctx.strokeStyle = boneColour[sideOf[j]];
     ctx.beginPath();
-    ctx.moveTo(px(pos[3 * p + axis]), py(pos[3 * p + 1]));
-    ctx.lineTo(px(pos[3 * j + axis]), py(pos[3 * j + 1]));
+    ctx.moveTo(px(along(p)), py(pos[3 * p + 1]));
+    ctx.lineTo(px(along(j)), py(pos[3 * j + 1]));
     ctx.stroke();
   }
   let n = 0;
   for (let j = 0; j < J; j++) {
     ctx.fillStyle = j === ROOT ? '#ffffff' : boneColour[sideOf[j]];
-    ctx.beginPath(); ctx.arc(px(pos[3 * j + axis]), py(pos[3 * j + 1]), (j === ROOT ? 4.5 : 3) * dpr, 0, 2 * Math.PI); ctx.fill();
+    ctx.beginPath(); ctx.arc(px(along(j)), py(pos[3 * j + 1]), (j === ROOT ? 4.5 : 3) * dpr, 0, 2 * Math.PI); ctx.fill();
     n++;
   }
   stats.jointsDrawn[name] = n;
@@ -550,7 +568,7 @@ function updateHud(t) {
   const i = lastAtOrBefore(D.beats, t + 0.005);
   if (i !== lastCountBeat) {
     lastCountBeat = i;
-    if (i < 0) { countEl.textContent = '–'; countEl.className = 'count'; phraseEl.textContent = ''; }
+    if (i < 0) { countEl.textContent = kNoCount; countEl.className = 'count'; phraseEl.textContent = D.beats.length ? 'before the first beat' : 'no beats'; }
     else {
       const c = D.counts[i];
       countEl.textContent = String(c);
@@ -591,8 +609,8 @@ function tick(ts) {
   if (t !== lastT || dirty) {
     lastT = t; dirty = false;
     posesAt((t - D.offset_s) * SK.fps);
-    drawView(front, 0, 'front');
-    drawView(side, 2, 'side');
+    drawView(front, VIEW.front, 'front');
+    drawView(side, VIEW.side, 'side');
     stats.drawn++;
     updateHud(t);
     if (followBox.checked && playing() && (t > view.t1 - 0.02 * (view.t1 - view.t0) || t < view.t0)) {
@@ -604,12 +622,12 @@ function tick(ts) {
 }
 new ResizeObserver(() => { renderTimeline(); dirty = true; }).observe(timeline);
 window.addEventListener('resize', () => { dirty = true; });
-setView(0, duration);
+setView(takeSpan[0], takeSpan[1]);
 requestAnimationFrame(tick);
 
 // For tests and the curious: the decoded data, the clock and drawing statistics.
 window.choreoseg = { data: D, stats: stats, seek: seek, play: play, pause: pause, playSegment: playSegment,
-  now: now, setView: setView, get view() { return view; }, get audioUsable() { return audioUsable; } };
+  now: now, setView: setView, takeSpan: takeSpan.slice(), viewAxes: VIEW, get view() { return view; }, get audioUsable() { return audioUsable; } };
 })();
 )js";
     return text;

@@ -55,6 +55,7 @@ json skeleton_json(const Skeleton& sk) {
     j["origin"] = q.origin;
     j["scale"] = q.scale;
     j["i16"] = int16_base64(q.q);
+    j["view"] = {{"front", sk.view.front}, {"side", sk.view.side}, {"from_body", sk.view.from_body}};
     return j;
 }
 
