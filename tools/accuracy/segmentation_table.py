@@ -272,6 +272,25 @@ def perfume(args):
 
 
 SWEEP = [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]  # --min-confidence values shown by --lodo
+ERROR_KINDS = ["8-count", "mid-8-count", "off the bar lines"]
+
+
+def error_kinds(d, accepted_times, features):
+    """Counts of (kind, TP/FP/FN/TN) over one dance's candidates, plus 'missing': truth boundaries
+    with no candidate within the tolerance (a decision cannot find those)."""
+    import numpy as np
+    e8 = d["X"][:, features.index("eight_count")] == 1
+    bar = d["X"][:, features.index("bar_line")] == 1
+    kinds = np.where(e8, ERROR_KINDS[0], np.where(bar, ERROR_KINDS[1], ERROR_KINDS[2]))
+    accepted = {round(t, 6) for t in accepted_times}
+    out = {}
+    for kind, t, y in zip(kinds, d["times"], d["y"]):
+        a = round(t, 6) in accepted
+        key = (str(kind), "TP" if a and y else "FP" if a else "FN" if y else "TN")
+        out[key] = out.get(key, 0) + 1
+    tol = 0.5 * d["period"]
+    out["missing"] = sum(1 for t in d["truth"] if not any(abs(t - x) <= tol + 1e-9 for x in d["times"]))
+    return out
 
 
 def lodo(args):
@@ -287,7 +306,7 @@ def lodo(args):
             ("okada, rules", ["--method", "okada", "--learned-decision", "false"]),
             ("okada-paper", ["--method", "okada-paper"]), ("beats4", ["--method", "beats4"]),
             ("beats8", ["--method", "beats8"])]
-    rows, folds, sweep = {}, [], {}
+    rows, folds, sweep, errors = {}, [], {}, {}
     for d in dances:
         tol = 0.5 * d["period"]
         others = [o for o in dances if o is not d]
@@ -309,6 +328,7 @@ def lodo(args):
         for t in SWEEP:
             sweep[(d["name"], t)] = score(d["truth"], fbm.decode(d, model["w"], t), tol)
         folds.append((d["name"], model["lambda"], model["threshold"], len(pred), len(d["truth"])))
+        errors[d["name"]] = error_kinds(d, mirror, fbm.FEATURES)
         for name, flags in runs:
             out = os.path.join(tmp, f"{d['name']}.{name}.json")
             run([args.bin, "segment"] + d["segment_args"] + flags + ["-o", out] + extra)
@@ -340,6 +360,17 @@ def lodo(args):
             v = np.array([sweep[(d["name"], t)] for d in dances if d["meter"] == meter]).mean(0)
             cells.append(f"{meter}/4 {v[0]:.2f}/{v[1]:.2f}/{v[2]:.3f}")
         print(f"  {t:.2f}: " + ", ".join(cells))
+    print("\nOut-of-fold decisions by kind of candidate (accepted unit start / accepted, none there /"
+          " unit start rejected / rightly rejected):")
+    for meter in (4, 3):
+        total = {}
+        for d in dances:
+            if d["meter"] == meter:
+                for key, n in errors[d["name"]].items():
+                    total[key] = total.get(key, 0) + n
+        cells = [f"{kind} {total.get((kind, 'TP'), 0)}/{total.get((kind, 'FP'), 0)}/{total.get((kind, 'FN'), 0)}/"
+                 f"{total.get((kind, 'TN'), 0)}" for kind in ERROR_KINDS]
+        print(f"  {meter}/4: " + ", ".join(cells) + f"; unit starts that are no candidate {total.get('missing', 0)}")
     print("\nFolds (held-out dance: L2, threshold chosen on the other 16):",
           ", ".join(f"{n[6:]} {l:g}/{t:g}" for n, l, t, _, _ in folds))
     # The generated sample, with the shipped model: its own truth grid and the heard grid.
