@@ -73,6 +73,7 @@ def load_candidates(binary, d, tmp, extra=()):
     d["X"] = np.array([[c["features"][f] for f in FEATURES] for c in cands], dtype=float)
     tol = 0.5 * d["period"]
     d["y"] = np.array([any(abs(t - x) <= tol + 1e-9 for t in d["truth"]) for x in d["times"]], dtype=float)
+    d["repetition_by_beat"] = np.array([-1.0 if v is None else v for v in j.get("repetition_change", [])])
     return d
 
 
@@ -113,8 +114,9 @@ def fit_logistic(X, y, lam):
 
 
 def decode(d, w, threshold):
-    """The C++ decision (boundary_model.cpp decide_at), left to right: accepted candidate times."""
-    nf = len(FEATURES)
+    """The C++ decision (boundary_model.cpp decide_at), left to right: accepted candidate times.
+    `w` is bias, one weight per column of d["X"], long gap, short gap."""
+    nf = len(w) - 3
     bias, wf, w_long, w_short = w[0], w[1:1 + nf], w[1 + nf], w[2 + nf]
     last, out = None, []
     for b, t, x in zip(d["beats"], d["times"], d["X"]):
