@@ -85,8 +85,11 @@ def replace(fn):
     return out
 
 
-R, POSE, SPEED, E8 = IX["repetition"], IX["pose_change"], IX["speed_change"], IX["eight_count"]
-col = lambda d, name: d["X"][:, IX[name]]  # noqa: E731
+R, POSE, SPEED = IX["repetition"], IX["pose_change"], IX["speed_change"]
+
+
+def col(d, name):
+    return d["X"][:, IX[name]]
 
 
 # ---- a semi-Markov decoder with a prior on unit length --------------------------------------
