@@ -370,7 +370,7 @@ def lodo(args):
                     total[key] = total.get(key, 0) + n
         cells = [f"{kind} {total.get((kind, 'TP'), 0)}/{total.get((kind, 'FP'), 0)}/{total.get((kind, 'FN'), 0)}/"
                  f"{total.get((kind, 'TN'), 0)}" for kind in ERROR_KINDS]
-        print(f"  {meter}/4: " + ", ".join(cells) + f"; unit starts that are no candidate {total.get('missing', 0)}")
+        print(f"  {meter}/4: " + ", ".join(cells) + f"; truth boundaries no candidate reaches {total.get('missing', 0)}")
     print("\nFolds (held-out dance: L2, threshold chosen on the other 16):",
           ", ".join(f"{n[6:]} {l:g}/{t:g}" for n, l, t, _, _ in folds))
     # The generated sample, with the shipped model: its own truth grid and the heard grid.
