@@ -12,6 +12,7 @@
 #include "log_filterbank.h"
 #include "novelty.h"
 #include "onset_features.h"
+#include "peak_envelope.h"
 
 namespace choreoseg::audio {
 
@@ -43,6 +44,8 @@ void check_options(const AnalysisOptions& o) {
         throw std::invalid_argument("--min-onset-flux must be >= 0");
     if (!(t.min_flux_peakiness >= 0) || !std::isfinite(t.min_flux_peakiness))
         throw std::invalid_argument("--min-flux-peakiness must be >= 0");
+    if (!(o.envelope_step_s >= 0) || !std::isfinite(o.envelope_step_s))
+        throw std::invalid_argument("envelope step must be a time >= 0");
 }
 
 AudioAnalysis analyse_features(AudioAnalysis a, OnsetFeatures f, const AnalysisOptions& opts) {
@@ -95,17 +98,25 @@ AudioAnalysis analyse_net(AudioAnalysis a, const BeatActivationModel& model, Ons
     return a;
 }
 
-// Runs the chosen tracker on whatever `decode(rate, sink, warnings)` delivers.
+DecodeParams decode_params(const AnalysisOptions& opts) {
+    DecodeParams p;
+    p.envelope_step_s = opts.envelope_step_s;
+    return p;
+}
+
+// Runs the chosen tracker on whatever `decode(rate, sink, warnings, envelope)` delivers; the
+// envelope pointer is null unless the options ask for one.
 template <class Decode>
 AudioAnalysis analyse_decoded(const std::string& name, const AnalysisOptions& opts, Decode decode) {
     check_options(opts);
     try {
         AudioAnalysis a;
+        PeakEnvelope* envelope = opts.envelope_step_s > 0 ? &a.envelope : nullptr;
         if (opts.tracker == Tracker::Aubio) {
             AubioTracker tracker;
             a.info = decode(
                 AubioTrackerParams{}.sample_rate_hz,
-                [&](const float* s, std::size_t n) { tracker.push(s, n); }, a.warnings);
+                [&](const float* s, std::size_t n) { tracker.push(s, n); }, a.warnings, envelope);
             return analyse_aubio(std::move(a), tracker.finish(), opts);
         }
         if (opts.tracker == Tracker::Net) {
@@ -116,13 +127,13 @@ AudioAnalysis analyse_decoded(const std::string& name, const AnalysisOptions& op
             a.info = decode(
                 onsets.params().sample_rate_hz,
                 [&](const float* s, std::size_t n) { onsets.push(s, n), fb.push(s, n); },
-                a.warnings);
+                a.warnings, envelope);
             return analyse_net(std::move(a), model, onsets.finish(), fb.finish(), opts);
         }
         OnsetAnalyzer onsets;
         a.info = decode(
             onsets.params().sample_rate_hz,
-            [&](const float* s, std::size_t n) { onsets.push(s, n); }, a.warnings);
+            [&](const float* s, std::size_t n) { onsets.push(s, n); }, a.warnings, envelope);
         return analyse_features(std::move(a), onsets.finish(), opts);
     } catch (const DecodeError&) {
         throw;
@@ -135,16 +146,19 @@ AudioAnalysis analyse_decoded(const std::string& name, const AnalysisOptions& op
 
 AudioAnalysis analyze_file(const std::string& path, const AnalysisOptions& opts) {
     return analyse_decoded(path, opts,
-                           [&](int rate, const SampleSink& sink, std::vector<std::string>& w) {
-                               return decode_file(path, rate, sink, w);
+                           [&](int rate, const SampleSink& sink, std::vector<std::string>& w,
+                               PeakEnvelope* envelope) {
+                               return decode_file(path, rate, sink, w, decode_params(opts), envelope);
                            });
 }
 
 AudioAnalysis analyze_encoded(const void* data, std::size_t size, const std::string& name,
                               const AnalysisOptions& opts) {
     return analyse_decoded(name, opts,
-                           [&](int rate, const SampleSink& sink, std::vector<std::string>& w) {
-                               return decode_memory(data, size, name, rate, sink, w);
+                           [&](int rate, const SampleSink& sink, std::vector<std::string>& w,
+                               PeakEnvelope* envelope) {
+                               return decode_memory(data, size, name, rate, sink, w, decode_params(opts),
+                                                    envelope);
                            });
 }
 
@@ -160,6 +174,11 @@ AudioAnalysis analyze_samples(const float* samples, std::size_t n, int sample_ra
     AudioAnalysis a;
     a.info = AudioInfo{name, sample_rate, 1, static_cast<double>(n) / sample_rate};
     if (n == 0) throw DecodeError(name + ": no audio samples (zero-length audio)");
+    if (opts.envelope_step_s > 0) {
+        PeakEnvelopeMeter meter(opts.envelope_step_s, sample_rate);
+        meter.push(samples, n, 1);
+        a.envelope = meter.finish();
+    }
     if (opts.tracker == Tracker::Aubio) {
         AubioTracker tracker;
         StreamResampler rs(sample_rate, AubioTrackerParams{}.sample_rate_hz);

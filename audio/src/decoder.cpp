@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "decoder.h"
 
+#include "peak_envelope.h"
+
 #include "choreoseg/input_limits.h"
 
 #include <fcntl.h>
@@ -205,7 +207,7 @@ SF_VIRTUAL_IO memory_io() {
 
 AudioInfo decode_open(SNDFILE* opened, SF_INFO sfinfo, const std::string& path, int target_rate_hz,
                       const SampleSink& sink, std::vector<std::string>& warnings,
-                      const DecodeParams& params) {
+                      const DecodeParams& params, PeakEnvelope* envelope) {
     std::unique_ptr<SNDFILE, SndfileCloser> file(opened);
     if (!file) {
         const int err = sf_error(nullptr);
@@ -239,6 +241,8 @@ AudioInfo decode_open(SNDFILE* opened, SF_INFO sfinfo, const std::string& path, 
                           hours(static_cast<double>(sfinfo.frames) / sfinfo.samplerate) +
                           " h of audio), over the " + hours(max_s) + " h limit");
     StreamResampler resampler(sfinfo.samplerate, target_rate_hz);
+    std::optional<PeakEnvelopeMeter> meter;
+    if (envelope) meter.emplace(params.envelope_step_s, sfinfo.samplerate);
     const auto ch = static_cast<std::size_t>(sfinfo.channels);
     std::vector<float> interleaved(params.block_frames * ch);
     std::vector<float> mono(params.block_frames);
@@ -259,6 +263,7 @@ AudioInfo decode_open(SNDFILE* opened, SF_INFO sfinfo, const std::string& path, 
             mono[i] = s * scale;
         }
         resampler.push(mono.data(), n, sink);
+        if (meter) meter->push(interleaved.data(), n, ch);
         total += got;
         if (over_limit(total))
             throw DecodeError(path + ": audio runs past the " + hours(max_s) + " h limit");
@@ -271,23 +276,26 @@ AudioInfo decode_open(SNDFILE* opened, SF_INFO sfinfo, const std::string& path, 
                            std::to_string(sfinfo.frames) + " frames, decoded " +
                            std::to_string(total));
     resampler.finish(sink);
+    if (meter) *envelope = meter->finish();
     info.duration_s = static_cast<double>(total) / sfinfo.samplerate;
     return info;
 }
 }  // namespace
 
 AudioInfo decode_file(const std::string& path, int target_rate_hz, const SampleSink& sink,
-                      std::vector<std::string>& warnings, const DecodeParams& params) {
+                      std::vector<std::string>& warnings, const DecodeParams& params,
+                      PeakEnvelope* envelope) {
     std::optional<StderrMute> mute(std::in_place);
     SF_INFO sfinfo{};
     SNDFILE* f = sf_open(path.c_str(), SFM_READ, &sfinfo);
     keep_muted_only_for_mpeg(mute, sfinfo);
-    return decode_open(f, sfinfo, path, target_rate_hz, sink, warnings, params);
+    return decode_open(f, sfinfo, path, target_rate_hz, sink, warnings, params, envelope);
 }
 
 AudioInfo decode_memory(const void* data, std::size_t size, const std::string& name,
                         int target_rate_hz, const SampleSink& sink,
-                        std::vector<std::string>& warnings, const DecodeParams& params) {
+                        std::vector<std::string>& warnings, const DecodeParams& params,
+                        PeakEnvelope* envelope) {
     std::optional<StderrMute> mute(std::in_place);
     MemoryFile mem{static_cast<const unsigned char*>(data), static_cast<sf_count_t>(size)};
     SF_VIRTUAL_IO io = memory_io();
@@ -295,7 +303,7 @@ AudioInfo decode_memory(const void* data, std::size_t size, const std::string& n
     SNDFILE* f = size ? sf_open_virtual(&io, SFM_READ, &sfinfo, &mem) : nullptr;
     keep_muted_only_for_mpeg(mute, sfinfo);
     if (!size) throw DecodeError(name + ": cannot decode: empty input");
-    return decode_open(f, sfinfo, name, target_rate_hz, sink, warnings, params);
+    return decode_open(f, sfinfo, name, target_rate_hz, sink, warnings, params, envelope);
 }
 
 }  // namespace choreoseg::audio

@@ -14,6 +14,9 @@ namespace choreoseg::audio {
 struct DecodeParams {
     // Frames read from the file per call: 8192 frames keep a 6-channel block under 200 kB.
     std::size_t block_frames = 8192;
+    // With an envelope to fill: one peak per this many seconds of the file (PeakEnvelope);
+    // the caller that asks for one sets it (AnalysisOptions::envelope_step_s).
+    double envelope_step_s = 0.0;
 };
 
 extern const int kMinRateHz, kMaxRateHz;  // sample rates accepted from files and callers
@@ -66,14 +69,17 @@ class StreamResampler {
 };
 
 // Decodes `path`, mixes channels to mono and resamples to `target_rate_hz`, calling `sink`
-// per block. Throws DecodeError naming the path. Non-fatal findings go to `warnings`.
+// per block. Throws DecodeError naming the path. Non-fatal findings go to `warnings`. With
+// `envelope`, the peak envelope of the same samples (params.envelope_step_s) is filled too.
 // While libsndfile reads, the process's stderr is muted (its MP3 decoder prints notes there).
 AudioInfo decode_file(const std::string& path, int target_rate_hz, const SampleSink& sink,
-                      std::vector<std::string>& warnings, const DecodeParams& params = {});
+                      std::vector<std::string>& warnings, const DecodeParams& params = {},
+                      PeakEnvelope* envelope = nullptr);
 
 // The same from an encoded file held in memory (`name` stands in for the path in messages).
 AudioInfo decode_memory(const void* data, std::size_t size, const std::string& name,
                         int target_rate_hz, const SampleSink& sink,
-                        std::vector<std::string>& warnings, const DecodeParams& params = {});
+                        std::vector<std::string>& warnings, const DecodeParams& params = {},
+                        PeakEnvelope* envelope = nullptr);
 
 }  // namespace choreoseg::audio

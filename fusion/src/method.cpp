@@ -3,18 +3,22 @@
 
 #include <stdexcept>
 
+#include "method_runs.h"
+
 namespace choreoseg::fusion {
 
 const std::vector<MethodInfo>& method_table() {
-    // okada-paper replaces our additions with the paper's values, so it reads none of them.
+    // okada-paper is okada's implementation on the paper's values, so it reads none of our
+    // additions' tunables.
     static const std::vector<MethodInfo> table{
-        {Method::Okada, "okada", true, true, true},
-        {Method::OkadaPaper, "okada-paper", false, true, true},
-        {Method::Beats8, "beats8", false, false, false},
-        {Method::Beats4, "beats4", false, false, false},
-        {Method::Symmetry, "symmetry", false, false, true},
-        {Method::Footsteps, "footsteps", false, true, true},
-        {Method::Shiratori, "shiratori", false, false, true},
+        // method, name, run, paper_values, okada_additions, footstep_rule, snaps
+        {Method::Okada, "okada", run_okada, false, true, true, true},
+        {Method::OkadaPaper, "okada-paper", run_okada, true, false, true, true},
+        {Method::Beats8, "beats8", run_beats8, false, false, false, false},
+        {Method::Beats4, "beats4", run_beats4, false, false, false, false},
+        {Method::Symmetry, "symmetry", run_symmetry, false, false, false, true},
+        {Method::Footsteps, "footsteps", run_footsteps, false, false, true, true},
+        {Method::Shiratori, "shiratori", run_shiratori, false, false, false, true},
     };
     return table;
 }

@@ -1,214 +1,27 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "choreoseg/fusion/segmenter.h"
 
-#include <algorithm>
 #include <stdexcept>
-
-#include "choreoseg/fusion/boundary_features.h"
-#include "choreoseg/fusion/boundary_model.h"
-#include "choreoseg/fusion/refiner.h"
-#include "choreoseg/fusion/repetition_cue.h"
 
 namespace choreoseg::fusion {
 
-namespace {
-std::vector<Candidate> eight_counts(const audio::BeatGrid& grid) {
-    std::vector<Candidate> out;
-    for (std::size_t i : grid.eight_count_indices)
-        out.push_back({grid.beats[i], i, {BoundarySource::EightCount}});
-    return out;
-}
-
-// Every fourth beat, in phase with the 8-counts (or the downbeats) so that beats8 is a subset.
-std::vector<Candidate> every_four_beats(const audio::BeatGrid& grid) {
-    std::size_t phase = 0;
-    if (!grid.eight_count_indices.empty())
-        phase = grid.eight_count_indices.front() % 4;
-    else if (!grid.downbeat_indices.empty())
-        phase = grid.downbeat_indices.front() % 4;
-    std::vector<Candidate> out;
-    for (std::size_t i = phase; i < grid.beats.size(); i += 4) {
-        Candidate c{grid.beats[i], i, {BoundarySource::FourBeats}};
-        if (std::binary_search(grid.eight_count_indices.begin(), grid.eight_count_indices.end(), i))
-            c.sources.push_back(BoundarySource::EightCount);
-        out.push_back(std::move(c));
-    }
-    return out;
-}
-
-void append(std::vector<Candidate>& into, std::vector<Candidate> more) {
-    into.insert(into.end(), std::make_move_iterator(more.begin()),
-                std::make_move_iterator(more.end()));
-}
-
-template <class T>
-std::vector<double> audio_times(const std::vector<T>& items, const Timeline& tl) {
-    std::vector<double> out;
-    out.reserve(items.size());
-    for (const T& x : items) out.push_back(tl.audio_time_s(x.frame));
-    std::sort(out.begin(), out.end());
-    return out;
-}
-
-std::vector<Candidate> refined_footsteps(const audio::BeatGrid& grid,
-                                         const motion::MotionCandidates& mc, const Timeline& tl,
-                                         const SegmentParams& p) {
-    return merge_candidates(snap_candidates(grid, audio_times(mc.footsteps, tl),
-                                            BoundarySource::Footstep, p.snap_window_beats,
-                                            Unsnapped::Keep));
-}
-
-// Paper 4.4, last step: a stretch of equal footstep intervals is one primitive. Its start is a
-// boundary; inside it nothing but 8-counts cuts.
-void apply_footstep_interval_rule(std::vector<Candidate>& c, const audio::BeatGrid& grid,
-                                  const std::vector<Candidate>& footsteps, const SegmentParams& p) {
-    std::vector<double> times;
-    for (const Candidate& f : footsteps) times.push_back(f.audio_time_s);
-    const auto stretches = equal_interval_stretches(
-        grid, times, p.footstep_interval_tolerance_beats, p.footstep_min_equal_intervals,
-        p.footstep_stretch_includes_first_step);
-    std::vector<double> starts;
-    for (const auto& s : stretches)
-        if (s.starts_with_lift) starts.push_back(s.start_s);
-    append(c, snap_candidates(grid, starts, BoundarySource::Footstep, p.snap_window_beats,
-                              Unsnapped::Keep));
-    c = merge_candidates(std::move(c));
-    remove_inside_stretches(c, stretches);
-}
-
-// The learned decision labels a bar line it accepted with the repetition cue as its reason when
-// the change there reaches this: the hand-set rule's threshold, for output that reads alike.
-constexpr double kRepetitionReasonMin = 0.35;
-
-// Where a single cue at (time, beat) ends up after okada's move onto a bar line.
-std::optional<std::size_t> moved_beat(const audio::BeatGrid& grid, double audio_time_s,
-                                      std::optional<std::size_t> beat, const SegmentParams& p) {
-    std::vector<Candidate> one{{audio_time_s, beat, {BoundarySource::Symmetry}}};
-    move_to_downbeats(one, grid, p.downbeat_window_beats);
-    return one.front().beat;
-}
-
-// The learned decision (boundary_model.h) over okada's refined cues `c`.
-std::vector<Candidate> learned_decision(const audio::BeatGrid& grid, const motion::MotionCandidates& mc,
-                                        const Timeline& tl, const SegmentParams& p,
-                                        const std::vector<Candidate>& c,
-                                        const std::vector<Candidate>& footsteps, Segmentation& out) {
-    BoundaryEvidence ev;
-    ev.cues = c;
-    for (const auto& s : mc.symmetry) {
-        const double t = tl.audio_time_s(s.frame);
-        const auto b = snap_beat(grid, t, p.snap_window_beats);
-        if (!b) continue;  // as okada drops it
-        if (const auto m = moved_beat(grid, grid.beats[*b], b, p)) ev.symmetry.emplace_back(*m, s.theta_dif_deg);
-    }
-    std::vector<double> times;
-    for (const Candidate& f : footsteps) times.push_back(f.audio_time_s);
-    for (const auto& s : equal_interval_stretches(grid, times, p.footstep_interval_tolerance_beats,
-                                                  p.footstep_min_equal_intervals,
-                                                  p.footstep_stretch_includes_first_step)) {
-        if (!s.starts_with_lift) continue;
-        const auto b = snap_beat(grid, s.start_s, p.snap_window_beats);
-        if (const auto m = moved_beat(grid, b ? grid.beats[*b] : s.start_s, b, p)) ev.stretch_start_beats.push_back(*m);
-    }
-    if (mc.shape.frame_count() >= 2) {
-        ev.repetition = repetition_by_beat(grid, mc.shape, tl, p.repetition);
-        out.repetition_change = ev.repetition;
-    }
-    out.candidates = boundary_candidates(grid, tl, mc.shape, ev);
-    decide_boundaries(out.candidates, p.boundary_model,
-                      {p.min_confidence, p.boundaries, p.min_segment_beats, grid.meter});
-    std::vector<Candidate> kept;
-    for (const BoundaryCandidate& x : out.candidates) {
-        if (!x.accepted) continue;
-        Candidate k{x.audio_time_s, x.beat, x.sources};
-        const double rep = x.features[static_cast<std::size_t>(BoundaryFeature::Repetition)];
-        if (rep >= kRepetitionReasonMin && !has_source(k, BoundarySource::EightCount))
-            k.sources.push_back(BoundarySource::Repetition);
-        if (k.sources.empty()) k.sources.push_back(BoundarySource::BarLine);
-        kept.push_back(std::move(k));
-    }
-    return kept;
-}
-
-// `out` receives the repetition cue's evidence per grid beat when it runs, and the learned
-// decision's candidates.
-std::vector<Candidate> okada(const audio::BeatGrid& grid, const motion::MotionCandidates& mc,
-                             const Timeline& tl, const SegmentParams& p, Segmentation& out) {
-    std::vector<double>& repetition_change = out.repetition_change;
-    std::vector<Candidate> c = eight_counts(grid);
-    append(c, snap_candidates(grid, audio_times(mc.symmetry, tl), BoundarySource::Symmetry,
-                              p.snap_window_beats, Unsnapped::Drop));
-    const auto footsteps = refined_footsteps(grid, mc, tl, p);
-    append(c, footsteps);
-    c = merge_candidates(std::move(c));
-    apply_footstep_interval_rule(c, grid, footsteps, p);
-    move_to_downbeats(c, grid, p.downbeat_window_beats);
-    if (p.drop_unsnapped_footsteps) std::erase_if(c, [](const Candidate& x) { return !x.beat; });
-    if (p.learned_decision) return learned_decision(grid, mc, tl, p, c, footsteps, out);
-    if (p.repetition_threshold <= 1.0 && mc.shape.frame_count() >= 2) {
-        repetition_change = repetition_by_beat(grid, mc.shape, tl, p.repetition);
-        apply_repetition_cue(c, grid, repetition_change, p.repetition_threshold, p.repetition_gates_cues);
-    }
-    if (p.min_cues > 1)
-        std::erase_if(c, [&](const Candidate& x) {
-            const bool eight = has_source(x, BoundarySource::EightCount);
-            return !eight && static_cast<int>(x.sources.size()) < p.min_cues;
-        });
-    if (p.off_bar_min_cues > 1)
-        std::erase_if(c, [&](const Candidate& x) {
-            const bool eight = has_source(x, BoundarySource::EightCount);
-            const bool bar_line =
-                x.beat && std::binary_search(grid.downbeat_indices.begin(),
-                                             grid.downbeat_indices.end(), *x.beat);
-            return !eight && !bar_line && static_cast<int>(x.sources.size()) < p.off_bar_min_cues;
-        });
-    merge_into_eight_counts(c, grid, p.merge_window_beats);
-    enforce_min_segment(c, grid, p.min_segment_beats);
-    return c;
-}
-}  // namespace
-
 SegmentParams applied_params(Method method, const SegmentParams& params) {
-    return method == Method::OkadaPaper ? paper_params(params) : params;
+    return method_info(method).paper_values ? paper_params(params) : params;
 }
 
 Segmentation segment(const audio::BeatGrid& grid, const motion::MotionCandidates& mc,
                      const Timeline& tl, Method method, const SegmentParams& params) {
+    return segment(grid, mc, tl, method_info(method), params);
+}
+
+Segmentation segment(const audio::BeatGrid& grid, const motion::MotionCandidates& mc,
+                     const Timeline& tl, const MethodInfo& method, const SegmentParams& params) {
     grid.validate();
     if (tl.frame_count == 0) throw std::invalid_argument("the take has no frames");
     if (!(tl.fps > 0.0)) throw std::invalid_argument("frame rate must be positive");
-    std::vector<Candidate> c;
+    const SegmentParams applied = method.paper_values ? paper_params(params) : params;
     Segmentation s;
-    switch (method) {
-        case Method::Okada:
-            c = okada(grid, mc, tl, params, s);
-            break;
-        case Method::OkadaPaper:
-            c = okada(grid, mc, tl, applied_params(method, params), s);
-            break;
-        case Method::Beats8:
-            c = eight_counts(grid);
-            break;
-        case Method::Beats4:
-            c = every_four_beats(grid);
-            break;
-        case Method::Symmetry:
-            c = merge_candidates(snap_candidates(grid, audio_times(mc.symmetry, tl),
-                                                 BoundarySource::Symmetry, params.snap_window_beats,
-                                                 Unsnapped::Drop));
-            break;
-        case Method::Footsteps: {
-            c = refined_footsteps(grid, mc, tl, params);
-            const auto footsteps = c;
-            apply_footstep_interval_rule(c, grid, footsteps, params);
-            break;
-        }
-        case Method::Shiratori:
-            c = merge_candidates(snap_candidates(grid, audio_times(mc.motion_beats, tl),
-                                                 BoundarySource::MotionBeat,
-                                                 params.snap_window_beats, Unsnapped::Drop));
-            break;
-    }
+    const std::vector<Candidate> c = method.run(MethodInput{grid, mc, tl, applied}, s);
     s.boundaries = to_boundaries(c, tl);
     for (Boundary& b : s.boundaries)  // the learned decision's probability, where it decided
         for (const BoundaryCandidate& x : s.candidates)

@@ -46,6 +46,17 @@ TEST(IgnoredFlags, GridFileSettingsAndTrackerWithoutAudioAreRefused) {
     expect_accepted({"segment", "no.bvh", "--audio", "no.wav", "--tracker", "aubio", "--bpm", "120"});
 }
 
+// The tracker's tunables come from its parameter table: they tune how --audio is heard.
+TEST(IgnoredFlags, TrackerTunablesNeedTheSongTheyTune) {
+    for (const char* sub : {"segment", "report", "plot"}) {
+        expect_refused({sub, "no.bvh", "--bpm", "120", "--novelty-smooth-s", "0.05"}, "--novelty-smooth-s");
+        expect_refused({sub, "no.bvh", "--bpm", "120", "--min-bpm", "80"}, "--min-bpm");
+        expect_accepted({sub, "no.bvh", "--audio", "no.wav", "--min-onset-flux", "1", "--max-bpm", "200"});
+    }
+    expect_refused({"report", "no.bvh", "--segments", "s.json", "--audio", "no.wav", "--min-periodicity", "0.2"},
+                   "--min-periodicity");
+}
+
 TEST(IgnoredFlags, OffsetRangeNeedsAutoOffset) {
     expect_refused({"segment", "no.bvh", "--audio", "no.wav", "--offset-range", "5"}, "--offset-range");
     expect_refused({"batch", "no-dir", "--out", "/nonexistent-choreoseg/out", "--offset-range", "5"}, "--offset-range");
@@ -62,7 +73,15 @@ TEST(IgnoredFlags, TunablesOfAnotherMethodAreRefused) {
                    "--footstep-min-equal-intervals");
     expect_refused({"batch", "no-dir", "--out", "/nonexistent-choreoseg/out", "--method", "beats4", "--repetition-threshold", "0.5"},
                    "--repetition-threshold");
+    // Every okada row of the segmentation table, not a list beside it: the learned decision's too.
+    expect_refused({"segment", "no.bvh", "--audio", "no.wav", "--method", "beats8", "--min-confidence", "0.5"},
+                   "--min-confidence");
+    expect_refused({"segment", "no.bvh", "--audio", "no.wav", "--method", "okada-paper", "--learned-decision", "false"},
+                   "--learned-decision");
+    expect_refused({"plot", "no.bvh", "--audio", "no.wav", "--method", "shiratori", "--boundaries", "8"},
+                   "--boundaries");
     expect_accepted({"segment", "no.bvh", "--audio", "no.wav", "--min-segment-beats", "8"});
+    expect_accepted({"segment", "no.bvh", "--audio", "no.wav", "--min-confidence", "0.5"});
     expect_accepted({"segment", "no.bvh", "--audio", "no.wav", "--method", "footsteps",
                      "--footstep-min-equal-intervals", "3"});
 }

@@ -185,3 +185,21 @@ TEST(InspectCli, DanceWithMelodyWaltzWarnsAboutTheFrameRate) {
     ASSERT_EQ(c.exit_code, 0);
     EXPECT_TRUE(nlohmann::json::parse(c.out)["warnings"].empty());
 }
+
+// inspect reads a take the way segment does (the pipeline's read_take): a take too short to
+// have any motion is refused by both, with the same words.
+TEST(InspectCli, ReadsATakeTheWaySegmentDoes) {
+    TempDir tmp;
+    auto d = bending_dancer();
+    d.frames.conservativeResize(1, d.frames.cols());
+    const auto path = (tmp / "one.bvh").string();
+    {
+        std::ofstream out(path);
+        write_bvh(d, out);
+    }
+    const auto inspected = run_cli({"inspect", path});
+    expect_one_line_error(inspected, path + ": the take has 1 frame(s); its motion needs at least 2");
+    const auto segmented = run_cli({"segment", path, "--bpm", "120"});
+    EXPECT_EQ(segmented.exit_code, 1);
+    EXPECT_EQ(segmented.err.substr(segmented.err.find(": ") + 2), inspected.err.substr(inspected.err.find(": ") + 2));
+}

@@ -41,6 +41,9 @@ TEST(ParameterFlags, OutOfRangeIsAUsageErrorNamingFlagAndRange) {
         {{"segment", "no.bvh", "--bpm", "120", "--repetition-similarity-width", "0"},
          "--repetition-similarity-width: must be greater than 0, got 0"},
         {{"inspect", "no.bvh", "--floor-quantile", "1.5"}, "--floor-quantile: must be 0 to 1, got 1.5"},
+        {{"segment", "no.bvh", "--audio", "no.wav", "--min-onset-flux", "-1"}, "--min-onset-flux: must be 0 to 1000, got -1"},
+        {{"beats", "no.wav", "--novelty-smooth-s", "2"}, "--novelty-smooth-s: must be 0 to 1, got 2"},
+        {{"batch", "no.csv", "--out", "o", "--max-bpm", "5"}, "--max-bpm: must be 10 to 1000, got 5"},
         {{"batch", "no.csv", "--out", "o", "--release-speed-factor", "0.5"},
          "--release-speed-factor: must be 1 to 20, got 0.5"},
     };
@@ -84,4 +87,34 @@ TEST(ParameterFlags, InspectReadsAndEchoesTheSymmetryThreshold) {
     EXPECT_EQ(wide["detectors"]["params"]["theta_dif_threshold_deg"], 180.0);
     EXPECT_FALSE(plain["detectors"]["symmetry"]["candidates"].empty());
     EXPECT_TRUE(wide["detectors"]["symmetry"]["candidates"].empty());
+}
+
+// The tracker's tunables reach segment through their table, change how the song is heard and
+// are echoed under parameters.tracker with the keys `beats` echoes them under.
+TEST(ParameterFlags, SegmentHearsTheSongWithTheTrackerTunablesAndEchoesThem) {
+    const auto sample = choreoseg::test::sample_dir();
+    const std::vector<std::string> base = {"segment", (sample / "dance.bvh").string(), "--audio",
+                                           (sample / "song.wav").string(), "--offset", "0.25", "--format", "json"};
+    const auto plain = param_flags_run(base);
+    auto args = base;
+    // The sample's song is at 120 BPM: a range above it cannot hold its tempo.
+    args.insert(args.end(), {"--min-bpm", "170", "--max-bpm", "250"});
+    const auto fast = param_flags_run(args);
+    const json& t = plain["parameters"]["tracker"];
+    EXPECT_EQ(t["min_bpm"], 50.0);
+    EXPECT_EQ(t["max_bpm"], 250.0);
+    EXPECT_EQ(t["novelty_smooth_s"], 0.02);
+    EXPECT_EQ(t["min_onset_flux"], 1.5);
+    EXPECT_EQ(fast["parameters"]["tracker"]["min_bpm"], 170.0);
+    EXPECT_NEAR(plain["grid"]["tempo"]["bpm"].get<double>(), 120.0, 1.0);
+    EXPECT_GE(fast["grid"]["tempo"]["bpm"].get<double>(), 170.0);
+    // beats echoes the same tunables under the same keys.
+    const auto heard = param_flags_run({"beats", (sample / "song.wav").string(), "--format", "json"});
+    for (const auto& [key, value] : t.items()) EXPECT_EQ(heard["parameters"][key], value) << key;
+}
+
+TEST(ParameterFlags, AHandGridRunEchoesNoTrackerTunables) {
+    ParamFlagsTake in;
+    const auto j = param_flags_run({"segment", in.bvh, "--bpm", "120"});
+    EXPECT_FALSE(j["parameters"].contains("tracker"));
 }

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <string>
 
 #include "fusion_fixtures.h"
 
@@ -239,4 +241,49 @@ TEST(Segment, OffBarMinCuesTwoDropsLoneCuesOffTheBarLinesOnly) {
     p.off_bar_min_cues = 2;
     EXPECT_EQ(test::beat_indices(fusion::segment(d.grid, d.mc, d.tl, Method::Okada, p).boundaries),
               (std::vector<std::size_t>{0, 8, 10, 16, 20, 24, 32}));
+}
+
+namespace {
+// A method that exists only here: a boundary on every third beat, and what it was handed.
+fusion::SegmentParams g_params_seen;
+std::vector<fusion::Candidate> every_third_beat(const fusion::MethodInput& in, fusion::Segmentation&) {
+    g_params_seen = in.params;
+    std::vector<fusion::Candidate> out;
+    for (std::size_t i = 0; i < in.grid.beats.size(); i += 3)
+        out.push_back({in.grid.beats[i], i, {BoundarySource::FourBeats}});
+    return out;
+}
+}  // namespace
+
+// A method is its run function plus its table entry: segment() runs whatever entry it is given,
+// on the paper's values when the entry says so.
+TEST(Segment, RunsTheMethodItsTableEntryNames) {
+    Dance d;
+    const fusion::MethodInfo third{Method::Beats4, "every-third-beat", every_third_beat, false, false, false, false};
+    fusion::SegmentParams p;
+    p.merge_window_beats = 3.0;
+    const auto s = fusion::segment(d.grid, d.mc, d.tl, third, p);
+    ASSERT_FALSE(s.boundaries.empty());
+    for (const auto& b : s.boundaries) {
+        ASSERT_TRUE(b.beat);
+        EXPECT_EQ(*b.beat % 3, 0u) << *b.beat;
+    }
+    EXPECT_DOUBLE_EQ(g_params_seen.merge_window_beats, 3.0);
+    auto paper = third;
+    paper.paper_values = true;
+    fusion::segment(d.grid, d.mc, d.tl, paper, p);
+    EXPECT_DOUBLE_EQ(g_params_seen.merge_window_beats, 0.0) << "the paper merges nothing";
+    EXPECT_FALSE(g_params_seen.learned_decision) << "the paper decides by its rules";
+}
+
+TEST(Method, EveryEntryOfTheTableRunsAndIsNamedOnce) {
+    Dance d;
+    std::set<std::string> names;
+    for (const auto& m : fusion::method_table()) {
+        EXPECT_TRUE(names.insert(m.name).second) << m.name;
+        ASSERT_NE(m.run, nullptr) << m.name;
+        EXPECT_EQ(&fusion::method_info(m.method), &m) << m.name;
+        EXPECT_NO_THROW(fusion::segment(d.grid, d.mc, d.tl, m.method)) << m.name;
+    }
+    EXPECT_EQ(fusion::all_methods().size(), fusion::method_table().size());
 }

@@ -46,6 +46,9 @@ TEST(RunSegmentation, HeardGridOnTheSampleFindsItsBoundaries) {
     ASSERT_TRUE(r.music.audio);
     EXPECT_GT(r.music.audio->duration_s, 30.0);
     EXPECT_FALSE(r.music.novelty.empty());
+    ASSERT_TRUE(r.song);  // what the run heard, for drawing
+    EXPECT_EQ(r.song->novelty, r.music.novelty);
+    EXPECT_TRUE(r.song->envelope.peaks.empty()) << "not asked for";
     EXPECT_DOUBLE_EQ(r.offset_s, generated_take().options.offset_s);
     EXPECT_EQ(r.offset_source, OffsetSource::Given);
     EXPECT_EQ(r.method, fusion::Method::Okada);
@@ -143,6 +146,24 @@ TEST(RunSegmentation, MotionGridIsShiftedOntoTheAudioClockByTheOffset) {
     ASSERT_EQ(out.music.grid.beats.size(), out.dancer.grid.beats.size());
     for (std::size_t i = 0; i < out.music.grid.beats.size(); ++i)
         EXPECT_NEAR(out.music.grid.beats[i], out.dancer.grid.beats[i] + out.offset_s, 1e-12);
+}
+
+// A report segments on the dancer's grid and still draws the song: the run keeps what it
+// heard, with the envelope measured by the same decode.
+TEST(RunSegmentation, KeepsTheHeardSongAndItsEnvelopeWhenSegmentingOnTheMotionGrid) {
+    auto r = request_with_song();
+    r.grid_from = GridChoice::Motion;
+    r.hearing.envelope_step_s = 0.01;
+    const auto out = run_segmentation(r);
+    EXPECT_EQ(out.music.source, GridSource::Motion);
+    ASSERT_TRUE(out.song);
+    EXPECT_FALSE(out.song->novelty.empty());
+    EXPECT_GT(out.song->novelty_rate_hz, 0.0);
+    const auto& env = out.song->envelope;
+    const double rate = out.song->info.sample_rate;
+    EXPECT_DOUBLE_EQ(env.step_s, std::round(rate * 0.01) / rate);
+    EXPECT_NEAR(static_cast<double>(env.peaks.size()) * env.step_s, out.song->info.duration_s, env.step_s);
+    EXPECT_GT(*std::max_element(env.peaks.begin(), env.peaks.end()), 0.1f) << "the drums are loud";
 }
 
 TEST(RunSegmentation, OkadaPaperRecordsThePapersParameters) {

@@ -11,6 +11,7 @@
 #include "choreoseg/detector_params_cli.h"
 #include "choreoseg/parameters_page.h"
 #include "choreoseg/segment_params_cli.h"
+#include "choreoseg/tracker_params_cli.h"
 #include "support/test_support.h"
 
 namespace {
@@ -58,7 +59,8 @@ TEST(ParametersPage, EveryRowNamesAFlagOnceWithItsDefaultInRange) {
     std::set<std::string> flags;
     expect_table_consistent(choreoseg::cli::segment_param_table(), flags);
     expect_table_consistent(choreoseg::cli::detector_param_table(), flags);
-    EXPECT_GT(flags.size(), 30u);
+    expect_table_consistent(choreoseg::cli::tracker_param_table(), flags);
+    EXPECT_GT(flags.size(), 40u);
 }
 
 TEST(ParametersPage, ListsEveryFlagWithItsDefault) {
@@ -67,5 +69,10 @@ TEST(ParametersPage, ListsEveryFlagWithItsDefault) {
               std::string::npos);
     EXPECT_NE(page.find("| `--snap-window-beats` | `snap_window_beats` | beats | 0 to 0.5 | 0.25 |"), std::string::npos);
     EXPECT_NE(page.find("| `--learned-decision` | `learned_decision` | switch | true or false | true |"),
+              std::string::npos);
+    // The beat tracker's tunables, with the defaults of audio::AnalysisOptions.
+    EXPECT_NE(page.find("| `--min-bpm` | `min_bpm` | BPM | 10 to 1000 | 50 |"), std::string::npos);
+    EXPECT_NE(page.find("| `--min-onset-flux` | `min_onset_flux` | nepers | 0 to 1000 | 1.5 |"), std::string::npos);
+    EXPECT_NE(page.find("| `--tempo-prior-width-octaves` | `tempo_prior_width_octaves` | octaves | 0.05 to 10 | 0.9 |"),
               std::string::npos);
 }

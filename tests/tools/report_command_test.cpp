@@ -230,6 +230,27 @@ TEST_F(ReportOnTheSample, LinksTheSongRelativeToThePageAndDrawsItsEnvelope) {
     EXPECT_NEAR(j["duration_s"].get<double>(), 34.5, 0.05);
 }
 
+// The run heard the song once; the page draws that hearing. aubio's tracker has no onset
+// novelty, so an aubio run draws the envelope alone (no other tracker is run to fill the lane).
+TEST_F(ReportOnTheSample, DrawsTheNoveltyOfTheTrackerThatHeardTheSong) {
+    ASSERT_EQ(run_command({"report", (sample / "dance.bvh").string(), "--audio", (sample / "song.wav").string(),
+                           "--offset", "0.25", "--tracker", "aubio", "-o", (dir / "p.html").string()}), 0);
+    const auto j = page_data(dir / "p.html");
+    ASSERT_TRUE(j["envelope"].is_object());
+    EXPECT_NEAR(j["envelope"]["count"].get<double>() * j["envelope"]["step_s"].get<double>(), 34.5, 0.011);
+    EXPECT_TRUE(j["novelty"].is_null());
+}
+
+// --grid-from motion segments on the dancer's grid; the song it heard is still drawn.
+TEST_F(ReportOnTheSample, DrawsTheSongWhenSegmentingOnTheMotionGrid) {
+    ASSERT_EQ(run_command({"report", (sample / "dance.bvh").string(), "--audio", (sample / "song.wav").string(),
+                           "--offset", "0.25", "--grid-from", "motion", "-o", (dir / "p.html").string()}), 0);
+    const auto j = page_data(dir / "p.html");
+    EXPECT_TRUE(j["envelope"].is_object());
+    EXPECT_TRUE(j["novelty"].is_object());
+    EXPECT_NEAR(j["duration_s"].get<double>(), 34.5, 0.05);
+}
+
 TEST_F(ReportOnTheSample, EmbedsTheSongWhenAsked) {
     ASSERT_EQ(run_command({"report", (sample / "dance.bvh").string(), "--audio", (sample / "song.wav").string(),
                            "--offset", "0.25", "--embed-audio", "-o", (dir / "p.html").string()}), 0);
@@ -250,6 +271,24 @@ TEST(ReportOnPerfume, A70SecondTakeGivesAPageUnderFiveMegabytes) {
     const auto j = page_data(dir / "p.html");
     EXPECT_EQ(j["skeleton"]["frames"].get<int>(), 2820);
     std::cerr << "aachan.bvh report: " << bytes << " bytes\n";
+}
+
+// Without a run of its own, --segments reads and searches the take the way segment does:
+// the detector settings given reach the lanes.
+TEST_F(ReportCommand, ASegmentJsonPageDetectsWithTheDetectorFlagsGiven) {
+    ASSERT_EQ(run_command({"segment", bvh(), "--bpm", "120", "--first-beat", "0.5", "-o", (dir / "seg.json").string()}), 0);
+    const auto runs_with = [&](const std::vector<std::string>& extra) {
+        std::vector<std::string> args = {"report", bvh(), "--segments", (dir / "seg.json").string(), "-o",
+                                         (dir / "p.html").string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        EXPECT_EQ(run_command(args), 0);
+        return page_data(dir / "p.html");
+    };
+    const auto plain = runs_with({});
+    ASSERT_FALSE(plain["symmetric_runs"].empty()) << "the arms mirror each other for the first 6 s";
+    const auto strict = runs_with({"--symmetry-threshold-deg", "0"});
+    EXPECT_DOUBLE_EQ(strict["symmetry_threshold_deg"].get<double>(), 0.0);
+    EXPECT_TRUE(strict["symmetric_runs"].empty()) << "no two elbows agree to within 0 degrees";
 }
 
 TEST_F(ReportCommand, ASegmentJsonWithANegativeFrameIsRefused) {

@@ -7,6 +7,7 @@
 #include "choreoseg/pipeline/trackers.h"
 #include "grid_json.h"
 #include "json_rounding.h"
+#include "tracker_params_cli.h"
 
 namespace choreoseg::cli::batch {
 
@@ -15,9 +16,10 @@ ItemKind beats_kind(const KindOptions& options) {
     k.result_suffix = ".beats.json";
     k.parameters = {{"bpm_tolerance_pct", options.bpm_tolerance_pct},
                     {"tracker", options.tracker},
+                    {"tracker_params", tracker_params_json(options.hearing)},
                     {"default_meter", options.meter ? nlohmann::json(*options.meter) : nlohmann::json(nullptr)}};
     k.run = [options](const BatchItem& item, const std::atomic<bool>&) {
-        pipeline::GridFromAudio spec{item.audio, {}};
+        pipeline::GridFromAudio spec{item.audio, options.hearing};
         spec.analysis.bpm = item.bpm;
         spec.analysis.meter = item.meter ? item.meter : options.meter;
         spec.analysis.tracker = pipeline::parse_tracker(options.tracker).value_or(audio::Tracker::Choreoseg);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "choreoseg/batch_item.h"
+#include "choreoseg/audio/analyze.h"
 #include "choreoseg/batch_manifest.h"
 #include "choreoseg/fusion/segment_params.h"
 #include "choreoseg/motion/detectors.h"
@@ -24,6 +25,7 @@ struct KindOptions {
     std::optional<double> fps;          // as `segment --fps`: overrides every take's frame rate
     std::vector<std::string> joints;    // as `segment --joint ROLE=NAME`
     std::string tracker = "choreoseg";  // as `segment --tracker`
+    audio::AnalysisOptions hearing;     // as `segment`'s tracker tunables (--min-bpm, ...)
     std::optional<int> meter;           // beats per bar for rows without a meter column
     std::string clips_dir;              // as `segment --clips`, one folder per item: DIR/<id>/
 };

@@ -14,6 +14,7 @@
 #include "segment_clips.h"
 #include "detector_params_cli.h"
 #include "segment_params_cli.h"
+#include "tracker_params_cli.h"
 #include "choreoseg/pipeline/run_segmentation.h"
 #include "choreoseg/pipeline/trackers.h"
 #include "json_rounding.h"
@@ -61,6 +62,7 @@ ItemResult run_segment(const BatchItem& item, const KindOptions& options) {
     request.method = *fusion::parse_method(options.method);  // checked by segments_kind
     request.params = options.params;
     request.detectors = options.detectors;
+    request.hearing = options.hearing;
     std::vector<std::string> warnings;
     request.on_warning = [&warnings](const std::string& w) { warnings.push_back(w); };
     const pipeline::SegmentResult run = pipeline::run_segmentation(request);
@@ -94,6 +96,7 @@ ItemKind segments_kind(const KindOptions& options) {
                     {"fps", options.fps ? nlohmann::json(*options.fps) : nlohmann::json(nullptr)},
                     {"joints", options.joints},
                     {"tracker", options.tracker},
+                    {"tracker_params", tracker_params_json(options.hearing)},
                     {"default_meter", options.meter ? nlohmann::json(*options.meter) : nlohmann::json(nullptr)},
                     {"clips_dir", options.clips_dir}};
     k.run = [options](const BatchItem& item, const std::atomic<bool>&) { return run_segment(item, options); };

@@ -11,6 +11,7 @@
 #include "choreoseg/pipeline/trackers.h"
 #include "detector_params_cli.h"
 #include "segment_params_cli.h"
+#include "tracker_params_cli.h"
 #include "segment_request_cli.h"
 #include "number_checks.h"
 
@@ -51,6 +52,7 @@ void add_batch_command(CLI::App& app, CommandRunner& selected) {
     cmd->add_option("--joint", kind->joints, "Segment mode: name a body role's joint, ROLE=NAME; repeatable");
     cmd->add_option("--clips", kind->clips_dir,
                     "Segment mode: each item's segments as clips in DIR/<id>/ (as `segment --clips`)");
+    add_tracker_param_options(cmd, kind->hearing);
     add_segment_param_options(cmd, kind->params);
     add_detector_param_options(cmd, kind->detectors);
     cmd->add_option("--bpm-tolerance", kind->bpm_tolerance_pct,

@@ -14,6 +14,8 @@
 #include "number_checks.h"
 #include "json_rounding.h"
 #include "text_format.h"
+#include "tracker_params_cli.h"
+#include "choreoseg/motion/mocap_formats.h"
 #include "choreoseg/motion/motion_beat_grid.h"
 #include "motion_grid_json.h"
 #include "choreoseg/pipeline/grid_for.h"
@@ -30,30 +32,22 @@ struct BeatsOptions {
     std::string tracker = "choreoseg";
     std::string beat_model;  // --tracker net: weights file instead of the shipped ones
     std::string tempo_model;  // tempo-level weights file instead of the shipped ones
-    // Unset: the song's range (audio::AnalysisOptions) or the dancer's (motion::MotionGridParams).
-    std::optional<double> min_bpm, max_bpm;
+    // The tracker's tempo range and tunables (tracker_params_cli.h). The range's defaults are
+    // the song's; --mocap takes the dancer's (motion::MotionGridParams) unless they are given.
+    audio::AnalysisOptions hearing;
+    bool min_bpm_given = false, max_bpm_given = false;
     std::optional<double> bpm, check_bpm, first_downbeat;
     std::optional<int> meter;
     double bpm_tolerance_pct = 2.0;  // a manual BPM within 2% of the heard one agrees
     pipeline::MocapSource mocap;     // --mocap: the grid from the dancer instead of the song
     motion::MotionGridParams motion;  // --tempo-prior, --tempo-prior-width
-    audio::TrackerTunables tunables;
 };
 
 // The settings that shaped this grid, so a result can be reproduced (and the accuracy
 // script's cross-validation can tell its cached runs apart).
 nlohmann::json parameters_json(const BeatsOptions& o) {
-    nlohmann::json j;
-    const audio::AnalysisOptions song;
-    j["min_bpm"] = o.min_bpm.value_or(song.min_bpm);
-    j["max_bpm"] = o.max_bpm.value_or(song.max_bpm);
+    nlohmann::json j = tracker_params_json(o.hearing);
     j["bpm"] = o.bpm ? nlohmann::json(*o.bpm) : nlohmann::json(nullptr);
-    j["novelty_smooth_s"] = o.tunables.novelty_smooth_s;
-    j["tempo_prior_center_bpm"] = o.tunables.tempo_prior_center_bpm;
-    j["tempo_prior_width_octaves"] = o.tunables.tempo_prior_width_octaves;
-    j["min_periodicity"] = o.tunables.min_periodicity;
-    j["min_onset_flux"] = o.tunables.min_onset_flux;
-    j["min_flux_peakiness"] = o.tunables.min_flux_peakiness;
     return j;
 }
 
@@ -95,12 +89,12 @@ int run_motion_beats(const BeatsOptions& o) {
     if (!o.song.empty()) throw CLI::ValidationError("--mocap", "give a song or --mocap, not both");
     if (o.bpm) throw CLI::ValidationError("--bpm", "not available with --mocap (use --min-bpm/--max-bpm)");
     if (o.tracker != "choreoseg") throw CLI::ValidationError("--tracker", "not available with --mocap");
-    if (o.min_bpm.value_or(o.motion.min_bpm) >= o.max_bpm.value_or(o.motion.max_bpm))
-        throw CLI::ValidationError("--min-bpm", "must be below --max-bpm");
+    motion::MotionGridParams params = o.motion;
+    if (o.min_bpm_given) params.min_bpm = o.hearing.min_bpm;
+    if (o.max_bpm_given) params.max_bpm = o.hearing.max_bpm;
+    if (params.min_bpm >= params.max_bpm) throw CLI::ValidationError("--min-bpm", "must be below --max-bpm");
     const auto t = pipeline::read_take(o.mocap);
-    pipeline::GridFromMotion spec{&t.take.motion, &t.body_map, &t.features, o.motion, o.first_downbeat};
-    spec.params.min_bpm = o.min_bpm.value_or(spec.params.min_bpm);
-    spec.params.max_bpm = o.max_bpm.value_or(spec.params.max_bpm);
+    pipeline::GridFromMotion spec{&t.take.motion, &t.body_map, &t.features, params, o.first_downbeat};
     spec.params.meter = o.meter;
     const auto seen = pipeline::grid_for(spec);
     const motion::MotionGrid& mg = *seen.motion;
@@ -132,9 +126,7 @@ int run_beats(const BeatsOptions& o) {
     if (!o.mocap.path.empty()) return run_motion_beats(o);
     if (o.song.empty()) throw CLI::ValidationError("song", "give a song (or --mocap TAKE)");
     require_readable_file(o.song);
-    audio::AnalysisOptions ao;
-    ao.min_bpm = o.min_bpm.value_or(ao.min_bpm);
-    ao.max_bpm = o.max_bpm.value_or(ao.max_bpm);
+    audio::AnalysisOptions ao = o.hearing;
     ao.bpm = o.bpm;
     ao.meter = o.meter;
     ao.first_downbeat_s = o.first_downbeat;
@@ -143,7 +135,6 @@ int run_beats(const BeatsOptions& o) {
     ao.tempo_model = o.tempo_model;
     if (!o.beat_model.empty() && o.tracker != "net")
         throw CLI::ValidationError("--beat-model", "needs --tracker net");
-    ao.tunables = o.tunables;
     if (ao.min_bpm >= ao.max_bpm) throw CLI::ValidationError("--min-bpm", "must be below --max-bpm");
     const auto a = pipeline::grid_for(pipeline::GridFromAudio{o.song, ao});
     for (const auto& w : a.warnings) std::cerr << "choreoseg beats: " << w << "\n";
@@ -199,7 +190,7 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
         app.add_subcommand("beats", "Estimate tempo, beats, downbeats and 8-counts of a song");
     cmd->add_option("song", opts->song, "Audio file (WAV, FLAC, OGG, MP3)");
     cmd->add_option("--mocap", opts->mocap.path,
-                    "The grid from a dancer instead of a song: mocap file (BVH, Dance-with-Melody JSON)");
+                    "The grid from a dancer instead of a song: mocap file (" + motion::mocap_format_descriptions() + ")");
     cmd->add_option("--fps", opts->mocap.fps, "With --mocap: override the take's frame rate")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--tempo-prior", opts->motion.prior_center_bpm,
@@ -223,10 +214,6 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
     cmd->add_option("--tempo-model", opts->tempo_model,
                     "Tempo-level (octave, 3:2) weights file to use instead of the shipped ones "
                     "(tools/train/fit_tempo_level.py)");
-    cmd->add_option("--min-bpm", opts->min_bpm, "Slowest tempo considered (default 50 for a song, 60 for --mocap)")
-        ->check(number_in(10.0, 1000.0));
-    cmd->add_option("--max-bpm", opts->max_bpm, "Fastest tempo considered (default 250 for a song, 200 for --mocap)")
-        ->check(number_in(10.0, 1000.0));
     cmd->add_option("--bpm", opts->bpm, "Track beats with the tempo held near this BPM")
         ->check(number_in(10.0, 1000.0));
     cmd->add_option("--check-bpm", opts->check_bpm,
@@ -241,27 +228,18 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
     cmd->add_option("--first-downbeat", opts->first_downbeat,
                     "Time (s) of a downbeat that starts an 8-count")
         ->check(non_negative_number());
-    auto& t = opts->tunables;
-    cmd->add_option("--novelty-smooth-s", t.novelty_smooth_s,
-                    "Smoothing of the onset curve in seconds (standard deviation; 0 none)")
-        ->check(number_in(0.0, 1.0));
-    cmd->add_option("--tempo-prior-center-bpm", t.tempo_prior_center_bpm,
-                    "Centre of the tempo prior (default " +
-                        std::to_string(static_cast<int>(t.tempo_prior_center_bpm)) + ")")
-        ->check(number_in(10.0, 1000.0));
-    cmd->add_option("--tempo-prior-width-octaves", t.tempo_prior_width_octaves,
-                    "Width (standard deviation) of the tempo prior in octaves")
-        ->check(number_in(0.05, 10.0));
-    cmd->add_option("--min-periodicity", t.min_periodicity,
-                    "No beat below this onset periodicity (-1..1; -1 never)")
-        ->check(number_in(-1.0, 0.99));
-    cmd->add_option("--min-onset-flux", t.min_onset_flux,
-                    "No beat below this onset spectral flux (a held sound; 0 never)")
-        ->check(number_in(0.0, 1000.0));
-    cmd->add_option("--min-flux-peakiness", t.min_flux_peakiness,
-                    "No beat when flux peaks are under this x its median (noise; 0 never)")
-        ->check(number_in(0.0, 1000.0));
-    cmd->callback([opts, &selected] { selected = [opts] { return run_beats(*opts); }; });
+    add_tracker_param_options(cmd, opts->hearing);
+    // The dancer's tempo range differs from the song's: say so beside the song's default.
+    const motion::MotionGridParams dancer;
+    for (const auto& [flag, bpm] : {std::pair{"--min-bpm", dancer.min_bpm}, std::pair{"--max-bpm", dancer.max_bpm}}) {
+        CLI::Option* o = cmd->get_option(flag);
+        o->description(o->get_description() + " (with --mocap default " + shortest_number_text(bpm) + ")");
+    }
+    cmd->callback([opts, cmd, &selected] {
+        opts->min_bpm_given = cmd->count("--min-bpm") > 0;
+        opts->max_bpm_given = cmd->count("--max-bpm") > 0;
+        selected = [opts] { return run_beats(*opts); };
+    });
 }
 
 }  // namespace choreoseg::cli

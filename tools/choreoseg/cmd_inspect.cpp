@@ -10,9 +10,9 @@
 #include "choreoseg/commands.h"
 #include "choreoseg/motion/body_map.h"
 #include "choreoseg/motion/detectors.h"
-#include "choreoseg/motion/load.h"
 #include "choreoseg/motion/mocap_formats.h"
 #include "choreoseg/motion/plausibility.h"
+#include "choreoseg/pipeline/run_segmentation.h"
 #include "detector_params_cli.h"
 #include "number_checks.h"
 #include "json_rounding.h"
@@ -26,13 +26,9 @@ namespace mo = choreoseg::motion;
 using nlohmann::ordered_json;
 
 struct InspectOptions {
-    std::string mocap;
+    pipeline::MocapSource mocap;  // read the way every command reads a take
     std::string output;
     std::string format;  // empty: text on a terminal, json otherwise
-    std::string mocap_format = "auto";
-    std::optional<double> fps;
-    std::vector<std::string> joints;
-    std::string profile;
     mo::DetectorParams detectors;
 };
 
@@ -57,27 +53,14 @@ ordered_json gaps_json(const mo::Motion& m, const std::vector<std::size_t>& gap_
 }
 
 ordered_json inspect(const InspectOptions& o) {
-    mo::BodyMapOverrides overrides;
-    if (!o.profile.empty()) overrides = mo::read_body_profile(o.profile);
-    for (const auto& spec : o.joints) {
-        try {
-            mo::add_joint_override(overrides, spec);
-        } catch (const std::invalid_argument& e) {
-            throw CLI::ValidationError("--joint", e.what());
-        }
-    }
-    const mo::LoadedMocap in = mo::load_mocap(o.mocap, o.mocap_format, o.fps);
+    const pipeline::DetectedTake take = pipeline::detect_take(o.mocap, o.detectors);
+    const mo::LoadedMocap& in = take.read.take;
     const mo::Motion& m = in.motion;
-    mo::BodyMap map;
-    try {
-        map = mo::resolve_body_map(m, overrides);
-    } catch (const mo::BodyMapError& e) {
-        throw InputError(o.mocap + ": " + e.what());
-    }
-    const mo::DetectorParams& params = o.detectors;
-    const mo::MotionFeatures features = mo::compute_features(m, map, params.features);
-    const mo::MotionCandidates c = mo::detect_candidates(features, map, params);
-    const mo::SymmetryAnalysis sym = mo::analyse_symmetry(features, params);
+    const mo::BodyMap& map = take.read.body_map;
+    const mo::DetectorParams& params = take.detectors;
+    const mo::MotionFeatures& features = take.read.features;
+    const mo::MotionCandidates& c = take.candidates;
+    const mo::SymmetryAnalysis& sym = take.symmetry;
 
     ordered_json body = ordered_json::object(), found_by = ordered_json::object();
     for (std::size_t r = 0; r < mo::kRoleCount; ++r) {
@@ -132,20 +115,19 @@ ordered_json inspect(const InspectOptions& o) {
 void add_inspect_command(CLI::App& app, CommandRunner& selected) {
     auto opts = std::make_shared<InspectOptions>();
     auto* cmd = app.add_subcommand("inspect", "Show a mocap file's skeleton, body map and detector candidates");
-    cmd->add_option("mocap", opts->mocap, "Mocap file (" + mo::mocap_format_descriptions() + ")")->required();
+    cmd->add_option("mocap", opts->mocap.path, "Mocap file (" + mo::mocap_format_descriptions() + ")")->required();
     cmd->add_option("-o,--output", opts->output, "Write the result here instead of stdout");
     cmd->add_option("--format", opts->format, "json or text (a summary); default text on a terminal, json otherwise")
         ->check(CLI::IsMember({"json", "text"}));
-    cmd->add_option("--mocap-format", opts->mocap_format, "Input format: " + mo::mocap_format_help())
+    cmd->add_option("--mocap-format", opts->mocap.format, "Input format: " + mo::mocap_format_help())
         ->check(CLI::IsMember(mo::mocap_format_choices()));
-    cmd->add_option("--fps", opts->fps, "Frame rate to use instead of the file's")->check(positive_number());
-    cmd->add_option("--joint", opts->joints, "Name a body role's joint: ROLE=JOINT (e.g. left_elbow=LeftForeArm)");
-    cmd->add_option("--profile", opts->profile,
+    cmd->add_option("--fps", opts->mocap.fps, "Frame rate to use instead of the file's")->check(positive_number());
+    cmd->add_option("--joint", opts->mocap.joints, "Name a body role's joint: ROLE=JOINT (e.g. left_elbow=LeftForeArm)");
+    cmd->add_option("--profile", opts->mocap.body_profile,
                     "JSON body profile {\"left_elbow\": \"NAME\", ...}, or the built-in dance-with-melody-23");
     add_detector_param_options(cmd, opts->detectors);
     cmd->callback([opts, &selected] {
         selected = [opts] {
-            require_readable_file(opts->mocap);
             const std::string format = opts->format.empty() ? default_format(opts->output) : opts->format;
             const nlohmann::json result = rounded_for_output(inspect(*opts));
             write_output(opts->output, format == "text" ? inspect_text(result) : result.dump(2) + "\n");

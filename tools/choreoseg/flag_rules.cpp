@@ -2,24 +2,18 @@
 #include "flag_rules.h"
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "choreoseg/fusion/method.h"
+#include "segment_params_cli.h"
+#include "tracker_params_cli.h"
 
 namespace choreoseg::cli {
 
 namespace {
 
-// Tunables of our additions to the paper (fusion::MethodInfo::okada_additions).
-constexpr std::array kOkadaOnly = {
-    "--min-segment-beats",     "--merge-window-beats",         "--downbeat-window-beats",
-    "--drop-unsnapped-footsteps", "--min-cues",                "--off-bar-min-cues",
-    "--repetition-threshold",  "--repetition-gates-cues",      "--repetition-similarity-width",
-    "--repetition-min-lag-beats", "--repetition-samples-per-beat"};
-// The footstep rule's tunables (fusion::MethodInfo::footstep_rule).
-constexpr std::array kFootstepRule = {"--footstep-interval-tolerance-beats", "--footstep-min-equal-intervals",
-                                      "--footstep-stretch-includes-first-step"};
 // What builds or hears the beat grid and aligns the clocks: nothing to do when the
 // segmentation is read from a file.
 constexpr std::array kGridAndClock = {"--grid", "--bpm", "--first-beat", "--first-downbeat",
@@ -57,10 +51,14 @@ std::string methods_where(bool fusion::MethodInfo::*what) {
     throw CLI::ValidationError(flag, why);
 }
 
-template <std::size_t N>
-void refuse_any(const CLI::App& cmd, const std::array<const char*, N>& flags, const std::string& why) {
-    for (const char* f : flags)
-        if (given(cmd, f)) refuse(f, why);
+// Refuses any flag of `table`'s rows (those `reader` reads, or all of them) that was given.
+template <class Params>
+void refuse_rows(const CLI::App& cmd, const ParamTable<Params>& table, const std::string& why,
+                 std::optional<int> reader = std::nullopt) {
+    for (const auto& row : table.rows) {
+        const std::string flag = std::string("--") + row.flag;
+        if ((!reader || row.reader == *reader) && given(cmd, flag)) refuse(flag, why);
+    }
 }
 
 void grid_rules(const CLI::App& cmd) {
@@ -74,6 +72,7 @@ void grid_rules(const CLI::App& cmd) {
         if (given(cmd, "--meter")) refuse("--meter", "the --grid file already fixes the bars");
     }
     if (given(cmd, "--tracker") && !audio) refuse("--tracker", "chooses how --audio is heard; no --audio given");
+    if (!audio) refuse_rows(cmd, tracker_param_table(), "tunes how --audio is heard; no --audio given");
 }
 
 void segmentation_rules(const CLI::App& cmd) {
@@ -83,15 +82,18 @@ void segmentation_rules(const CLI::App& cmd) {
     const auto m = fusion::parse_method(method);
     if (!m) return;  // --method's own check refuses it
     const auto& info = fusion::method_info(*m);
-    if (!info.okada_additions)
-        refuse_any(cmd, kOkadaOnly,
-                   "tunes --method " + methods_where(&fusion::MethodInfo::okada_additions) + " only; --method " +
-                       method + " does not read it");
-    if (!info.footstep_rule)
-        refuse_any(cmd, kFootstepRule,
-                   "tunes the footstep rule of " + methods_where(&fusion::MethodInfo::footstep_rule) + " only");
-    if (!info.snaps && given(cmd, "--snap-window-beats"))
-        refuse("--snap-window-beats", "--method " + method + " cuts on the beat grid alone; nothing is snapped");
+    if (!method_reads(info, kOkadaAdditions))
+        refuse_rows(cmd, segment_param_table(),
+                    "tunes --method " + methods_where(&fusion::MethodInfo::okada_additions) + " only; --method " +
+                        method + " does not read it",
+                    kOkadaAdditions);
+    if (!method_reads(info, kFootstepRuleMethods))
+        refuse_rows(cmd, segment_param_table(),
+                    "tunes the footstep rule of " + methods_where(&fusion::MethodInfo::footstep_rule) + " only",
+                    kFootstepRuleMethods);
+    if (!method_reads(info, kSnappingMethods))
+        refuse_rows(cmd, segment_param_table(), "--method " + method + " cuts on the beat grid alone; nothing is snapped",
+                    kSnappingMethods);
 }
 
 void segment_rules(const CLI::App& cmd) {
@@ -109,9 +111,8 @@ void report_rules(const CLI::App& cmd) {
         for (const char* f : kGridAndClock)
             if (given(cmd, f)) refuse(f, why);
         if (given(cmd, "--method")) refuse("--method", why);
-        refuse_any(cmd, kOkadaOnly, why);
-        refuse_any(cmd, kFootstepRule, why);
-        if (given(cmd, "--snap-window-beats")) refuse("--snap-window-beats", why);
+        refuse_rows(cmd, segment_param_table(), why);
+        refuse_rows(cmd, tracker_param_table(), why);
         return;
     }
     segment_rules(cmd);
@@ -131,11 +132,10 @@ void batch_rules(const CLI::App& cmd) {
     }
     if (given(cmd, "--beats-only")) {
         const std::string why = "--beats-only computes beat grids; segmentation settings do not apply";
-        for (const char* f : {"--method", "--auto-offset", "--offset-range", "--tolerance-beats", "--snap-window-beats",
-                              "--fps", "--joint", "--clips"})
+        for (const char* f : {"--method", "--auto-offset", "--offset-range", "--tolerance-beats", "--fps", "--joint",
+                              "--clips"})
             if (given(cmd, f)) refuse(f, why);
-        refuse_any(cmd, kOkadaOnly, why);
-        refuse_any(cmd, kFootstepRule, why);
+        refuse_rows(cmd, segment_param_table(), why);
         return;
     }
     segmentation_rules(cmd);

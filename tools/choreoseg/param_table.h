@@ -37,6 +37,9 @@ struct ParamRow {
     ParamField (*field)(Params&);
     ParamRange range;
     const char* reason;  // one line: what it does and why it has its default
+    // Which part of the algorithm reads it, where the table's users do not all read every row
+    // (segment_params_cli.h: SegmentParamReader); 0: every user.
+    int reader = 0;
 };
 
 // One algorithm's rows, under the heading its reference section gets.

@@ -3,6 +3,7 @@
 
 #include "detector_params_cli.h"
 #include "segment_params_cli.h"
+#include "tracker_params_cli.h"
 
 namespace choreoseg::cli {
 
@@ -19,6 +20,8 @@ std::string parameters_markdown() {
     out += param_markdown(segment_param_table());
     out += "\n";
     out += param_markdown(detector_param_table());
+    out += "\n";
+    out += param_markdown(tracker_param_table());
     return out;
 }
 

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The soundtrack as the report draws it: a peak envelope (read here with libsndfile, only
-// for drawing) and the onset novelty the audio module's beat tracker works from.
+// The soundtrack as the report draws it: the peak envelope and the onset novelty the beat
+// tracker worked from, both measured by the one decode that heard the song.
 #pragma once
 
 #include <string>
 
+#include "choreoseg/pipeline/segment_result.h"
 #include "choreoseg/report_data.h"
 
 namespace choreoseg::report {
@@ -19,11 +20,14 @@ struct AudioTrack {
     SampledSeries novelty;   // scaled to 0..1
 };
 
-// Throws InputError naming the file when it cannot be decoded.
-AudioTrack read_audio_track(const std::string& path);
-// The same, with the novelty the beat tracker already computed for this file (rate_hz
-// frames per second), so the soundtrack is analysed once.
-AudioTrack read_audio_track(const std::string& path, const std::vector<float>& novelty, double rate_hz);
+// The song a segmentation run heard (asked for with hearing.envelope_step_s =
+// kEnvelopeStep_s), scaled for drawing; nothing is decoded again.
+AudioTrack audio_track(const pipeline::HeardSong& song);
+
+// Hears `path` once (the pipeline's default tracker, as `beats` does) for a page that has no
+// run of its own (report --segments). Throws InputError naming the file when it cannot be
+// decoded.
+AudioTrack hear_audio_track(const std::string& path);
 
 // The file as a data: URI (for --embed-audio), its MIME type from the extension.
 std::string audio_data_uri(const std::string& path);

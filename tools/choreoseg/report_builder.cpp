@@ -127,14 +127,6 @@ std::vector<float> y_up_positions(const motion::Motion& m, const motion::BodyMap
     return out;
 }
 
-void fill_from_motion(ReportData& d, const motion::Motion& m, const motion::BodyMap& map,
-                      const motion::DetectorParams& params) {
-    const auto features = motion::compute_features(m, map, params.features);
-    const auto candidates = motion::detect_candidates(features, map, params);
-    const auto symmetry = motion::analyse_symmetry(features, params);
-    fill_from_motion(d, m, map, DetectedMotion{features, candidates, symmetry, params.symmetry.theta_dif_threshold_deg});
-}
-
 void fill_from_motion(ReportData& d, const motion::Motion& m, const motion::BodyMap& map, const DetectedMotion& detected) {
     Skeleton& sk = d.skeleton;
     sk.joint_names = m.joint_names;

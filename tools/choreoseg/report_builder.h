@@ -28,19 +28,16 @@ void fill_from_segmentation(ReportData& d, const nlohmann::json& segment_json, c
 // is computed again).
 void fill_from_result(ReportData& d, const pipeline::SegmentResult& result);
 
-// The skeleton (turned Y-up), the elbow-angle difference with its threshold and symmetric
-// runs, and the feet's contacts and touch-downs, all on the audio clock (uses d.offset_s).
-void fill_from_motion(ReportData& d, const motion::Motion& motion, const motion::BodyMap& map,
-                      const motion::DetectorParams& params = {});
-
-// The same lanes from features, candidates and symmetry runs already found (with the
-// symmetry threshold they were found with).
+// What the detectors found in the take (pipeline::detect_take or a run), with the symmetry
+// threshold they were found with.
 struct DetectedMotion {
     const motion::MotionFeatures& features;
     const motion::MotionCandidates& candidates;
     const motion::SymmetryAnalysis& symmetry;
     double symmetry_threshold_deg;
 };
+// The skeleton (turned Y-up), the elbow-angle difference with its threshold and symmetric
+// runs, and the feet's contacts and touch-downs, all on the audio clock (uses d.offset_s).
 void fill_from_motion(ReportData& d, const motion::Motion& motion, const motion::BodyMap& map,
                       const DetectedMotion& detected);
 

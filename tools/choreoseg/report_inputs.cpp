@@ -57,28 +57,27 @@ ReportData gather_report_data(const ReportInputs& in) {
 
     ReportData d;
     d.title = in.title.empty() ? default_title(in.mocap()) : in.title;
-    std::optional<pipeline::SegmentResult> run;
     if (in.segments_file.empty()) {
-        run = pipeline::run_segmentation(in.segment.to_request());
-        fill_from_result(d, *run);
-        fill_from_motion(d, run->take.motion, run->body_map,
-                         DetectedMotion{run->features, run->candidates, run->symmetry,
-                                        run->detectors.symmetry.theta_dif_threshold_deg});
+        auto request = in.segment.to_request();
+        request.hearing.envelope_step_s = kEnvelopeStep_s;
+        const auto run = pipeline::run_segmentation(request);
+        fill_from_result(d, run);
+        fill_from_motion(d, run.take.motion, run.body_map,
+                         DetectedMotion{run.features, run.candidates, run.symmetry,
+                                        run.detectors.symmetry.theta_dif_threshold_deg});
+        // The run heard the song once; its envelope and novelty are drawn, nothing is decoded again.
+        if (run.song) fill_from_audio(d, audio_track(*run.song));
     } else {
         fill_from_segmentation(d, pipeline::read_json_document(in.segments_file), in.segments_file);
-        // A segment JSON holds no motion: read the take the way segment did, so the lanes show
-        // what it detected.
-        const auto& source = in.segment.request.mocap;
-        const auto mocap = pipeline::load_take(source);
-        fill_from_motion(d, mocap.motion, pipeline::resolve_take_body_map(source, mocap.motion));
+        // A segment JSON holds no motion: the take is read and searched the way segment does,
+        // with the detector settings given here, so the lanes show what it detected.
+        const auto& r = in.segment.request;
+        const auto take = pipeline::detect_take(r.mocap, r.detectors);
+        fill_from_motion(d, take.read.take.motion, take.read.body_map,
+                         DetectedMotion{take.read.features, take.candidates, take.symmetry,
+                                        take.detectors.symmetry.theta_dif_threshold_deg});
+        if (!in.audio().empty()) fill_from_audio(d, hear_audio_track(in.audio()));
     }
-    if (!in.audio().empty()) {
-        // The segmentation already heard this file: its novelty is reused, not recomputed.
-        const bool heard = run && !run->music.novelty.empty();
-        fill_from_audio(d, heard ? read_audio_track(in.audio(), run->music.novelty, run->music.novelty_rate_hz)
-                                 : read_audio_track(in.audio()));
-    }
-
     if (!in.truth.empty()) {
         const auto truth = cli::read_boundary_file(in.truth);
         if (d.beats.size() < 2) throw cli::InputError(in.truth + ": scoring needs a beat grid of two beats or more");

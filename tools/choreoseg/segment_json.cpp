@@ -9,6 +9,7 @@
 #include "choreoseg/fusion/boundary_features.h"
 #include "detector_params_cli.h"
 #include "segment_params_cli.h"
+#include "tracker_params_cli.h"
 
 namespace choreoseg::cli {
 
@@ -158,6 +159,7 @@ json segment_result_json(const pipeline::SegmentResult& r, bool include_candidat
     j["parameters"]["auto_offset"] = r.auto_offset;
     j["parameters"]["offset_range_s"] = r.offset_range_s;
     j["parameters"]["detectors"] = detector_params_json(r.detectors);
+    if (r.song) j["parameters"]["tracker"] = tracker_params_json(r.song->analysis);
     j["boundaries"] = boundaries_json(r.segmentation);
     j["segments"] = segments_json(r.segmentation);
     if (!r.segmentation.repetition_change.empty()) {

@@ -6,12 +6,24 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "choreoseg/fusion/method.h"
 #include "choreoseg/fusion/segment_params.h"
 #include "param_table.h"
 
 namespace choreoseg::cli {
 
+// Which methods read a row (ParamRow::reader): one fusion::MethodInfo flag each.
+enum SegmentParamReader : int {
+    kEveryMethod = 0,
+    kSnappingMethods,      // MethodInfo::snaps
+    kFootstepRuleMethods,  // MethodInfo::footstep_rule
+    kOkadaAdditions,       // MethodInfo::okada_additions
+};
+
 const ParamTable<fusion::SegmentParams>& segment_param_table();
+
+// Whether `method` reads the rows of `reader`.
+bool method_reads(const fusion::MethodInfo& method, SegmentParamReader reader);
 
 // Flags spelled like the fields (--snap-window-beats); help shows each default.
 void add_segment_param_options(CLI::App* cmd, fusion::SegmentParams& params);

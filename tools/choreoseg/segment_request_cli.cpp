@@ -11,6 +11,7 @@
 #include "number_checks.h"
 #include "detector_params_cli.h"
 #include "segment_params_cli.h"
+#include "tracker_params_cli.h"
 
 namespace choreoseg::cli {
 
@@ -78,6 +79,7 @@ void add_segment_request_options(CLI::App* cmd, SegmentFlags& f) {
     cmd->add_option("--joint", r.mocap.joints, "Name a body role's joint: ROLE=NAME (e.g. left_elbow=LArm2); repeatable");
     cmd->add_option("--profile,--body-profile", r.mocap.body_profile,
                     "Body map profile: JSON {\"left_elbow\": \"NAME\", ...} or the built-in dance-with-melody-23");
+    add_tracker_param_options(cmd, r.hearing);
     add_segment_param_options(cmd, r.params);
     add_detector_param_options(cmd, r.detectors);
     cmd->add_option("--boundary-model", r.boundary_model_file,

@@ -47,6 +47,7 @@ MusicGrid heard(const GridFromAudio& spec) {
     m.novelty = std::move(a.novelty);
     m.novelty_rate_hz = a.frame_rate_hz;
     m.evidence = a.evidence;
+    m.envelope = std::move(a.envelope);
     m.tempo_levels = std::move(a.tempo_levels);
     m.warnings = std::move(a.warnings);
     return m;

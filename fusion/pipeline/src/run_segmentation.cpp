@@ -37,6 +37,7 @@ class Run {
     void validate() const;
     void read_and_detect();
     void choose_offset();
+    audio::AnalysisOptions hearing() const;
     MusicGrid hear(double take_s) const;
     void decide_offset(bool heard, bool hand);
     void check_overlap(double take_s);
@@ -64,14 +65,14 @@ void Run::validate() const {
 }
 
 void Run::read_and_detect() {
-    out_.detectors = r_.detectors;
-    auto t = pipeline::read_take(r_.mocap, out_.detectors.features);
-    out_.take = std::move(t.take);
-    out_.description = std::move(t.description);
-    out_.body_map = std::move(t.body_map);
-    out_.features = std::move(t.features);
-    out_.candidates = motion::detect_candidates(out_.features, out_.body_map, out_.detectors);
-    out_.symmetry = motion::analyse_symmetry(out_.features, out_.detectors);
+    auto t = detect_take(r_.mocap, r_.detectors);
+    out_.detectors = std::move(t.detectors);
+    out_.take = std::move(t.read.take);
+    out_.description = std::move(t.read.description);
+    out_.body_map = std::move(t.read.body_map);
+    out_.features = std::move(t.read.features);
+    out_.candidates = std::move(t.candidates);
+    out_.symmetry = std::move(t.symmetry);
     out_.dancer = grid_for(GridFromMotion{&out_.take.motion, &out_.body_map, &out_.features, {}, std::nullopt});
 }
 
@@ -86,15 +87,20 @@ void Run::choose_offset() {
     }
 }
 
+// The request's hearing options with the choices the other grids share.
+audio::AnalysisOptions Run::hearing() const {
+    audio::AnalysisOptions o = r_.hearing;
+    o.bpm = r_.bpm;
+    o.meter = r_.meter;
+    o.first_downbeat_s = r_.first_downbeat_s;
+    o.tracker = r_.tracker;
+    return o;
+}
+
 MusicGrid Run::hear(double take_s) const {
     if (!r_.grid_file.empty()) return grid_for(GridFromFile{r_.grid_file, r_.first_downbeat_s});
     if (!r_.audio.empty()) {
-        GridFromAudio spec{r_.audio, {}};
-        spec.analysis.bpm = r_.bpm;
-        spec.analysis.meter = r_.meter;
-        spec.analysis.first_downbeat_s = r_.first_downbeat_s;
-        spec.analysis.tracker = r_.tracker;
-        return grid_for(spec);
+        return grid_for(GridFromAudio{r_.audio, hearing()});
     }
     // The hand grid reaches over every place the offset (or its search) may put the take,
     // and back to audio time 0 (or earlier, where the take starts before it): beat indices
@@ -192,6 +198,9 @@ SegmentResult Run::go() {
                              ": no beats found in the music; build the grid by hand from the tempo "
                              "(segment --bpm N --first-beat S; batch columns bpm, first_beat_s)");
         for (const auto& w : out_.music.warnings) warn(w);
+        if (!r_.audio.empty())
+            out_.song = HeardSong{hearing(), *out_.music.audio, out_.music.novelty, out_.music.novelty_rate_hz,
+                                  std::move(out_.music.envelope)};
     }
     decide_offset(heard, hand);
     if (!use_motion) check_overlap(take_s);

@@ -2,6 +2,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "choreoseg/motion/detectors.h"
 #include "choreoseg/motion/mocap_formats.h"
 #include "choreoseg/motion/parse_error.h"
 #include "choreoseg/motion/features.h"
@@ -11,7 +12,7 @@
 namespace choreoseg::pipeline {
 
 namespace {
-// Two frames make one frame step: the least any detector or the segmenter can work with.
+// Two frames make one frame step: the least any feature, detector or the segmenter can work with.
 constexpr std::size_t kMinTakeFrames = 2;
 }  // namespace
 
@@ -26,7 +27,7 @@ motion::LoadedMocap load_take(const MocapSource& s) {
     }
     if (m.motion.frame_count() < kMinTakeFrames)
         throw InputError(s.path + ": the take has " + std::to_string(m.motion.frame_count()) +
-                         " frame(s); segmentation needs at least " + std::to_string(kMinTakeFrames));
+                         " frame(s); its motion needs at least " + std::to_string(kMinTakeFrames));
     return m;
 }
 
@@ -66,6 +67,15 @@ ReadTake read_take(const MocapSource& source, const motion::FeatureParams& featu
     t.body_map = resolve_take_body_map(source, t.take.motion);
     t.description = describe_take(source.path, t.take);
     t.features = motion::compute_features(t.take.motion, t.body_map, features);
+    return t;
+}
+
+DetectedTake detect_take(const MocapSource& source, const motion::DetectorParams& detectors) {
+    DetectedTake t;
+    t.detectors = detectors;
+    t.read = read_take(source, t.detectors.features);
+    t.candidates = motion::detect_candidates(t.read.features, t.read.body_map, t.detectors);
+    t.symmetry = motion::analyse_symmetry(t.read.features, t.detectors);
     return t;
 }
 

@@ -57,6 +57,16 @@ struct AnalysisOptions {
     // Weights file of the tempo-level decision (tools/train/fit_tempo_level.py) to use
     // instead of the shipped ones (empty: shipped); the cross-validation's per-fold models.
     std::string tempo_model;
+    // Also measure the song's peak envelope, one value per this many seconds (0: none): a
+    // drawing of the waveform then comes from this decode instead of a second one.
+    double envelope_step_s = 0.0;
+};
+
+// The largest |sample| of each step, over every channel at the file's own rate (full scale
+// 1), for drawing the waveform.
+struct PeakEnvelope {
+    double step_s = 0.0;  // the true step: a whole number of the file's samples
+    std::vector<float> peaks;
 };
 
 // The no-beat gate's statistics (see TrackerTunables).
@@ -80,6 +90,8 @@ struct AudioAnalysis {
     std::vector<TempoLevel> tempo_levels;
     // What the no-beat gate judged; nullopt when it was never reached (silence, aubio).
     std::optional<BeatEvidence> evidence;
+    // Empty unless AnalysisOptions::envelope_step_s asked for it.
+    PeakEnvelope envelope;
 };
 
 // A file that cannot be decoded. what(): "PATH: problem", one line.

@@ -7,6 +7,13 @@
 #include <string_view>
 #include <vector>
 
+#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/fusion/refiner.h"
+#include "choreoseg/fusion/segment_params.h"
+#include "choreoseg/fusion/segmentation.h"
+#include "choreoseg/fusion/timeline.h"
+#include "choreoseg/motion/candidates.h"
+
 namespace choreoseg::fusion {
 
 enum class Method {
@@ -19,11 +26,28 @@ enum class Method {
     Shiratori,   // weight-effort minima snapped to beats (Shiratori et al. 2004)
 };
 
-// The table of methods: one entry each, in help order. Names, the --method values and the
-// rules that refuse a tunable a method would ignore all read it.
+// What a method decides from. Grid times are audio time, candidate frames mocap frames;
+// the timeline joins them.
+struct MethodInput {
+    const audio::BeatGrid& grid;
+    const motion::MotionCandidates& candidates;
+    const Timeline& timeline;
+    const SegmentParams& params;  // as applied (applied_params in segmenter.h)
+};
+
+// A method's decision: the boundaries it keeps, before segment() turns them into Boundary
+// values and segments. It may leave its evidence in `out` (the learned decision's
+// candidates, the repetition change per beat).
+using MethodRun = std::vector<Candidate> (*)(const MethodInput& in, Segmentation& out);
+
+// The table of methods: one entry each, in help order, and the one place a method is
+// registered. Names, the --method values, the dispatch of segment() and the rules that refuse
+// a tunable a method would ignore all read it.
 struct MethodInfo {
     Method method;
     const char* name;        // the command-line spelling: "okada", "okada-paper", ...
+    MethodRun run;           // the implementation (fusion/src/method_*.cpp)
+    bool paper_values;       // runs with the paper's parameters (paper_params), whatever is given
     bool okada_additions;    // reads our additions' tunables (min_segment_beats, repetition, ...)
     bool footstep_rule;      // reads the footstep-interval rule's tunables
     bool snaps;              // snaps candidates to beats (snap_window_beats)

@@ -20,4 +20,9 @@ SegmentParams applied_params(Method method, const SegmentParams& params);
 Segmentation segment(const audio::BeatGrid& grid, const motion::MotionCandidates& candidates,
                      const Timeline& timeline, Method method, const SegmentParams& params = {});
 
+// The same for a method given by its entry: its run function decides, on the paper's values
+// when the entry says so (method_table() holds every shipped entry; a test may pass its own).
+Segmentation segment(const audio::BeatGrid& grid, const motion::MotionCandidates& candidates,
+                     const Timeline& timeline, const MethodInfo& method, const SegmentParams& params = {});
+
 }  // namespace choreoseg::fusion

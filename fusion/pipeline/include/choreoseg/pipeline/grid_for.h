@@ -71,6 +71,8 @@ struct MusicGrid {
     std::vector<float> novelty;
     double novelty_rate_hz = 0.0;
     std::optional<audio::BeatEvidence> evidence;
+    // Audio only, when the analysis options asked for it: the song's peak envelope.
+    audio::PeakEnvelope envelope;
     // Audio only: the tempo levels the tempo-level model weighs (the chosen one among them),
     // which `--check-bpm` accepts; empty for aubio and a held --bpm.
     std::vector<audio::TempoLevel> tempo_levels;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "choreoseg/motion/body_map.h"
+#include "choreoseg/motion/detectors.h"
 #include "choreoseg/motion/features.h"
 #include "choreoseg/motion/load.h"
 #include "choreoseg/pipeline/segment_request.h"
@@ -24,7 +25,17 @@ struct ReadTake {
 };
 ReadTake read_take(const MocapSource& source, const motion::FeatureParams& features = {});
 
-// The steps of read_take alone (report --segments needs no features of its own).
+// A take read and searched the way a run searches it before any grid is known: read_take,
+// then the detectors' candidates and symmetry runs (`segment`, `report --segments`, `inspect`).
+struct DetectedTake {
+    ReadTake read;
+    motion::DetectorParams detectors;  // the settings used
+    motion::MotionCandidates candidates;
+    motion::SymmetryAnalysis symmetry;
+};
+DetectedTake detect_take(const MocapSource& source, const motion::DetectorParams& detectors);
+
+// The steps of read_take alone.
 motion::LoadedMocap load_take(const MocapSource& source);
 motion::BodyMap resolve_take_body_map(const MocapSource& source, const motion::Motion& motion);
 TakeDescription describe_take(const std::string& path, const motion::LoadedMocap& take);

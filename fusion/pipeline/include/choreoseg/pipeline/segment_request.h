@@ -43,6 +43,11 @@ struct SegmentRequest {
     double first_beat_s = 0.0;  // hand grid: a beat that starts an 8-count
     std::optional<double> first_downbeat_s;
     std::optional<int> meter;  // beats per bar; the hand grid takes 4 when absent
+    // How `audio` is heard beyond the fields above: the tempo range and the tracker's
+    // tunables (the `beats` flags), and the peak envelope a report draws (envelope_step_s).
+    // Its bpm, meter, first_downbeat_s and tracker are not read: the fields above set them,
+    // since the hand-built and file grids take them too.
+    audio::AnalysisOptions hearing;
     GridChoice grid_from = GridChoice::Default;
     // The audio time of mocap frame 0 (or the centre of its search). Absent: a
     // Dance-with-Melody config.json beside the take gives it, else 0.

@@ -51,6 +51,16 @@ struct OffsetDecision {
     double min_whole_beat_margin = 0.0;
 };
 
+// The song as the run heard it, kept whatever grid the take was segmented on (with
+// GridChoice::Motion, `music` is the dancer's grid): what a report draws under the timeline.
+struct HeardSong {
+    audio::AnalysisOptions analysis;  // how it was heard: tracker, tempo range, tunables
+    audio::AudioInfo info;
+    std::vector<float> novelty;  // the tracker's onset novelty (empty for aubio)
+    double novelty_rate_hz = 0.0;
+    audio::PeakEnvelope envelope;  // when the request asked for one (hearing.envelope_step_s)
+};
+
 struct SegmentResult {
     motion::LoadedMocap take;
     TakeDescription description;
@@ -61,6 +71,7 @@ struct SegmentResult {
     motion::SymmetryAnalysis symmetry;  // the runs behind the symmetry candidates
     MusicGrid dancer;  // the grid seen in the motion, mocap time (always computed)
     MusicGrid music;   // the grid segmented on, audio time (source Motion: the dancer's, shifted)
+    std::optional<HeardSong> song;  // with `audio`
     double offset_s = 0.0;  // audio time of mocap frame 0, as used
     OffsetSource offset_source = OffsetSource::Default;
     std::optional<OffsetDecision> offset_decision;  // with auto_offset and something to align with
