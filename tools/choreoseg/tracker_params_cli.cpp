@@ -12,9 +12,9 @@ using AO = audio::AnalysisOptions;
 // can dance to, a smoothing shorter than a second).
 const ParamRow<AO> kTrackerParamRows[] = {
     {"min-bpm", "min_bpm", "BPM", [](AO& o) -> ParamField { return &o.min_bpm; }, {10.0, 1000.0},
-     "Slowest tempo considered (50-250 reaches the slow ballads and fast swing of the dev set)"},
+     "Slowest tempo considered (low enough for the ballads of the GTZAN dev set)"},
     {"max-bpm", "max_bpm", "BPM", [](AO& o) -> ParamField { return &o.max_bpm; }, {10.0, 1000.0},
-     "Fastest tempo considered"},
+     "Fastest tempo considered (high enough for the fast swing of the GTZAN dev set)"},
     {"novelty-smooth-s", "novelty_smooth_s", "s", [](AO& o) -> ParamField { return &o.tunables.novelty_smooth_s; },
      {0.0, 1.0}, "Smoothing (standard deviation) of the onset curve, so soft onsets spread out (0 none)"},
     {"tempo-prior-center-bpm", "tempo_prior_center_bpm", "BPM",
