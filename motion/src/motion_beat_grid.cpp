@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "motion_beat_grid_follow.h"
 #include "pulse_spectrum.h"
 #include "choreoseg/median.h"
 
@@ -178,26 +179,27 @@ MotionGrid motion_beat_grid(const Motion& motion, const BodyMap& map, const Moti
     if (top > 0 && top + 1 < h.size()) bpm += p.refine_step_bpm * parabola_peak(h[top - 1], h[top], h[top + 1]);
     const double period = 60.0 / bpm;
 
-    // Beat phase.
-    double anchor_s;  // the time of some beat
-    if (meter == 3) {
-        const double bar_peak_beats = 3.0 * peak_cycles(spectrum.coefficient(kEffortSignal, bpm / 180.0));
-        anchor_s = spectrum.centre_s() + (bar_peak_beats + p.triple_phase_after_bar_peak_beats) * period;
-    } else {
-        const double peak_beats = peak_cycles(spectrum.coefficient(kEffortSignal, bpm / 60.0));
-        anchor_s = spectrum.centre_s() + (peak_beats + p.duple_phase_after_peak_beats) * period;
-    }
+    // Beat phase: the rule that puts beats relative to a component of weight effort.
+    const BeatPhaseRule rule = meter == 3 ? BeatPhaseRule{1.0 / 3.0, p.triple_phase_after_bar_peak_beats}
+                                          : BeatPhaseRule{1.0, p.duple_phase_after_peak_beats};
+    const double peak_beats =
+        peak_cycles(spectrum.coefficient(kEffortSignal, bpm / 60.0 * rule.cycles_per_beat)) / rule.cycles_per_beat;
+    const double anchor_s = spectrum.centre_s() + (peak_beats + rule.after_peak_beats) * period;  // some beat
 
-    // Beats over the danced part (none before frame 0 or after the last frame).
+    // The constant grid over the danced part and a beat beyond (the follower may move a beat in
+    // across the edge), then each beat moved to the local phase, then none before frame 0 or
+    // after the last frame.
     const double duration = motion.duration_s();
     const double lo = std::max(0.0, out.active_start_s - 0.5 * period);
     const double hi = std::min(duration, out.active_end_s + 0.5 * period);
-    const long k_first = static_cast<long>(std::ceil((lo - anchor_s) / period - 1e-9));
-    for (long k = k_first;; ++k) {
+    std::vector<double> constant;
+    for (long k = static_cast<long>(std::ceil((lo - period - anchor_s) / period - 1e-9));; ++k) {
         const double t = anchor_s + static_cast<double>(k) * period;
-        if (t > hi + 1e-9) break;
-        out.grid.beats.push_back(t);
+        if (t > hi + period + 1e-9) break;
+        constant.push_back(t);
     }
+    for (double t : follow_beats(effort, fps, first, last, constant, period, rule, p.follow_half_window_beats))
+        if (t >= lo - 1e-9 && t <= hi + 1e-9) out.grid.beats.push_back(t);
     if (out.grid.beats.size() < 2) {
         out.grid.beats.clear();
         out.no_beat_reason = "the danced part is too short for a tempo";
@@ -205,10 +207,30 @@ MotionGrid motion_beat_grid(const Motion& motion, const BodyMap& map, const Moti
     }
     out.grid.tempo = audio::Tempo{bpm, out.confidence};
     // Count one is the beat nearest where the dancing starts (a dance starts on "one"); it may
-    // lie just before frame 0, so the counting is done on beat numbers, not list positions.
-    const long one = std::lround((out.active_start_s - anchor_s) / period) - k_first;
+    // lie just before frame 0 (then it is counted, not listed), so counting is on beat numbers.
+    const auto& beats = out.grid.beats;
+    long one = 0;
+    if (beats.front() - out.active_start_s > 0.5 * (beats[1] - beats[0])) {
+        one = -std::lround((beats.front() - out.active_start_s) / (beats[1] - beats[0]));
+    } else {
+        for (std::size_t i = 1; i < beats.size(); ++i)
+            if (std::fabs(beats[i] - out.active_start_s) < std::fabs(beats[static_cast<std::size_t>(one)] - out.active_start_s))
+                one = static_cast<long>(i);
+    }
+    if (meter == 3 && p.triple_one_after_bar_peak_beats >= 0.0) {
+        // A waltz's bar is one lowering and rising: which beat is "one" follows from where in the
+        // bar the body peaks, not from where the dancer starts moving (often a preparation before
+        // the first count). The 8-count is still the bar nearest the start.
+        const double target = spectrum.centre_s() + (peak_beats + p.triple_one_after_bar_peak_beats) * period;
+        long nearest = 0;
+        for (std::size_t i = 1; i < beats.size(); ++i)
+            if (std::fabs(beats[i] - target) < std::fabs(beats[static_cast<std::size_t>(nearest)] - target))
+                nearest = static_cast<long>(i);
+        const long move = (((nearest - one) % 3) + 3) % 3;  // 0, 1 or 2 beats later
+        one += move == 2 ? -1 : move;
+    }
     const long cycle = 2L * meter;
-    for (std::size_t i = 0; i < out.grid.beats.size(); ++i) {
+    for (std::size_t i = 0; i < beats.size(); ++i) {
         const long from_one = static_cast<long>(i) - one;
         if (((from_one % meter) + meter) % meter == 0) out.grid.downbeat_indices.push_back(i);
         if (((from_one % cycle) + cycle) % cycle == 0) out.grid.eight_count_indices.push_back(i);

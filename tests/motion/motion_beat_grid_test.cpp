@@ -3,6 +3,7 @@
 // dancers whose steps the test chooses, and on takes that have no beat (still, arrhythmic).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -87,17 +88,113 @@ TEST(MotionBeatGrid, GeneratedSampleGivesItsSongsGrid) {
 }
 
 TEST(MotionBeatGrid, SteppingDancerAtAnyTempoAndFrameRate) {
+    MotionGridParams constant;
+    constant.follow_half_window_beats = 0.0;
     for (const auto& [bpm, fps] : {std::pair{96.0, 40.0}, std::pair{128.0, 120.0}, std::pair{75.0, 25.0}}) {
         auto s = stepping(bpm, 0.0, 40.0, 40.0);
         s.fps = fps;
-        const MotionGrid g = grid_of(choreoseg::test::build_dancer(s));
+        const Motion m = choreoseg::test::build_dancer(s);
+        const MotionGrid g = grid_of(m, constant);
         ASSERT_TRUE(g.grid.tempo) << bpm << ": " << g.no_beat_reason;
         EXPECT_NEAR(g.grid.tempo->bpm, bpm, 0.01 * bpm) << fps;
         const double period = 60.0 / g.grid.tempo->bpm;
         for (std::size_t i = 1; i < g.grid.beats.size(); ++i)
             EXPECT_NEAR(g.grid.beats[i] - g.grid.beats[i - 1], period, 1e-9);
         EXPECT_EQ(g.grid.downbeat_indices.size(), (g.grid.beats.size() + 3) / 4);
+        // A steady dancer followed: the same beats, give or take a frame.
+        const MotionGrid followed = grid_of(m);
+        ASSERT_TRUE(followed.grid.tempo);
+        ASSERT_NEAR(static_cast<double>(followed.grid.beats.size()), static_cast<double>(g.grid.beats.size()), 1.0);
+        EXPECT_GE(beat_f(followed.grid.beats, g.grid.beats, 1.0 / fps + 1e-9), 0.97) << bpm << " " << fps;
     }
+}
+
+namespace {
+
+// Spread (standard deviation, in beats) of each beat's signed distance to the nearest truth beat:
+// a grid that follows the dancer keeps one relation to the steps all through the take.
+double deviation_spread_beats(const std::vector<double>& beats, const std::vector<double>& truth, double period) {
+    std::vector<double> d;
+    for (double b : beats) {
+        if (b < truth.front() || b > truth.back()) continue;
+        double best = 1e300;
+        for (double t : truth)
+            if (std::fabs(b - t) < std::fabs(best)) best = b - t;
+        d.push_back(best / period);
+    }
+    double mean = 0.0, sq = 0.0;
+    for (double x : d) mean += x;
+    mean /= static_cast<double>(d.size());
+    for (double x : d) sq += (x - mean) * (x - mean);
+    return std::sqrt(sq / static_cast<double>(d.size()));
+}
+
+// A dancer who steps on every beat of `touchdowns`, arms bending once every four steps.
+choreoseg::test::DancerScript stepping_on(const std::vector<double>& touchdowns, double duration_s) {
+    choreoseg::test::DancerScript s;
+    s.duration_s = duration_s;
+    const double period = touchdowns[1] - touchdowns[0];
+    s.swing_s = 0.6 * period;
+    for (std::size_t k = 0; k < touchdowns.size(); ++k)
+        (k % 2 == 0 ? s.left_touchdowns_s : s.right_touchdowns_s).push_back(touchdowns[k]);
+    // The arms keep time with the steps: their phase is the step count, interpolated.
+    auto arm = [touchdowns](double t) {
+        double count = 0.0;
+        if (t <= touchdowns.front()) {
+            count = (t - touchdowns.front()) / (touchdowns[1] - touchdowns[0]);
+        } else if (t >= touchdowns.back()) {
+            count = static_cast<double>(touchdowns.size() - 1) +
+                    (t - touchdowns.back()) / (touchdowns.back() - touchdowns[touchdowns.size() - 2]);
+        } else {
+            const auto i = static_cast<std::size_t>(std::upper_bound(touchdowns.begin(), touchdowns.end(), t) -
+                                                    touchdowns.begin());
+            count = static_cast<double>(i - 1) + (t - touchdowns[i - 1]) / (touchdowns[i] - touchdowns[i - 1]);
+        }
+        return 120.0 + 50.0 * std::cos(2.0 * M_PI * count / 4.0);
+    };
+    s.left_elbow_deg = arm;
+    s.right_elbow_deg = arm;
+    return s;
+}
+
+}  // namespace
+
+// The dancer speeds up by 4% halfway: one constant grid drifts a beat against the steps over the
+// second half; the followed beats keep to them.
+TEST(MotionBeatGrid, BeatsFollowADancerWhoseTempoChanges) {
+    std::vector<double> steps;
+    double t = 0.5;
+    for (int k = 0; k < 96; ++k, t += k < 48 ? 0.6 : 0.6 / 1.04) steps.push_back(t);
+    const Motion m = choreoseg::test::build_dancer(stepping_on(steps, steps.back() + 0.5));
+    MotionGridParams constant;
+    constant.follow_half_window_beats = 0.0;
+    const MotionGrid fixed = grid_of(m, constant), followed = grid_of(m);
+    ASSERT_TRUE(fixed.grid.tempo && followed.grid.tempo);
+    const double period = 60.0 / followed.grid.tempo->bpm;
+    const double spread_fixed = deviation_spread_beats(fixed.grid.beats, steps, period);
+    const double spread_followed = deviation_spread_beats(followed.grid.beats, steps, period);
+    EXPECT_GT(spread_fixed, 0.12);
+    EXPECT_LT(spread_followed, 0.06);
+    followed.grid.validate();
+}
+
+// Half a beat held still in the middle of the take (as a resampling that inserts frames would):
+// the beats after it move by half a beat with the dancer; nothing is counted twice.
+TEST(MotionBeatGrid, BeatsFollowAnInsertedHalfBeat) {
+    std::vector<double> steps;
+    const double period = 0.5;
+    for (int k = 0; k < 100; ++k) steps.push_back(0.5 + period * k + (k >= 50 ? 0.5 * period : 0.0));
+    const Motion m = choreoseg::test::build_dancer(stepping_on(steps, steps.back() + 0.5));
+    MotionGridParams constant;
+    constant.follow_half_window_beats = 0.0;
+    const MotionGrid fixed = grid_of(m, constant), followed = grid_of(m);
+    ASSERT_TRUE(fixed.grid.tempo && followed.grid.tempo);
+    EXPECT_GT(deviation_spread_beats(fixed.grid.beats, steps, period), 0.15);
+    EXPECT_LT(deviation_spread_beats(followed.grid.beats, steps, period), 0.08);
+    // One beat per step, give or take one at each edge.
+    EXPECT_NEAR(static_cast<double>(followed.grid.beats.size()), static_cast<double>(steps.size()), 2.0);
+    for (std::size_t i = 1; i < followed.grid.beats.size(); ++i)
+        EXPECT_GT(followed.grid.beats[i] - followed.grid.beats[i - 1], 0.5 * period);
 }
 
 // Standing still before and after: the grid covers the danced part only, and count one is

@@ -36,6 +36,8 @@ DUPLE_DEFAULT, TRIPLE_DEFAULT = 0.44, 0.8   # motion_beat_grid.h
 DUPLE_GRID = [round(0.30 + 0.01 * i, 2) for i in range(26)]
 TRIPLE_GRID = [round(0.05 * i, 2) for i in range(20)]
 PRIOR_GRID = [(c, w) for c in (90, 100, 110, 120) for w in (0.5, 0.75, 1.0)]
+FOLLOW_DEFAULT = 8.0                        # motion_beat_grid.h follow_half_window_beats
+FOLLOW_GRID = [0.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0]   # 0 = one constant grid
 
 
 def run(cmd):
@@ -78,8 +80,10 @@ def dwm_case(data, name):
     return case
 
 
-def grid(args, path, fps=None, prior=None):
+def grid(args, path, fps=None, prior=None, follow=None):
     cmd = [args.bin, "beats", "--mocap", path] + (["--fps", repr(fps)] if fps else [])
+    if follow is not None:
+        cmd += ["--follow-window-beats", repr(follow)]
     if prior:
         cmd += ["--tempo-prior", str(prior[0]), "--tempo-prior-width", str(prior[1])]
     return json.loads(run(cmd).stdout)
@@ -100,17 +104,85 @@ def eight_phase_right(g, case):
     return round(k) % (2 * case["meter"]) == 0 and abs(k - round(k)) < 0.25
 
 
-def lodo_phase(cases, grids, default, values):
-    """Per held-out case: the value that maximises the mean F over the others (ties: the middle
-    of the maximising values), and the held-out F at it."""
-    f = np.array([[beat_f(shifted(grids[c["name"]], v - default), c["truth"]) for v in values] for c in cases])
+def lodo_phase(cases, follow_grids, default, values):
+    """Per held-out case: the (follow window, phase constant) pair that maximises the mean F over
+    the others (ties: the middle of the maximising pairs, in window-major order), and the
+    held-out F at it. follow_grids[w][name] is the take's grid with --follow-window-beats w."""
+    pairs = [(w, v) for w in FOLLOW_GRID for v in values]
+    f = np.array([[beat_f(shifted(follow_grids[w][c["name"]], v - default), c["truth"]) for w, v in pairs]
+                  for c in cases])
     out = {}
     for i, c in enumerate(cases):
         others = np.delete(f, i, 0).mean(0)
         best = np.flatnonzero(others >= others.max() - 1e-12)
         j = best[len(best) // 2]
-        out[c["name"]] = (values[j], f[i, j])
+        out[c["name"]] = (pairs[j], f[i, j])
     return out, f.mean(0)
+
+
+def waltz_evidence(data, name, window_frames=48, step_frames=12):
+    """Which grid the waltz's body follows, from the skeleton alone (no choreoseg code): the peak
+    of the beat-rate component (4 frames) of the summed joint speed in sliding windows, as a
+    frame position modulo 4. On a uniform grid of frames/total_beats frames a beat (the truth)
+    it would move by (frames/beats - 4) frames a beat; on exactly four frames a beat it stays.
+    Returns (frames, annotated beats, local phases, the longest run of windows whose phase stays within
+    +-0.4 frame of its median, in beats, and how far the truth grid drifts over that run)."""
+    d = os.path.join(data, "dance_with_melody", name)
+    j = json.load(open(os.path.join(d, "skeletons.json")))
+    pos = np.array(j["skeletons"]) + np.array(j["center"])[:, None, :]
+    speed = np.linalg.norm(np.diff(pos, axis=0), axis=2).sum(1)
+    x = speed - speed.mean()
+    t = np.arange(len(x)) + 0.5  # a speed sits between its two frames
+    text = open(os.path.join(data, "dance_with_melody", "derived_cau_boundaries", name + ".cau.csv")).read()
+    total = int(re.search(r"total_beats=(\d+)", text).group(1))
+    frames = j["length"]
+    phases = []
+    for c in range(window_frames // 2, len(x) - window_frames // 2 + 1, step_frames):
+        sl = slice(c - window_frames // 2, c + window_frames // 2)
+        z = (x[sl] * np.exp(-2j * np.pi * t[sl] / 4.0)).sum()
+        phases.append((np.angle(z) / (2 * np.pi) * 4.0) % 4.0)
+    ph = np.unwrap(np.array(phases) * np.pi / 2) * 2 / np.pi  # frames, continuous
+    best = 0
+    for a in range(len(ph)):
+        for b in range(len(ph), a + best, -1):
+            if np.all(np.abs(ph[a:b] - np.median(ph[a:b])) <= 0.4):
+                best = b - a
+                break
+    run_beats = (best - 1) * step_frames / 4.0 if best else 0.0
+    drift = run_beats * (frames / total - 4.0)
+    return frames, total, phases, run_beats, drift
+
+
+def segmentation_on_motion(args, tmp):
+    """okada's F1 on the 17 Dance-with-Melody dances with the grid seen in the dancer (no audio, no
+    BPM) against the same method on the annotation grid (the truth's own), same clock
+    (tools/train/fit_boundary_model.py's protocol), the shipped boundary model on both."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    sys.path.insert(0, os.path.join(here, "..", "train"))
+    sys.path.insert(0, here)
+    import fit_boundary_model as fbm
+    import segmentation_table as st
+    rows = []
+    for name, meter in fbm.DANCES:
+        d = fbm.dance_setup(args.data, name, meter, tmp)
+        skel, fps, offset = d["segment_args"][0], float(d["segment_args"][2]), float(d["segment_args"][6])
+        mj = grid(args, skel, fps)
+        if not mj["tempo"]:
+            rows.append((name, meter, None, None))
+            continue
+        for key in ("beats", "downbeats", "eight_counts"):
+            mj[key] = [round(t + offset, 6) for t in mj[key]]
+        mg = os.path.join(tmp, name + ".motion.json")
+        json.dump(mj, open(mg, "w"))
+        f = {}
+        for label, g in (("annotation", d["segment_args"][4]), ("motion", mg)):
+            out = os.path.join(tmp, f"{name}.{label}.okada.json")
+            run([args.bin, "segment", skel, "--fps", repr(fps), "--grid", g, "--offset", repr(offset),
+                 "--method", "okada", "-o", out])
+            pred = [b["audio_time_s"] for b in json.load(open(out))["boundaries"]]
+            f[label] = st.score(d["truth"], pred, 0.5 * d["period"])[2]
+        rows.append((name, meter, f["annotation"], f["motion"]))
+    return rows
 
 
 def main():
@@ -120,6 +192,8 @@ def main():
     ap.add_argument("--data", default=os.path.join(here, "..", "..", "..", "shared", "data"))
     ap.add_argument("--markdown", action="store_true")
     ap.add_argument("--no-lodo-prior", action="store_true", help="skip the tempo-prior LODO (12 runs per take)")
+    ap.add_argument("--no-segmentation", action="store_true",
+                    help="skip okada on the motion grid vs the annotation grid (17 dances)")
     args = ap.parse_args()
     md = args.markdown
     row = (lambda cells: print("| " + " | ".join(cells) + " |")) if md else (lambda cells: print("  ".join(cells)))
@@ -154,12 +228,14 @@ def main():
     phased = [c for c in cases if not c["name"].endswith("_test")]
     duple = [c for c in phased if c["meter"] == 4]
     triple = [c for c in phased if c["meter"] == 3]
+    follow_grids = {w: ({c["name"]: grids[c["name"]] for c in phased} if w == FOLLOW_DEFAULT else
+                        {c["name"]: grid(args, c["path"], c["fps"], follow=w) for c in phased}) for w in FOLLOW_GRID}
     lodo = {}
     if duple:
-        l, _ = lodo_phase(duple, grids, DUPLE_DEFAULT, DUPLE_GRID)
+        l, _ = lodo_phase(duple, follow_grids, DUPLE_DEFAULT, DUPLE_GRID)
         lodo.update(l)
     if triple:
-        l, _ = lodo_phase(triple, grids, TRIPLE_DEFAULT, TRIPLE_GRID)
+        l, _ = lodo_phase(triple, follow_grids, TRIPLE_DEFAULT, TRIPLE_GRID)
         lodo.update(l)
 
     # Leave-one-dance-out for the tempo prior (tempo within 2%).
@@ -176,7 +252,7 @@ def main():
     title = "### " if md else "# "
     print(f"{title}motion grid per take (beat F at +-{int(TOL_S * 1000)} ms; LODO = phase constants chosen "
           "without the take)\n")
-    cols = ["take", "true BPM", "BPM", "error %", "meter", "8-count phase", "beat F (LODO)", "beat F (in-fold)",
+    cols = ["take", "true BPM", "BPM", "error %", "meter", "8-count phase", "beat F LODO (window, phase)", "beat F (in-fold)",
             "first beat - truth (beats)", "confidence"]
     row(cols)
     if md:
@@ -189,8 +265,8 @@ def main():
         phase = "-" if c["one"] is None else ("right" if eight_phase_right(g, c) else "wrong")
         f_in = beat_f(g["beats"], c["truth"]) if bpm else 0.0
         if c["name"] in lodo:
-            v, f_lodo = lodo[c["name"]]
-            f_lodo = f"{f_lodo:.2f} ({v})"
+            (w, v), f_lodo = lodo[c["name"]]
+            f_lodo = f"{f_lodo:.2f} ({w:g}, {v})"
         else:
             f_lodo = "-"
         if bpm:  # phase of the first beat against the truth grid, in beats, in [-0.5, 0.5)
@@ -251,6 +327,33 @@ def main():
     print(f"\nsample --auto-offset: {j['offset_s']:.4f} s (truth {tj['offset_s']} s, error "
           f"{(j['offset_s'] - tj['offset_s']) * 1000:+.1f} ms), confidence {e['confidence']:.2f}, runner-up "
           f"{e['runner_up_offset_s']:.3f} s, whole-beat margin {e['whole_beat_margin']:.2f}, accepted {e['accepted']}")
+    if triple:
+        print(f"\n{title}waltzes: which grid the body follows (skeleton only)\n")
+        cols = ["take", "frames", "beats", "frames - 4 x beats", "longest steady-phase run (beats)",
+                "truth grid's drift over it (frames)", "local beat phase (frames mod 4), every 12 frames"]
+        row(cols)
+        if md:
+            print("|" + "---|" * len(cols))
+        for c in triple:
+            frames, total, phases, run_beats, drift = waltz_evidence(args.data, c["name"])
+            row([c["name"], str(frames), str(total), str(frames - 4 * total), f"{run_beats:.0f}", f"{drift:.1f}",
+                 " ".join(f"{p:.1f}" for p in phases)])
+    if not args.no_segmentation and os.path.isdir(os.path.join(args.data, "dance_with_melody")):
+        import tempfile
+        rows_s = segmentation_on_motion(args, tempfile.mkdtemp(prefix="choreoseg-mgseg-"))
+        print(f"\n{title}okada F1 (+-0.5 beat) on the motion grid vs the annotation grid\n")
+        cols = ["dance", "annotation grid", "motion grid", "difference"]
+        row(cols)
+        if md:
+            print("|" + "---|" * len(cols))
+        for name, meter, fa, fm in rows_s:
+            row([name, f"{fa:.3f}" if fa is not None else "-", f"{fm:.3f}" if fm is not None else "no beat",
+                 f"{fm - fa:+.3f}" if fm is not None else "-"])
+        for meter, label in ((4, "4/4 mean (7)"), (3, "waltz mean (10)")):
+            sel = [r for r in rows_s if r[1] == meter and r[3] is not None]
+            if sel:
+                fa, fm = np.mean([r[2] for r in sel]), np.mean([r[3] for r in sel])
+                row([label, f"{fa:.3f}", f"{fm:.3f}", f"{fm - fa:+.3f}"])
     c2 = os.path.join(args.data, "dance_with_melody", "DANCE_C_2")
     if os.path.isdir(c2):
         r = run([args.bin, "segment", os.path.join(c2, "skeletons.json"), "--audio", os.path.join(c2, "audio.mp3"),

@@ -210,6 +210,14 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
                     "With --mocap: width (octaves) of the tempo-level prior")
         ->check(CLI::Range(0.05, 10.0))
         ->capture_default_str();
+    cmd->add_option("--follow-window-beats", opts->motion.follow_half_window_beats,
+                    "With --mocap: beats follow the dancer's phase within +-this many beats (0 = one constant grid)")
+        ->check(CLI::Range(0.0, 64.0))
+        ->capture_default_str();
+    cmd->add_option("--waltz-one-after-peak-beats", opts->motion.triple_one_after_bar_peak_beats,
+                    "With --mocap, meter 3: count one this many beats after the bar's effort peak (<0: where the dancing starts)")
+        ->check(CLI::Range(-1.0, 3.0))
+        ->capture_default_str();
     cmd->add_option("-o,--output", opts->output, "Write the result here instead of stdout");
     cmd->add_option(
            "--format", opts->format,
