@@ -23,6 +23,13 @@ MotionGrid grid_of(const Motion& m, const MotionGridParams& p = {}) {
     return motion_beat_grid(m, map, compute_features(m, map), p);
 }
 
+// Beats that follow the dancer within +-8 beats (opt-in).
+MotionGridParams following() {
+    MotionGridParams p;
+    p.follow_half_window_beats = 8.0;
+    return p;
+}
+
 // Feet alternate on every beat from start_s to end_s; the arms bend and straighten once a bar.
 choreoseg::test::DancerScript stepping(double bpm, double start_s, double end_s, double duration_s) {
     choreoseg::test::DancerScript s;
@@ -88,8 +95,7 @@ TEST(MotionBeatGrid, GeneratedSampleGivesItsSongsGrid) {
 }
 
 TEST(MotionBeatGrid, SteppingDancerAtAnyTempoAndFrameRate) {
-    MotionGridParams constant;
-    constant.follow_half_window_beats = 0.0;
+    const MotionGridParams constant;  // the default: one constant grid
     for (const auto& [bpm, fps] : {std::pair{96.0, 40.0}, std::pair{128.0, 120.0}, std::pair{75.0, 25.0}}) {
         auto s = stepping(bpm, 0.0, 40.0, 40.0);
         s.fps = fps;
@@ -102,7 +108,7 @@ TEST(MotionBeatGrid, SteppingDancerAtAnyTempoAndFrameRate) {
             EXPECT_NEAR(g.grid.beats[i] - g.grid.beats[i - 1], period, 1e-9);
         EXPECT_EQ(g.grid.downbeat_indices.size(), (g.grid.beats.size() + 3) / 4);
         // A steady dancer followed: the same beats, give or take a frame.
-        const MotionGrid followed = grid_of(m);
+        const MotionGrid followed = grid_of(m, following());
         ASSERT_TRUE(followed.grid.tempo);
         ASSERT_NEAR(static_cast<double>(followed.grid.beats.size()), static_cast<double>(g.grid.beats.size()), 1.0);
         EXPECT_GE(beat_f(followed.grid.beats, g.grid.beats, 1.0 / fps + 1e-9), 0.97) << bpm << " " << fps;
@@ -166,9 +172,7 @@ TEST(MotionBeatGrid, BeatsFollowADancerWhoseTempoChanges) {
     double t = 0.5;
     for (int k = 0; k < 96; ++k, t += k < 48 ? 0.6 : 0.6 / 1.04) steps.push_back(t);
     const Motion m = choreoseg::test::build_dancer(stepping_on(steps, steps.back() + 0.5));
-    MotionGridParams constant;
-    constant.follow_half_window_beats = 0.0;
-    const MotionGrid fixed = grid_of(m, constant), followed = grid_of(m);
+    const MotionGrid fixed = grid_of(m), followed = grid_of(m, following());
     ASSERT_TRUE(fixed.grid.tempo && followed.grid.tempo);
     const double period = 60.0 / followed.grid.tempo->bpm;
     const double spread_fixed = deviation_spread_beats(fixed.grid.beats, steps, period);
@@ -185,9 +189,7 @@ TEST(MotionBeatGrid, BeatsFollowAnInsertedHalfBeat) {
     const double period = 0.5;
     for (int k = 0; k < 100; ++k) steps.push_back(0.5 + period * k + (k >= 50 ? 0.5 * period : 0.0));
     const Motion m = choreoseg::test::build_dancer(stepping_on(steps, steps.back() + 0.5));
-    MotionGridParams constant;
-    constant.follow_half_window_beats = 0.0;
-    const MotionGrid fixed = grid_of(m, constant), followed = grid_of(m);
+    const MotionGrid fixed = grid_of(m), followed = grid_of(m, following());
     ASSERT_TRUE(fixed.grid.tempo && followed.grid.tempo);
     EXPECT_GT(deviation_spread_beats(fixed.grid.beats, steps, period), 0.15);
     EXPECT_LT(deviation_spread_beats(followed.grid.beats, steps, period), 0.08);

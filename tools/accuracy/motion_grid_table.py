@@ -36,7 +36,9 @@ DUPLE_DEFAULT, TRIPLE_DEFAULT = 0.44, 0.8   # motion_beat_grid.h
 DUPLE_GRID = [round(0.30 + 0.01 * i, 2) for i in range(26)]
 TRIPLE_GRID = [round(0.05 * i, 2) for i in range(20)]
 PRIOR_GRID = [(c, w) for c in (90, 100, 110, 120) for w in (0.5, 0.75, 1.0)]
-FOLLOW_DEFAULT = 8.0                        # motion_beat_grid.h follow_half_window_beats
+FOLLOW_DEFAULT = 0.0                        # motion_beat_grid.h follow_half_window_beats
+WALTZ_ONE_DEFAULT = -1.0                    # motion_beat_grid.h triple_one_after_bar_peak_beats
+WALTZ_ONE_GRID = [-1.0, 0.8, 1.8, 2.8]      # -1: count one where the dancing starts
 FOLLOW_GRID = [0.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0]   # 0 = one constant grid
 
 
@@ -156,34 +158,37 @@ def waltz_evidence(data, name, window_frames=48, step_frames=12):
 def segmentation_on_motion(args, tmp):
     """okada's F1 on the 17 Dance-with-Melody dances with the grid seen in the dancer (no audio, no
     BPM) against the same method on the annotation grid (the truth's own), same clock
-    (tools/train/fit_boundary_model.py's protocol), the shipped boundary model on both."""
+    (tools/train/fit_boundary_model.py's protocol), the shipped boundary model on both. For the
+    waltzes once per count-one rule (WALTZ_ONE_GRID): {name: {"annotation": F, value: F}}."""
     here = os.path.dirname(os.path.abspath(__file__))
     sys.path.insert(0, os.path.join(here, "..", "train"))
     sys.path.insert(0, here)
     import fit_boundary_model as fbm
     import segmentation_table as st
-    rows = []
+    rows = {}
     for name, meter in fbm.DANCES:
         d = fbm.dance_setup(args.data, name, meter, tmp)
         skel, fps, offset = d["segment_args"][0], float(d["segment_args"][2]), float(d["segment_args"][6])
-        mj = grid(args, skel, fps)
-        if not mj["tempo"]:
-            rows.append((name, meter, None, None))
-            continue
-        for key in ("beats", "downbeats", "eight_counts"):
-            mj[key] = [round(t + offset, 6) for t in mj[key]]
-        mg = os.path.join(tmp, name + ".motion.json")
-        json.dump(mj, open(mg, "w"))
-        f = {}
-        for label, g in (("annotation", d["segment_args"][4]), ("motion", mg)):
+        f = {"meter": meter}
+        variants = [("annotation", d["segment_args"][4])]
+        for one in (WALTZ_ONE_GRID if meter == 3 else [WALTZ_ONE_DEFAULT]):
+            cmd = [args.bin, "beats", "--mocap", skel, "--fps", repr(fps), "--waltz-one-after-peak-beats", repr(one)]
+            mj = json.loads(run(cmd).stdout)
+            if not mj["tempo"]:
+                continue
+            for key in ("beats", "downbeats", "eight_counts"):
+                mj[key] = [round(t + offset, 6) for t in mj[key]]
+            mg = os.path.join(tmp, f"{name}.motion{one}.json")
+            json.dump(mj, open(mg, "w"))
+            variants.append((one, mg))
+        for label, g in variants:
             out = os.path.join(tmp, f"{name}.{label}.okada.json")
             run([args.bin, "segment", skel, "--fps", repr(fps), "--grid", g, "--offset", repr(offset),
                  "--method", "okada", "-o", out])
             pred = [b["audio_time_s"] for b in json.load(open(out))["boundaries"]]
             f[label] = st.score(d["truth"], pred, 0.5 * d["period"])[2]
-        rows.append((name, meter, f["annotation"], f["motion"]))
+        rows[name] = f
     return rows
-
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -341,19 +346,35 @@ def main():
     if not args.no_segmentation and os.path.isdir(os.path.join(args.data, "dance_with_melody")):
         import tempfile
         rows_s = segmentation_on_motion(args, tempfile.mkdtemp(prefix="choreoseg-mgseg-"))
+        # The waltz's count-one rule, leave-one-dance-out on the other waltzes' okada F1.
+        waltzes = [n for n, f in rows_s.items() if f["meter"] == 3]
+        one_lodo = {}
+        for n in waltzes:
+            others = [o for o in waltzes if o != n]
+            means = [np.mean([rows_s[o].get(v, 0.0) for o in others]) for v in WALTZ_ONE_GRID]
+            best = [v for v, m in zip(WALTZ_ONE_GRID, means) if m >= max(means) - 1e-12]
+            one_lodo[n] = best[len(best) // 2]
         print(f"\n{title}okada F1 (+-0.5 beat) on the motion grid vs the annotation grid\n")
-        cols = ["dance", "annotation grid", "motion grid", "difference"]
+        cols = ["dance", "annotation grid", "motion grid (LODO count one)", "motion grid (in-fold, default)",
+                "difference (LODO)"]
         row(cols)
         if md:
             print("|" + "---|" * len(cols))
-        for name, meter, fa, fm in rows_s:
-            row([name, f"{fa:.3f}" if fa is not None else "-", f"{fm:.3f}" if fm is not None else "no beat",
-                 f"{fm - fa:+.3f}" if fm is not None else "-"])
+        res = []
+        for n, f in rows_s.items():
+            fa = f["annotation"]
+            fm_in = f.get(WALTZ_ONE_DEFAULT)
+            fm_lodo = f.get(one_lodo[n]) if n in one_lodo else fm_in
+            res.append((f["meter"], fa, fm_lodo, fm_in))
+            cell = lambda v: f"{v:.3f}" if v is not None else "no beat"
+            lab = f" ({one_lodo[n]:g})" if n in one_lodo else ""
+            row([n, f"{fa:.3f}", cell(fm_lodo) + lab, cell(fm_in),
+                 f"{fm_lodo - fa:+.3f}" if fm_lodo is not None else "-"])
         for meter, label in ((4, "4/4 mean (7)"), (3, "waltz mean (10)")):
-            sel = [r for r in rows_s if r[1] == meter and r[3] is not None]
+            sel = [r for r in res if r[0] == meter and r[2] is not None]
             if sel:
-                fa, fm = np.mean([r[2] for r in sel]), np.mean([r[3] for r in sel])
-                row([label, f"{fa:.3f}", f"{fm:.3f}", f"{fm - fa:+.3f}"])
+                fa, fl, fi = (np.mean([r[k] for r in sel]) for k in (1, 2, 3))
+                row([label, f"{fa:.3f}", f"{fl:.3f}", f"{fi:.3f}", f"{fl - fa:+.3f}"])
     c2 = os.path.join(args.data, "dance_with_melody", "DANCE_C_2")
     if os.path.isdir(c2):
         r = run([args.bin, "segment", os.path.join(c2, "skeletons.json"), "--audio", os.path.join(c2, "audio.mp3"),

@@ -52,12 +52,13 @@ struct MotionGridParams {
     // (modulo a bar); negative = the beat nearest where the dancing starts, as in duple meter.
     // Chosen leave-one-dance-out among the three beats of the bar (docs/motion-grid.md).
     double triple_one_after_bar_peak_beats = -1.0;
-    // Beats follow the dancer: each beat of the constant grid is moved to the phase the same rule
-    // finds in a Hann window of +-this many beats around it, so a take whose tempo wanders or
-    // whose frames were resampled unevenly is followed (0 = one constant grid). Long enough to
-    // hold a few bars of a waltz, short enough to follow a one-frame jump within a phrase;
-    // chosen leave-one-dance-out (docs/motion-grid.md).
-    double follow_half_window_beats = 8.0;
+    // Beats may follow the dancer: each beat of the constant grid moved to the phase the same rule
+    // finds in a Hann window of +-this many beats around it, for a take whose tempo wanders or
+    // whose frames were resampled unevenly. Off (0) by default: chosen leave-one-dance-out over
+    // 0-16 beats, every 4/4 fold and 9 of 10 waltz folds keep one constant grid, because the
+    // body's beat-rate phase wanders by up to half a beat with the steps even where the tempo
+    // is exactly constant (docs/motion-grid.md).
+    double follow_half_window_beats = 0.0;
     // "No beat" honesty. The peak of the tempogram is compared with what the largest of its
     // independent bins would reach on noise; the confidence is 1 - noise / peak, and below
     // min_confidence the take has no beat (a non-rhythmic take scores about 0.15).
