@@ -155,6 +155,23 @@ def waltz_evidence(data, name, window_frames=48, step_frames=12):
     return frames, total, phases, run_beats, drift
 
 
+def perfume_activity(path, fps=40.0):
+    """What a Perfume clip holds, from its BVH channels alone: the summed absolute speed of every
+    joint rotation channel (rad/s, a proxy of weight effort), its median, how far the root travels,
+    and how far the periodicity at 130 and 65 BPM stands above the median of 60-200 BPM."""
+    lines = open(path).read().split("\n")
+    i = next(k for k, l in enumerate(lines) if l.startswith("Frame Time"))
+    x = np.array([[float(v) for v in l.split()] for l in lines[i + 1:] if l.strip()])
+    effort = np.abs(np.diff(np.unwrap(np.radians(x[:, 6:]), axis=0), axis=0)).sum(1) * fps
+    root_m = np.ptp(x[:, [0, 2]], axis=0).max() / 100.0
+    e = effort - effort.mean()
+    t = np.arange(len(e)) / fps
+    strength = lambda bpm: abs((e * np.exp(-2j * np.pi * bpm / 60.0 * t)).mean())
+    ref = np.median([strength(b) for b in np.arange(60.0, 200.0, 0.5)])
+    peak = lambda bpm: max(strength(bpm + d) for d in np.arange(-1.0, 1.01, 0.25)) / ref
+    return len(x) / fps, np.median(effort), root_m, peak(130.0), peak(65.0)
+
+
 def segmentation_on_motion(args, tmp):
     """okada's F1 on the 17 Dance-with-Melody dances with the grid seen in the dancer (no audio, no
     BPM) against the same method on the annotation grid (the truth's own), same clock
@@ -343,6 +360,20 @@ def main():
             frames, total, phases, run_beats, drift = waltz_evidence(args.data, c["name"])
             row([c["name"], str(frames), str(total), str(frames - 4 * total), f"{run_beats:.0f}", f"{drift:.1f}",
                  " ".join(f"{p:.1f}" for p in phases)])
+    perfume_clips = [n for n in PERFUME if os.path.exists(os.path.join(pf, n + ".bvh"))]
+    if perfume_clips:
+        print(f"\n{title}Perfume: what each clip holds (BVH channels only)\n")
+        cols = ["clip", "s", "median rotation speed (rad/s)", "root travels (m)", "130 BPM peak / median",
+                "65 BPM peak / median", "choreoseg confidence"]
+        row(cols)
+        if md:
+            print("|" + "---|" * len(cols))
+        for n in perfume_clips:
+            dur, med, root_m, p130, p65 = perfume_activity(os.path.join(pf, n + ".bvh"))
+            g = grids[n]
+            conf = g["tempo"]["confidence"] if g["tempo"] else g.get("confidence", 0.0)
+            row([n, f"{dur:.1f}", f"{med:.1f}", f"{root_m:.1f}", f"{p130:.1f}", f"{p65:.1f}",
+                 f"{conf:.2f}" if g["tempo"] else "no beat"])
     if not args.no_segmentation and os.path.isdir(os.path.join(args.data, "dance_with_melody")):
         import tempfile
         rows_s = segmentation_on_motion(args, tempfile.mkdtemp(prefix="choreoseg-mgseg-"))
