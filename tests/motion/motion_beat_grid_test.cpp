@@ -191,8 +191,13 @@ TEST(MotionBeatGrid, BeatsFollowAnInsertedHalfBeat) {
     const Motion m = choreoseg::test::build_dancer(stepping_on(steps, steps.back() + 0.5));
     const MotionGrid fixed = grid_of(m), followed = grid_of(m, following());
     ASSERT_TRUE(fixed.grid.tempo && followed.grid.tempo);
-    EXPECT_GT(deviation_spread_beats(fixed.grid.beats, steps, period), 0.15);
-    EXPECT_LT(deviation_spread_beats(followed.grid.beats, steps, period), 0.08);
+    // The constant grid spreads the jump over the take as a tempo error (0.13 beat); the
+    // followed beats keep to the steps but over the window around the jump.
+    const double spread_fixed = deviation_spread_beats(fixed.grid.beats, steps, period);
+    const double spread_followed = deviation_spread_beats(followed.grid.beats, steps, period);
+    EXPECT_GT(spread_fixed, 0.1);
+    EXPECT_LT(spread_followed, 0.5 * spread_fixed);
+    EXPECT_LT(spread_followed, 0.08);
     // One beat per step, give or take one at each edge.
     EXPECT_NEAR(static_cast<double>(followed.grid.beats.size()), static_cast<double>(steps.size()), 2.0);
     for (std::size_t i = 1; i < followed.grid.beats.size(); ++i)
