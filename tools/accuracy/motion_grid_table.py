@@ -37,7 +37,7 @@ DUPLE_GRID = [round(0.30 + 0.01 * i, 2) for i in range(26)]
 TRIPLE_GRID = [round(0.05 * i, 2) for i in range(20)]
 PRIOR_GRID = [(c, w) for c in (90, 100, 110, 120) for w in (0.5, 0.75, 1.0)]
 FOLLOW_DEFAULT = 0.0                        # motion_beat_grid.h follow_half_window_beats
-WALTZ_ONE_DEFAULT = -1.0                    # motion_beat_grid.h triple_one_after_bar_peak_beats
+WALTZ_ONE_DEFAULT = 1.8                     # motion_beat_grid.h triple_one_after_bar_peak_beats
 WALTZ_ONE_GRID = [-1.0, 0.8, 1.8, 2.8]      # -1: count one where the dancing starts
 FOLLOW_GRID = [0.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0]   # 0 = one constant grid
 

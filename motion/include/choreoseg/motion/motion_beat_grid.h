@@ -50,8 +50,9 @@ struct MotionGridParams {
     double triple_phase_after_bar_peak_beats = 0.8;
     // Count one of a waltz: the beat nearest this many beats after the bar-rate component's peak
     // (modulo a bar); negative = the beat nearest where the dancing starts, as in duple meter.
-    // Chosen leave-one-dance-out among the three beats of the bar (docs/motion-grid.md).
-    double triple_one_after_bar_peak_beats = -1.0;
+    // Chosen leave-one-dance-out among the three beats of the bar and the start rule for okada's
+    // F1 on the motion grid: every fold chose 1.8 (docs/motion-grid.md).
+    double triple_one_after_bar_peak_beats = 1.8;
     // Beats may follow the dancer: each beat of the constant grid moved to the phase the same rule
     // finds in a Hann window of +-this many beats around it, for a take whose tempo wanders or
     // whose frames were resampled unevenly. Off (0) by default: chosen leave-one-dance-out over
