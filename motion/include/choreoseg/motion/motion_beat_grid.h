@@ -48,6 +48,18 @@ struct MotionGridParams {
     // duple value lies on the plateau 0.40-0.45.
     double duple_phase_after_peak_beats = 0.44;
     double triple_phase_after_bar_peak_beats = 0.8;
+    // Count one of a waltz: the beat nearest this many beats after the bar-rate component's peak
+    // (modulo a bar); negative = the beat nearest where the dancing starts, as in duple meter.
+    // Chosen leave-one-dance-out among the three beats of the bar and the start rule for okada's
+    // F1 on the motion grid: every fold chose 1.8 (docs/motion-grid.md).
+    double triple_one_after_bar_peak_beats = 1.8;
+    // Beats may follow the dancer: each beat of the constant grid moved to the phase the same rule
+    // finds in a Hann window of +-this many beats around it, for a take whose tempo wanders or
+    // whose frames were resampled unevenly. Off (0) by default: chosen leave-one-dance-out over
+    // 0-16 beats, every 4/4 fold and 9 of 10 waltz folds keep one constant grid, because the
+    // body's beat-rate phase wanders by up to half a beat with the steps even where the tempo
+    // is exactly constant (docs/motion-grid.md).
+    double follow_half_window_beats = 0.0;
     // "No beat" honesty. The peak of the tempogram is compared with what the largest of its
     // independent bins would reach on noise; the confidence is 1 - noise / peak, and below
     // min_confidence the take has no beat (a non-rhythmic take scores about 0.15).
