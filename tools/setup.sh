@@ -23,8 +23,9 @@ TEST_PACKAGES=(python3 python3-mir-eval sox aubio-tools parallel chromium)
 NODE_PACKAGES=(nodejs npm)
 
 # Fuzzing (.ci/run, tools/fuzz/run.sh): clang and its libFuzzer runtime, which Debian's
-# clang only recommends.
-FUZZ_PACKAGES=(clang libclang-rt-14-dev)
+# clang only recommends, and llvm for llvm-symbolizer: without it a sanitizer's stack is bare
+# addresses, and tools/fuzz/lsan.supp (function names) cannot match the known Vorbis leak.
+FUZZ_PACKAGES=(clang libclang-rt-14-dev llvm)
 
 want=("${BUILD_PACKAGES[@]}")
 build=1
