@@ -220,6 +220,12 @@ def main():
     md = args.markdown
     row = (lambda cells: print("| " + " | ".join(cells) + " |")) if md else (lambda cells: print("  ".join(cells)))
 
+    def header(cols):
+        """A table's header row, with the Markdown rule under it."""
+        row(cols)
+        if md:
+            print("|" + "---|" * len(cols))
+
     cases = []
     if os.path.isdir(os.path.join(args.data, "dance_with_melody")):
         cases += [dwm_case(args.data, n) for n in DWM]
@@ -276,9 +282,7 @@ def main():
           "without the take)\n")
     cols = ["take", "true BPM", "BPM", "error %", "meter", "8-count phase", "beat F LODO (window, phase)", "beat F (in-fold)",
             "first beat - truth (beats)", "confidence"]
-    row(cols)
-    if md:
-        print("|" + "---|" * len(cols))
+    header(cols)
     for c in cases:
         g = grids[c["name"]]
         bpm = g["tempo"]["bpm"] if g["tempo"] else None
@@ -329,9 +333,7 @@ def main():
     # Sync: the three Dance-with-Melody takes with their mp3, and the sample with its song.
     print(f"\n{title}sync (segment --audio; offset from config.json for Dance with Melody)\n")
     cols = ["take", "motion BPM", "audio BPM", "ratio", "on-beat share", "drift (beats)", "follows_audio"]
-    row(cols)
-    if md:
-        print("|" + "---|" * len(cols))
+    header(cols)
     pairs = []
     for n in ("DANCE_C_2", "DANCE_R_2", "DANCE_W_1"):
         mp3 = os.path.join(args.data, "dance_with_melody", n, "audio.mp3")
@@ -353,9 +355,7 @@ def main():
         print(f"\n{title}waltzes: which grid the body follows (skeleton only)\n")
         cols = ["take", "frames", "beats", "frames - 4 x beats", "longest steady-phase run (beats)",
                 "truth grid's drift over it (frames)", "local beat phase (frames mod 4), every 12 frames"]
-        row(cols)
-        if md:
-            print("|" + "---|" * len(cols))
+        header(cols)
         for c in triple:
             frames, total, phases, run_beats, drift = waltz_evidence(args.data, c["name"])
             row([c["name"], str(frames), str(total), str(frames - 4 * total), f"{run_beats:.0f}", f"{drift:.1f}",
@@ -365,9 +365,7 @@ def main():
         print(f"\n{title}Perfume: what each clip holds (BVH channels only)\n")
         cols = ["clip", "s", "median rotation speed (rad/s)", "root travels (m)", "130 BPM peak / median",
                 "65 BPM peak / median", "choreoseg confidence"]
-        row(cols)
-        if md:
-            print("|" + "---|" * len(cols))
+        header(cols)
         for n in perfume_clips:
             dur, med, root_m, p130, p65 = perfume_activity(os.path.join(pf, n + ".bvh"))
             g = grids[n]
@@ -388,9 +386,7 @@ def main():
         print(f"\n{title}okada F1 (+-0.5 beat) on the motion grid vs the annotation grid\n")
         cols = ["dance", "annotation grid", "motion grid (LODO count one)", "motion grid (in-fold, default)",
                 "difference (LODO)"]
-        row(cols)
-        if md:
-            print("|" + "---|" * len(cols))
+        header(cols)
         res = []
         for n, f in rows_s.items():
             fa = f["annotation"]
