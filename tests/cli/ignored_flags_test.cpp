@@ -76,6 +76,8 @@ TEST(IgnoredFlags, TunablesOfAnotherMethodAreRefused) {
     // Every okada row of the segmentation table, not a list beside it: the learned decision's too.
     expect_refused({"segment", "no.bvh", "--audio", "no.wav", "--method", "beats8", "--min-confidence", "0.5"},
                    "--min-confidence");
+    expect_refused({"segment", "no.bvh", "--audio", "no.wav", "--method", "okada-paper", "--no-learned-decision"},
+                   "--learned-decision");
     expect_refused({"segment", "no.bvh", "--audio", "no.wav", "--method", "okada-paper", "--learned-decision", "false"},
                    "--learned-decision");
     expect_refused({"plot", "no.bvh", "--audio", "no.wav", "--method", "shiratori", "--boundaries", "8"},

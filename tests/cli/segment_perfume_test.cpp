@@ -17,7 +17,7 @@ TEST(SegmentPerfume, HandBuiltGridGivesWholeBeatSegmentsOfAtLeastTwoBeats) {
     // The learned decision (the default) and the hand-set rules.
     for (const bool learned : {true, false}) {
         const auto r = run_cli({"segment", (perfume / "aachan.bvh").string(), "--bpm", "130", "--first-beat", "0.42",
-                                "--learned-decision", learned ? "true" : "false"});
+                                learned ? "--learned-decision" : "--no-learned-decision"});
         ASSERT_EQ(r.exit_code, 0) << r.err;
         const auto j = json::parse(r.out);
         const auto& s = j["segments"];

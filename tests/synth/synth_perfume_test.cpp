@@ -20,7 +20,7 @@ TEST(SynthPerfume, MatchJoinsSmoothlyAndBeatsRandomOnJoinCostAndBeatAlignment) {
         // The rule-based decision: the learned one cuts Perfume about half as often as its
         // experts did (docs/segmentation-accuracy.md), too few primitives for smooth joins.
         const auto r = run_cli({"segment", bvh.string(), "--bpm", "130", "--first-beat", "0.42",
-                                "--learned-decision", "false", "-o",
+                                "--no-learned-decision", "-o",
                                 (lib / (std::string(take) + ".json")).string()});
         ASSERT_EQ(r.exit_code, 0) << r.err;
     }

@@ -68,7 +68,7 @@ TEST(ParametersPage, ListsEveryFlagWithItsDefault) {
     EXPECT_NE(page.find("| `--symmetry-threshold-deg` | `theta_dif_threshold_deg` | deg | 0 to 180 | 20 |"),
               std::string::npos);
     EXPECT_NE(page.find("| `--snap-window-beats` | `snap_window_beats` | beats | 0 to 0.5 | 0.25 |"), std::string::npos);
-    EXPECT_NE(page.find("| `--learned-decision` | `learned_decision` | switch | true or false | true |"),
+    EXPECT_NE(page.find("| `--learned-decision`, `--no-learned-decision` | `learned_decision` | switch | on or off | on |"),
               std::string::npos);
     // The beat tracker's tunables, with the defaults of audio::AnalysisOptions.
     EXPECT_NE(page.find("| `--min-bpm` | `min_bpm` | BPM | 10 to 1000 | 50 |"), std::string::npos);

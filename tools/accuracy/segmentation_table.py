@@ -27,7 +27,7 @@ The waltz (W_1) is 3/4 and is reported apart from the 4/4 mean.
 (7 in 4/4, 10 waltzes) on the annotation grid. For each dance, okada's boundary model is fitted on
 the other 16 (tools/train/fit_boundary_model.py, its own hyperparameters by a nested
 leave-one-dance-out) and scored on the held-out one; beside it the shipped model (fitted on all,
-in-fold), the hand-set rules (`--learned-decision false`), okada-paper, beats4 and beats8, and
+in-fold), the hand-set rules (`--no-learned-decision`), okada-paper, beats4 and beats8, and
 the generated sample as a sanity check.
 
 Usage: /usr/bin/python3 tools/accuracy/segmentation_table.py [--bin build/choreoseg]
@@ -252,7 +252,7 @@ def perfume(args):
     dancers = ["aachan", "kashiyuka", "nocchi"]
     if not all(os.path.exists(os.path.join(folder, d + ".bvh")) for d in dancers):
         sys.exit("no Perfume data at " + folder)
-    runs = [("okada", []), ("okada, --repetition-gates-cues false", ["--repetition-gates-cues", "false"]),
+    runs = [("okada", []), ("okada, --no-repetition-gates-cues", ["--no-repetition-gates-cues"]),
             ("okada, --repetition-threshold 2 (cue off)", ["--repetition-threshold", "2"])]
     runs += [(m, ["--method", m]) for m in METHODS[1:]]
     sep = " | " if args.markdown else "  "
@@ -303,7 +303,7 @@ def lodo(args):
     dances = fbm.load_all(args.bin, args.data, tmp)
     extra = args.extra.split()
     runs = [("okada, shipped (in-fold)", ["--method", "okada"]),
-            ("okada, rules", ["--method", "okada", "--learned-decision", "false"]),
+            ("okada, rules", ["--method", "okada", "--no-learned-decision"]),
             ("okada-paper", ["--method", "okada-paper"]), ("beats4", ["--method", "beats4"]),
             ("beats8", ["--method", "beats8"])]
     rows, folds, sweep, errors = {}, [], {}, {}

@@ -36,7 +36,24 @@ const std::map<std::string, std::string>& headings() {
     return h;
 }
 
+class NamesFormatter : public CLI::Formatter {
+public:
+    std::string make_option_name(const CLI::Option* opt, bool is_positional) const override {
+        const std::string raw = CLI::Formatter::make_option_name(opt, is_positional);
+        std::string out;
+        bool in_value = false;  // inside "{false}", the value a negated name sets
+        for (const char c : raw) {
+            if (c == '{') in_value = true;
+            if (!in_value) out += c == ',' ? std::string(", ") : std::string(1, c);
+            if (c == '}') in_value = false;
+        }
+        return out;
+    }
+};
+
 }  // namespace
+
+std::shared_ptr<CLI::Formatter> help_formatter() { return std::make_shared<NamesFormatter>(); }
 
 void arrange_help(CLI::App* cmd, const std::vector<std::string>& examples) {
     for (CLI::Option* o : cmd->get_options()) {

@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <cstdint>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "choreoseg/commands.h"
 #include "choreoseg/input_limits.h"
 #include "choreoseg/pipeline/pipeline_error.h"
+#include "help_layout.h"
 #include "number_checks.h"
+#include "switch_arguments.h"
 #include "usage_errors.h"
 
 int main(int argc, char** argv) {
@@ -13,6 +17,7 @@ int main(int argc, char** argv) {
     CLI::App app{
         "choreoseg: cut dance motion capture into choreographic primitives using its soundtrack.\n"
         "Method: Okada et al., \"Dance Motion Segmentation Method based on Choreographic Primitives\"."};
+    app.formatter(help_formatter());
     app.set_version_flag("--version", std::string("choreoseg ") + CHOREOSEG_VERSION);
     app.require_subcommand(1);
     // The one input limit a user may need to raise (docs/limits.md); it may follow the
@@ -33,8 +38,11 @@ int main(int argc, char** argv) {
     add_synth_command(app, selected);
     add_help_parameters_command(app, selected);
 
+    const std::vector<std::string> args = join_switch_values(app, argc, argv);
+    std::vector<const char*> joined_argv{argv[0]};
+    for (const std::string& a : args) joined_argv.push_back(a.c_str());
     try {
-        app.parse(argc, argv);
+        app.parse(static_cast<int>(joined_argv.size()), joined_argv.data());
     } catch (const CLI::Success& e) {  // --help, --version
         return app.exit(e);
     } catch (const CLI::ParseError& e) {

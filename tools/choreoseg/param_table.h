@@ -52,20 +52,31 @@ struct ParamTable {
 
 // The CLI11 check of a range ("--x: must be 0 to 0.5, got 0.7"); none for a switch.
 CLI::Validator range_check(const ParamRange& range);
-// "0 to 0.5", "0 or more", "more than 0", "true or false".
+// "0 to 0.5", "0 or more", "more than 0", "on or off".
 std::string range_text(const ParamRange& range, const ParamField& field);
 // The value as the JSON echo holds it (a bool, an int or a double).
 nlohmann::json field_json(const ParamField& field);
-// "0.25", "2", "true": how the reference page and the help show a default.
+// "0.25", "2", "on": how the reference page shows a default.
 std::string field_text(const ParamField& field);
+
+// A switch's flags: "--x,!--no-x" (CLI11's spelling of a flag with its negation).
+std::string switch_flag_names(const char* flag);
+// The switch's reason with its default: "... (default: on)".
+std::string switch_help(const char* reason, bool default_on);
 
 template <class Params>
 void add_param_options(CLI::App* cmd, const ParamTable<Params>& table, Params& p, const std::string& group = "") {
     for (const auto& row : table.rows) {
-        const std::string name = std::string("--") + row.flag;
-        CLI::Option* o = std::visit([&](auto* v) { return cmd->add_option(name, *v, row.reason); }, row.field(p));
-        if (!std::holds_alternative<bool*>(row.field(p))) o->check(range_check(row.range));
-        o->capture_default_str();
+        const ParamField field = row.field(p);
+        CLI::Option* o = nullptr;
+        if (bool* const* on = std::get_if<bool*>(&field)) {
+            o = cmd->add_flag(switch_flag_names(row.flag), **on, switch_help(row.reason, **on));
+        } else {
+            o = std::visit([&](auto* v) { return cmd->add_option(std::string("--") + row.flag, *v, row.reason); },
+                           field);
+            o->check(range_check(row.range));
+            o->capture_default_str();
+        }
         if (!group.empty()) o->group(group);
     }
 }
@@ -88,8 +99,10 @@ nlohmann::ordered_json param_json_ordered(const ParamTable<Params>& table, const
 
 // The table's section of docs/parameters.md: a heading, the intro, one table row per tunable.
 std::string param_markdown_header(const char* title, const char* intro);
-std::string param_markdown_row(const char* flag, const char* key, const char* unit, const std::string& range,
-                               const std::string& default_text, const char* reason);
+// "`--x`", or "`--x`, `--no-x`" for a switch.
+std::string param_flag_cell(const char* flag, const ParamField& field);
+std::string param_markdown_row(const std::string& flag_cell, const char* key, const char* unit,
+                               const std::string& range, const std::string& default_text, const char* reason);
 
 template <class Params>
 std::string param_markdown(const ParamTable<Params>& table) {
@@ -97,7 +110,7 @@ std::string param_markdown(const ParamTable<Params>& table) {
     std::string out = param_markdown_header(table.title, table.intro);
     for (const auto& row : table.rows) {
         const ParamField f = row.field(defaults);
-        out += param_markdown_row(row.flag, row.key, row.unit, range_text(row.range, f), field_text(f), row.reason);
+        out += param_markdown_row(param_flag_cell(row.flag, f), row.key, row.unit, range_text(row.range, f), field_text(f), row.reason);
     }
     return out;
 }

@@ -41,7 +41,7 @@ const ParamRow<SP> kSegmentParamRows[] = {
      [](SP& p) -> ParamField { return &p.repetition_gates_cues; }, kAnySwitch,
      "okada: symmetry/footstep boundaries off the 8-counts need the repetition change too", kOkadaAdditions},
     {"learned-decision", "learned_decision", "switch", [](SP& p) -> ParamField { return &p.learned_decision; },
-     kAnySwitch, "okada: decide boundaries with the fitted model (false: the hand-set rules)", kOkadaAdditions},
+     kAnySwitch, "okada: decide boundaries with the fitted model (off: the hand-set rules)", kOkadaAdditions},
     {"min-confidence", "min_confidence", "probability", [](SP& p) -> ParamField { return &p.min_confidence; },
      {-1.0, 1.0}, "okada: a boundary needs at least this probability (0-1; < 0: the model's threshold)", kOkadaAdditions},
     {"boundaries", "boundaries", "boundaries", [](SP& p) -> ParamField { return &p.boundaries; }, kZeroOrMore,
