@@ -119,6 +119,11 @@ TEST_F(ReportCommand, ThePageShowsTheBoundariesSegmentGivesForTheSameFlags) {
     }
     EXPECT_EQ(got["segments"].size(), want["segments"].size());
     EXPECT_EQ(got["skeleton"]["joints"].size(), 18u);
+    // The bones' colours come from the body map: one side letter per joint, both sides present.
+    const auto sides = got["skeleton"]["sides"].get<std::string>();
+    EXPECT_EQ(sides.size(), 18u);
+    EXPECT_NE(sides.find('L'), std::string::npos) << sides;
+    EXPECT_NE(sides.find('R'), std::string::npos) << sides;
     EXPECT_EQ(got["skeleton"]["frames"].get<int>(), 360);
     EXPECT_EQ(got["feet"].size(), 2u);
     EXPECT_FALSE(got["feet"][0]["contacts"].empty()) << "the stepping feet touch the ground";
@@ -129,7 +134,7 @@ TEST_F(ReportCommand, ThePageShowsTheBoundariesSegmentGivesForTheSameFlags) {
 // once missing from the list report passed on).
 TEST_F(ReportCommand, EveryTunableOfSegmentIsHonoured) {
     const std::vector<std::string> flags = {"--bpm", "120", "--first-beat", "0.5", "--min-segment-beats", "0",
-                                            "--downbeat-window-beats", "0", "--drop-unsnapped-footsteps", "0"};
+                                            "--downbeat-window-beats", "0", "--no-drop-unsnapped-footsteps"};
     std::vector<std::string> seg = {"segment", bvh(), "-o", (dir / "seg.json").string()};
     seg.insert(seg.end(), flags.begin(), flags.end());
     ASSERT_EQ(run_command(seg), 0);

@@ -9,6 +9,7 @@
 #include "choreoseg/fusion/boundary_metrics.h"
 #include "choreoseg/motion/features.h"
 #include "choreoseg/report_truth.h"
+#include "choreoseg/report_joint_sides.h"
 #include "choreoseg/report_view.h"
 #include "choreoseg/fusion/boundary.h"
 #include "json_rounding.h"
@@ -137,6 +138,7 @@ void fill_from_motion(ReportData& d, const motion::Motion& m, const motion::Body
     sk.units = map.units;
     sk.positions = y_up_positions(m, map);
     sk.view = view_axes(sk.positions, m.joint_count(), map);
+    sk.sides = joint_sides(m.parents, m.joint_count(), map);
 
     const auto& features = detected.features;
     const double frame_s = 1.0 / m.fps;

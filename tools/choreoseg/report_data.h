@@ -68,6 +68,7 @@ struct Skeleton {
     std::vector<float> positions;  // frame-major: (frame * joints + joint) * 3 + axis
     std::string units = "unknown";
     ViewAxes view;
+    std::string sides;  // 'L', 'R' or 'C' per joint, from the body map (report_joint_sides.h)
 
     std::size_t joint_count() const { return joint_names.size(); }
 };

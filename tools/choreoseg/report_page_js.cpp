@@ -478,12 +478,8 @@ document.addEventListener('keydown', e => {
 });
 
 // ---------- the figure ----------
-const sideOf = SK.joints.map(n => {
-  const l = n.toLowerCase();
-  if (l.includes('left') || /^l[A-Z_]/.test(n) || /^l_|_l$|\.l$/.test(l)) return 'L';
-  if (l.includes('right') || /^r[A-Z_]/.test(n) || /^r_|_r$|\.r$/.test(l)) return 'R';
-  return 'C';
-});
+// 'L', 'R' or 'C' per joint, from the body map the analysis used (report_joint_sides.h).
+const sideOf = SK.joints.map((n, j) => (SK.sides || '')[j] || 'C');
 const yMin = SK.min[1], yMax = SK.max[1];
 const figH = Math.max(1e-6, yMax - yMin);
 const stats = { rafIntervals: [], drawn: 0, jointsDrawn: { front: 0, side: 0 }, lastRaf: 0 };

@@ -56,6 +56,7 @@ json skeleton_json(const Skeleton& sk) {
     j["scale"] = q.scale;
     j["i16"] = int16_base64(q.q);
     j["view"] = {{"front", sk.view.front}, {"side", sk.view.side}, {"from_body", sk.view.from_body}};
+    j["sides"] = sk.sides;
     return j;
 }
 
