@@ -5,6 +5,8 @@
 #   tools/setup.sh                    build and runtime packages, then build/choreoseg
 #   tools/setup.sh --with-test-tools  also everything the test suite runs (peers, mir_eval,
 #                                     Chromium, Node.js and npm for the browser test)
+#   tools/setup.sh --with-fuzz-tools  also clang, libFuzzer and llvm-symbolizer (tools/fuzz)
+#   tools/setup.sh --no-build         install only (with any of the above)
 #   tools/setup.sh --fuzz-tools-only  clang and libFuzzer only, no build
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,8 +37,10 @@ for arg in "$@"; do
       want+=("${TEST_PACKAGES[@]}")
       command -v node >/dev/null && command -v npm >/dev/null || want+=("${NODE_PACKAGES[@]}")
       ;;
+    --with-fuzz-tools) want+=("${FUZZ_PACKAGES[@]}") ;;
+    --no-build) build=0 ;;
     --fuzz-tools-only) want=("${FUZZ_PACKAGES[@]}"); build=0 ;;
-    *) echo "usage: $0 [--with-test-tools | --fuzz-tools-only]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--with-test-tools] [--with-fuzz-tools] [--no-build] | --fuzz-tools-only" >&2; exit 2 ;;
   esac
 done
 

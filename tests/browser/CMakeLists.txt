@@ -11,5 +11,7 @@ add_test(NAME browser.report
                  --fixture $<TARGET_FILE:choreoseg_report_fixture>
                  --out ${CMAKE_CURRENT_BINARY_DIR}/artifacts
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(browser.report PROPERTIES LABELS browser TIMEOUT 300
+# COST: one of the longest tests (npm, Chromium), so a cold ctest -j starts it first instead of
+# leaving it alone at the end.
+set_tests_properties(browser.report PROPERTIES LABELS browser TIMEOUT 300 COST 1000
                      SKIP_REGULAR_EXPRESSION "browser tests skipped")

@@ -38,8 +38,11 @@ if [[ "${1:-}" == "all" ]]; then
 fi
 if [[ "${1:-}" == "regress" ]]; then
   export LSAN_OPTIONS="suppressions=$PWD/tools/fuzz/lsan.supp"
+  # Every target in one build, so both cores stay busy across targets.
+  fuzz_targets=()
+  for t in $(targets); do fuzz_targets+=("fuzz_${t}"); done
+  cmake --build "$BUILD_DIR" -j"${CHOREOSEG_FUZZ_JOBS:-2}" --target "${fuzz_targets[@]}" >/dev/null
   for t in $(targets); do
-    cmake --build "$BUILD_DIR" -j"${CHOREOSEG_FUZZ_JOBS:-2}" --target "fuzz_${t}" >/dev/null
     inputs=()
     for d in "tests/fuzz/corpus/$t" "tests/fuzz/regressions/$t"; do
       [[ -d "$d" ]] && while IFS= read -r f; do inputs+=("$f"); done < <(find "$d" -type f | sort)
@@ -60,7 +63,10 @@ if [[ ! -f "tools/fuzz/fuzz_${target}.cpp" ]]; then
   echo "$0: no fuzz target '$target' (tools/fuzz/fuzz_${target}.cpp); try: $0 list" >&2
   exit 2
 fi
-cmake --build "$BUILD_DIR" -j"${CHOREOSEG_FUZZ_JOBS:-2}" --target "fuzz_${target}" >/dev/null
+# CHOREOSEG_FUZZ_PREBUILT=1: the caller built every target (`regress` does) and runs several
+# targets at once, which must not run make in the same build tree together.
+[[ "${CHOREOSEG_FUZZ_PREBUILT:-0}" == 1 ]] ||
+  cmake --build "$BUILD_DIR" -j"${CHOREOSEG_FUZZ_JOBS:-2}" --target "fuzz_${target}" >/dev/null
 
 seeds="tests/fuzz/corpus/${target}"
 work="$BUILD_DIR/corpus/${target}"
