@@ -6,9 +6,12 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "motion_beat_grid_bar_phase.h"
 #include "motion_beat_grid_follow.h"
 #include "pulse_spectrum.h"
 #include "choreoseg/median.h"
+#include "choreoseg/motion/repetition.h"
+#include "choreoseg/motion/shape_track.h"
 
 namespace choreoseg::motion {
 
@@ -216,6 +219,22 @@ MotionGrid motion_beat_grid(const Motion& motion, const BodyMap& map, const Moti
         for (std::size_t i = 1; i < beats.size(); ++i)
             if (std::fabs(beats[i] - out.active_start_s) < std::fabs(beats[static_cast<std::size_t>(one)] - out.active_start_s))
                 one = static_cast<long>(i);
+    }
+    if (meter != 3 && p.duple_one_min_repetition_z > 0.0) {
+        // Figures span whole bars: the beat of the bar where repeats begin and end is "one".
+        // Only the place in the bar moves; the 8-count stays the one nearest the start.
+        std::vector<double> frames;
+        for (double t : beats) frames.push_back(std::clamp(t * fps, 0.0, static_cast<double>(n - 1)));
+        const BarPhaseEvidence bar = repetition_bar_phase(repetition_change(body_shape_track(motion, map), frames), one, meter);
+        out.count_one_repetition_z = bar.z;
+        if (bar.beats_after_one != 0 && bar.z >= p.duple_one_min_repetition_z) {
+            const long later = bar.beats_after_one, earlier = later - meter;
+            const double t_one = beats.front() + static_cast<double>(one) * period;
+            const double d_later = std::fabs(t_one + static_cast<double>(later) * period - out.active_start_s);
+            const double d_earlier = std::fabs(t_one + static_cast<double>(earlier) * period - out.active_start_s);
+            one += d_later < d_earlier ? later : earlier;
+            out.count_one_from_repetition = true;
+        }
     }
     if (meter == 3 && p.triple_one_after_bar_peak_beats >= 0.0) {
         // A waltz's bar is one lowering and rising: which beat is "one" follows from where in the

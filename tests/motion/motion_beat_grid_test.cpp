@@ -7,6 +7,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <string>
 
 #include "choreoseg/motion/features.h"
 #include "choreoseg/motion/load.h"
@@ -214,6 +215,86 @@ TEST(MotionBeatGrid, BeatsCoverTheDancedPartAndCountOneIsItsStart) {
     EXPECT_NEAR(g.active_end_s, 33.0 + period, 0.6);
     EXPECT_GE(g.grid.beats.front(), g.active_start_s - 0.5 * period - 1e-9);
     EXPECT_LE(g.grid.beats.back(), g.active_end_s + 0.5 * period + 1e-9);
+    ASSERT_FALSE(g.grid.eight_count_indices.empty());
+    EXPECT_NEAR(g.grid.beats[g.grid.eight_count_indices.front()], g.active_start_s, 0.5 * period + 1e-9);
+}
+
+namespace {
+
+// A dancer of figures: each letter of `figures` is one bar (four beats at `bpm`) of its own arm
+// movement, the same letter the same movement wherever it is danced; the feet step on every
+// beat. Count one of the first bar is at one_s; the dancer holds it still and starts moving on
+// "two" (the arms) and "three" (the first step lands), as a rumba breaks on two.
+choreoseg::test::DancerScript figures_from_two(const std::string& figures, double bpm, double one_s) {
+    choreoseg::test::DancerScript s;
+    const double period = 60.0 / bpm, bar = 4.0 * period;
+    const double end_s = one_s + bar * static_cast<double>(figures.size());
+    s.duration_s = end_s + 1.0;
+    s.swing_s = 0.6 * period;
+    int k = 0;
+    for (double t = one_s + 2.0 * period; t <= end_s + 1e-9; t += period, ++k)
+        (k % 2 == 0 ? s.left_touchdowns_s : s.right_touchdowns_s).push_back(t);
+    // Each figure bends an elbow m times through a bar by a; both ends straight (150 degrees) so
+    // the figures join smoothly. The first bar is danced from "two" on.
+    auto elbow = [=](bool left) {
+        return [=](double t) {
+            if (t <= one_s + period || t >= end_s) return 150.0;
+            const auto b = static_cast<std::size_t>((t - one_s) / bar);
+            double u = (t - one_s) / bar - static_cast<double>(b);
+            if (b == 0) u = (u - 0.25) / 0.75;
+            const int id = figures[b] - 'A' + 1;
+            const double a = left ? 30.0 + 15.0 * (id % 4) : 20.0 + 10.0 * ((3 * id) % 5);
+            const int m = left ? 1 + id % 3 : 1 + (2 * id + 1) % 3;
+            const double v = std::sin(M_PI * m * u);
+            return 150.0 - a * v * v;
+        };
+    };
+    s.left_elbow_deg = elbow(true);
+    s.right_elbow_deg = elbow(false);
+    return s;
+}
+
+// Where the first 8-count start lies from `one_s`, in beats.
+double first_eight_count_beats(const MotionGrid& g, double one_s, double period) {
+    EXPECT_FALSE(g.grid.eight_count_indices.empty());
+    if (g.grid.eight_count_indices.empty()) return 1e9;
+    return (g.grid.beats[g.grid.eight_count_indices.front()] - one_s) / period;
+}
+
+}  // namespace
+
+// The dancer holds count one still and starts on "two": where the dancing starts says count one
+// is a beat late; the figures, which begin and end on bar lines, put it back on one.
+TEST(MotionBeatGrid, CountOneFromWhereRepeatedFiguresBeginWhenTheDancerStartsOnTwo) {
+    const double bpm = 100.0, period = 60.0 / bpm, one_s = 2.0;
+    const Motion m = choreoseg::test::build_dancer(figures_from_two("ABCADBECAFDBCAEB", bpm, one_s));
+    MotionGridParams start_rule;
+    start_rule.duple_one_min_repetition_z = 0.0;
+    const MotionGrid late = grid_of(m, start_rule), g = grid_of(m);
+    ASSERT_TRUE(late.grid.tempo && g.grid.tempo) << g.no_beat_reason;
+    EXPECT_NEAR(g.grid.tempo->bpm, bpm, 0.01 * bpm);
+    EXPECT_EQ(g.grid.meter, 4);
+    // The beats are the steps' (count one itself lies among them, held still).
+    const double beat_phase = (g.grid.beats.front() - one_s) / period;
+    EXPECT_NEAR(beat_phase, std::round(beat_phase), 0.15);
+    // The start rule alone is a beat or two late ...
+    const double late_beats = first_eight_count_beats(late, one_s, period);
+    EXPECT_GE(std::fabs(late_beats - 8.0 * std::round(late_beats / 8.0)), 0.75);
+    EXPECT_FALSE(late.count_one_from_repetition);
+    // ... the figures' edges move it onto count one, a whole number of 8-counts from the first.
+    const double beats = first_eight_count_beats(g, one_s, period);
+    EXPECT_NEAR(beats, 8.0 * std::round(beats / 8.0), 0.25) << "z " << g.count_one_repetition_z;
+    EXPECT_TRUE(g.count_one_from_repetition);
+    EXPECT_GE(g.count_one_repetition_z, 2.0);
+}
+
+// Figures that never recur give no bar lines to go by: count one stays where the dancing starts.
+TEST(MotionBeatGrid, WithoutRepeatedFiguresCountOneIsWhereTheDancingStarts) {
+    const double bpm = 100.0, period = 60.0 / bpm, one_s = 2.0;
+    const Motion m = choreoseg::test::build_dancer(figures_from_two("ABCDEFGHIJKLMNOP", bpm, one_s));
+    const MotionGrid g = grid_of(m);
+    ASSERT_TRUE(g.grid.tempo) << g.no_beat_reason;
+    EXPECT_FALSE(g.count_one_from_repetition) << "z " << g.count_one_repetition_z;
     ASSERT_FALSE(g.grid.eight_count_indices.empty());
     EXPECT_NEAR(g.grid.beats[g.grid.eight_count_indices.front()], g.active_start_s, 0.5 * period + 1e-9);
 }

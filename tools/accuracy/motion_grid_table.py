@@ -39,6 +39,8 @@ PRIOR_GRID = [(c, w) for c in (90, 100, 110, 120) for w in (0.5, 0.75, 1.0)]
 FOLLOW_DEFAULT = 0.0                        # motion_beat_grid.h follow_half_window_beats
 WALTZ_ONE_DEFAULT = 1.8                     # motion_beat_grid.h triple_one_after_bar_peak_beats
 WALTZ_ONE_GRID = [-1.0, 0.8, 1.8, 2.8]      # -1: count one where the dancing starts
+DUPLE_ONE_Z_DEFAULT = 2.0                   # motion_beat_grid.h duple_one_min_repetition_z
+DUPLE_ONE_Z_GRID = [0.0, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0]   # 0: count one where the dancing starts
 FOLLOW_GRID = [0.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0]   # 0 = one constant grid
 
 
@@ -175,8 +177,9 @@ def perfume_activity(path, fps=40.0):
 def segmentation_on_motion(args, tmp):
     """okada's F1 on the 17 Dance-with-Melody dances with the grid seen in the dancer (no audio, no
     BPM) against the same method on the annotation grid (the truth's own), same clock
-    (tools/train/fit_boundary_model.py's protocol), the shipped boundary model on both. For the
-    waltzes once per count-one rule (WALTZ_ONE_GRID): {name: {"annotation": F, value: F}}."""
+    (tools/train/fit_boundary_model.py's protocol), the shipped boundary model on both, once per
+    count-one setting (WALTZ_ONE_GRID for the waltzes, DUPLE_ONE_Z_GRID for 4/4):
+    {name: {"annotation": F, "meter": m, value: F}}."""
     here = os.path.dirname(os.path.abspath(__file__))
     sys.path.insert(0, os.path.join(here, "..", "train"))
     sys.path.insert(0, here)
@@ -188,8 +191,9 @@ def segmentation_on_motion(args, tmp):
         skel, fps, offset = d["segment_args"][0], float(d["segment_args"][2]), float(d["segment_args"][6])
         f = {"meter": meter}
         variants = [("annotation", d["segment_args"][4])]
-        for one in (WALTZ_ONE_GRID if meter == 3 else [WALTZ_ONE_DEFAULT]):
-            cmd = [args.bin, "beats", "--mocap", skel, "--fps", repr(fps), "--waltz-one-after-peak-beats", repr(one)]
+        flag = "--waltz-one-after-peak-beats" if meter == 3 else "--count-one-min-repetition-z"
+        for one in (WALTZ_ONE_GRID if meter == 3 else DUPLE_ONE_Z_GRID):
+            cmd = [args.bin, "beats", "--mocap", skel, "--fps", repr(fps), flag, repr(one)]
             mj = json.loads(run(cmd).stdout)
             if not mj["tempo"]:
                 continue
@@ -375,33 +379,39 @@ def main():
     if not args.no_segmentation and os.path.isdir(os.path.join(args.data, "dance_with_melody")):
         import tempfile
         rows_s = segmentation_on_motion(args, tempfile.mkdtemp(prefix="choreoseg-mgseg-"))
-        # The waltz's count-one rule, leave-one-dance-out on the other waltzes' okada F1.
-        waltzes = [n for n, f in rows_s.items() if f["meter"] == 3]
+        # The count-one rule, leave-one-dance-out on the other dances of the same meter's okada F1
+        # (ties: the middle of the maximising values).
+        grid_of_meter = {3: WALTZ_ONE_GRID, 4: DUPLE_ONE_Z_GRID}
+        default_of_meter = {3: WALTZ_ONE_DEFAULT, 4: DUPLE_ONE_Z_DEFAULT}
+        start_rule_of_meter = {3: -1.0, 4: 0.0}
         one_lodo = {}
-        for n in waltzes:
-            others = [o for o in waltzes if o != n]
-            means = [np.mean([rows_s[o].get(v, 0.0) for o in others]) for v in WALTZ_ONE_GRID]
-            best = [v for v, m in zip(WALTZ_ONE_GRID, means) if m >= max(means) - 1e-12]
+        for n, fn in rows_s.items():
+            values = grid_of_meter[fn["meter"]]
+            others = [o for o, fo in rows_s.items() if o != n and fo["meter"] == fn["meter"]]
+            means = [np.mean([rows_s[o].get(v, 0.0) for o in others]) for v in values]
+            best = [v for v, m in zip(values, means) if m >= max(means) - 1e-12]
             one_lodo[n] = best[len(best) // 2]
         print(f"\n{title}okada F1 (+-0.5 beat) on the motion grid vs the annotation grid\n")
+        print("count one: waltz = beats after the bar's effort peak (-1: where the dancing starts); "
+              "4/4 = min repetition z (0: where the dancing starts)\n")
         cols = ["dance", "annotation grid", "motion grid (LODO count one)", "motion grid (in-fold, default)",
-                "difference (LODO)"]
+                "motion grid (count one where the dancing starts)", "difference (LODO)"]
         header(cols)
         res = []
+        cell = lambda v: f"{v:.3f}" if v is not None else "no beat"
         for n, f in rows_s.items():
             fa = f["annotation"]
-            fm_in = f.get(WALTZ_ONE_DEFAULT)
-            fm_lodo = f.get(one_lodo[n]) if n in one_lodo else fm_in
-            res.append((f["meter"], fa, fm_lodo, fm_in))
-            cell = lambda v: f"{v:.3f}" if v is not None else "no beat"
-            lab = f" ({one_lodo[n]:g})" if n in one_lodo else ""
-            row([n, f"{fa:.3f}", cell(fm_lodo) + lab, cell(fm_in),
+            fm_in = f.get(default_of_meter[f["meter"]])
+            fm_start = f.get(start_rule_of_meter[f["meter"]])
+            fm_lodo = f.get(one_lodo[n])
+            res.append((f["meter"], fa, fm_lodo, fm_in, fm_start))
+            row([n, f"{fa:.3f}", cell(fm_lodo) + f" ({one_lodo[n]:g})", cell(fm_in), cell(fm_start),
                  f"{fm_lodo - fa:+.3f}" if fm_lodo is not None else "-"])
         for meter, label in ((4, "4/4 mean (7)"), (3, "waltz mean (10)")):
             sel = [r for r in res if r[0] == meter and r[2] is not None]
             if sel:
-                fa, fl, fi = (np.mean([r[k] for r in sel]) for k in (1, 2, 3))
-                row([label, f"{fa:.3f}", f"{fl:.3f}", f"{fi:.3f}", f"{fl - fa:+.3f}"])
+                fa, fl, fi, fs = (np.mean([r[k] for r in sel]) for k in (1, 2, 3, 4))
+                row([label, f"{fa:.3f}", f"{fl:.3f}", f"{fi:.3f}", f"{fs:.3f}", f"{fl - fa:+.3f}"])
     c2 = os.path.join(args.data, "dance_with_melody", "DANCE_C_2")
     if os.path.isdir(c2):
         r = run([args.bin, "segment", os.path.join(c2, "skeletons.json"), "--audio", os.path.join(c2, "audio.mp3"),

@@ -209,6 +209,11 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
                     "With --mocap, meter 3: count one this many beats after the bar's effort peak (<0: where the dancing starts)")
         ->check(CLI::Range(-1.0, 3.0))
         ->capture_default_str();
+    cmd->add_option("--count-one-min-repetition-z", opts->motion.duple_one_min_repetition_z,
+                    "With --mocap, meter 4: count one on the beat of the bar where repeated figures begin when its "
+                    "z-score reaches this (0: where the dancing starts)")
+        ->check(CLI::Range(0.0, 100.0))
+        ->capture_default_str();
     cmd->add_option("-o,--output", opts->output, "Write the result here instead of stdout");
     cmd->add_option(
            "--format", opts->format,

@@ -7,7 +7,8 @@
 // the pelvis bounces. The grid is the constant tempo that best explains those periodicities
 // over the whole danced part of the take (a Fourier tempogram of three body signals), with
 // the tempo level chosen under a prior, the meter from the bar-level periodicities, the beat
-// phase from weight effort and count one where the dancing starts (dances start on "one").
+// phase from weight effort and count one where the dancing starts (dances start on "one"),
+// unless the edges of the dance's repeated figures put the bar line elsewhere.
 #pragma once
 
 #include <optional>
@@ -53,6 +54,13 @@ struct MotionGridParams {
     // Chosen leave-one-dance-out among the three beats of the bar and the start rule for okada's
     // F1 on the motion grid: every fold chose 1.8 (docs/motion-grid.md).
     double triple_one_after_bar_peak_beats = 1.8;
+    // Count one in duple meter is moved to the beat of the bar where the dance's repeated figures
+    // begin and end (motion/repetition.h) when that beat's mean repetition change stands at least
+    // this z-score above the other beats' (0 = count one where the dancing starts): a dancer who
+    // holds "one" still and starts moving on "two" is otherwise counted in a beat late, and a
+    // take without clear repeats keeps the start rule. Chosen leave-one-dance-out on the 4/4
+    // dances for okada's F1 on the motion grid (docs/motion-grid.md).
+    double duple_one_min_repetition_z = 2.0;
     // Beats may follow the dancer: each beat of the constant grid moved to the phase the same rule
     // finds in a Hann window of +-this many beats around it, for a take whose tempo wanders or
     // whose frames were resampled unevenly. Off (0) by default: chosen leave-one-dance-out over
@@ -80,6 +88,10 @@ struct MotionGrid {
     audio::BeatGrid grid;  // mocap time: seconds from frame 0; tempo nullopt = no beat
     double confidence = 0.0;          // of the tempo (0..1), also in grid.tempo
     double meter_confidence = 0.0;    // |triple - duple| / (triple + duple) bar evidence, 0..1
+    // Duple meter: how far the beat of the bar where repeated figures begin stands above the
+    // others (z-score; 0 when not measured), and whether count one was moved there.
+    double count_one_repetition_z = 0.0;
+    bool count_one_from_repetition = false;
     double active_start_s = 0.0;      // the danced part, where the grid's beats lie
     double active_end_s = 0.0;
     std::string no_beat_reason;       // why tempo is nullopt ("" when there is a beat)
