@@ -84,8 +84,8 @@ def dwm_case(data, name):
     return case
 
 
-def grid(args, path, fps=None, prior=None, follow=None):
-    cmd = [args.bin, "beats", "--mocap", path] + (["--fps", repr(fps)] if fps else [])
+def grid(args, path, fps=None, prior=None, follow=None, extra=()):
+    cmd = [args.bin, "beats", "--mocap", path] + (["--fps", repr(fps)] if fps else []) + list(extra)
     if follow is not None:
         cmd += ["--follow-window-beats", repr(follow)]
     if prior:
@@ -108,6 +108,16 @@ def eight_phase_right(g, case):
     return round(k) % (2 * case["meter"]) == 0 and abs(k - round(k)) < 0.25
 
 
+def eight_count_share(g, case):
+    """The share of printed 8-count starts whose nearest true beat is a true 8-count start: count
+    one right whatever the beats' drift (a grid whose beats drift by a third of a beat still
+    counts from the right "one")."""
+    if not g["tempo"] or not g["eight_counts"]:
+        return 0.0
+    hits = [round((t - case["one"]) / case["period"]) % (2 * case["meter"]) == 0 for t in g["eight_counts"]]
+    return sum(hits) / len(hits)
+
+
 def lodo_phase(cases, follow_grids, default, values):
     """Per held-out case: the (follow window, phase constant) pair that maximises the mean F over
     the others (ties: the middle of the maximising pairs, in window-major order), and the
@@ -122,6 +132,29 @@ def lodo_phase(cases, follow_grids, default, values):
         j = best[len(best) // 2]
         out[c["name"]] = (pairs[j], f[i, j])
     return out, f.mean(0)
+
+
+def first_beats_speed(case, beats=4):
+    """The summed joint speed (skeleton only) in each of the first true beats, over its median."""
+    j = json.load(open(case["path"]))
+    pos = np.array(j["skeletons"]) + np.array(j["center"])[:, None, :]
+    speed = np.linalg.norm(np.diff(pos, axis=0), axis=2).sum(1)
+    fpb = case["period"] * case["fps"]
+    return [speed[int(k * fpb):int((k + 1) * fpb)].mean() / np.median(speed) for k in range(beats)]
+
+
+def repetition_by_bar_beat(args, case, g):
+    """The mean repetition change (segment's "repetition_change" on the motion grid) of the beats on
+    each beat of the true bar, beat 1 first; the grid's first beat left out as the tool does."""
+    import tempfile
+    tmp = tempfile.mkdtemp(prefix="choreoseg-mgrep-")
+    gp, out = os.path.join(tmp, "grid.json"), os.path.join(tmp, "seg.json")
+    json.dump(g, open(gp, "w"))
+    run([args.bin, "segment", case["path"], "--fps", repr(case["fps"]), "--grid", gp, "--offset", "0",
+         "--method", "okada", "-o", out])
+    rc = json.load(open(out))["repetition_change"]
+    pos = [round((t - case["one"]) / case["period"]) % case["meter"] for t in g["beats"]]
+    return [np.mean([v for v, p in list(zip(rc, pos))[1:] if p == k and v is not None]) for k in range(case["meter"])]
 
 
 def waltz_evidence(data, name, window_frames=48, step_frames=12):
@@ -284,7 +317,7 @@ def main():
     title = "### " if md else "# "
     print(f"{title}motion grid per take (beat F at +-{int(TOL_S * 1000)} ms; LODO = phase constants chosen "
           "without the take)\n")
-    cols = ["take", "true BPM", "BPM", "error %", "meter", "8-count phase", "beat F LODO (window, phase)", "beat F (in-fold)",
+    cols = ["take", "true BPM", "BPM", "error %", "meter", "8-count phase (share of 8-count starts nearest a true one)", "beat F LODO (window, phase)", "beat F (in-fold)",
             "first beat - truth (beats)", "confidence"]
     header(cols)
     for c in cases:
@@ -292,7 +325,8 @@ def main():
         bpm = g["tempo"]["bpm"] if g["tempo"] else None
         err = f"{(bpm / c['bpm'] - 1) * 100:+.2f}" if bpm else "no beat"
         meter_ok = "" if not bpm else (f"{g['meter']}" + ("" if g["meter"] == c["meter"] else " (wrong)"))
-        phase = "-" if c["one"] is None else ("right" if eight_phase_right(g, c) else "wrong")
+        phase = "-" if c["one"] is None else (("right" if eight_phase_right(g, c) else "wrong") +
+                                              f" ({eight_count_share(g, c):.2f})")
         f_in = beat_f(g["beats"], c["truth"]) if bpm else 0.0
         if c["name"] in lodo:
             (w, v), f_lodo = lodo[c["name"]]
@@ -318,11 +352,13 @@ def main():
         fl = [lodo[c["name"]][1] for c in sel if c["name"] in lodo]
         fi = [beat_f(grids[c["name"]]["beats"], c["truth"]) for c in sel]
         ph = [eight_phase_right(grids[c["name"]], c) for c in sel if c["one"] is not None]
+        counted = [eight_count_share(grids[c["name"]], c) >= 0.5 for c in sel if c["one"] is not None]
         pl = [prior_lodo[c["name"]][1] for c in sel if c["name"] in prior_lodo]
         print(f"{label}: tempo within 2% {tempo}/{n}" + (f" (prior LODO {sum(pl)}/{len(pl)})" if pl else "") +
               f", meter {meter}/{n}, beat F >= 0.90 LODO {sum(f >= 0.9 for f in fl)}/{len(fl)} "
               f"(mean {np.mean(fl) if fl else 0:.2f}; in-fold mean {np.mean(fi):.2f}), 8-count phase right "
-              f"{sum(ph)}/{len(ph)}")
+              f"{sum(ph)}/{len(ph)}, counted from the right one (most 8-count starts nearest a true one) "
+              f"{sum(counted)}/{len(counted)}")
 
     print()
     summary("Dance with Melody 4/4", [c for c in cases if c["name"].startswith("DANCE") and c["meter"] == 4])
@@ -333,6 +369,23 @@ def main():
     if prior_lodo:
         chosen = sorted({v for v, _ in prior_lodo.values()})
         print(f"tempo prior chosen per fold (centre BPM, width octaves): {chosen}")
+
+    # Count one in 4/4: where the dancing starts against where the repeated figures begin.
+    fours = [c for c in cases if c["name"].startswith("DANCE") and c["meter"] == 4]
+    if fours:
+        print(f"\n{title}4/4 count one: where the dancing starts, and where the figures begin\n")
+        cols = ["take", "body speed in beats 1-4 / median", "dancing starts (beat)", "start rule: count one on beat",
+                "repetition change by beat of the bar (1 2 3 4)", "z", "rule", "count one on beat"]
+        header(cols)
+        for c in fours:
+            g = grids[c["name"]]
+            start = grid(args, c["path"], c["fps"], extra=["--count-one-min-repetition-z", "0"])
+            one_at = lambda gg: round((gg["eight_counts"][0] - c["one"]) / c["period"]) % 8
+            speed = first_beats_speed(c)
+            prof = repetition_by_bar_beat(args, c, g)
+            row([c["name"], " ".join(f"{v:.2f}" for v in speed), f"{g['mocap']['danced_s'][0] / c['period']:.2f}",
+                 f"{one_at(start)} (mod 8)", " ".join(f"{v:.2f}" for v in prof), f"{g['count_one']['repetition_z']:.2f}",
+                 g["count_one"]["rule"], f"{one_at(g)} (mod 8)"])
 
     # Sync: the three Dance-with-Melody takes with their mp3, and the sample with its song.
     print(f"\n{title}sync (segment --audio; offset from config.json for Dance with Melody)\n")

@@ -36,6 +36,9 @@ nlohmann::json motion_grid_to_json(const motion::MotionGrid& m, const pipeline::
     j["downbeats"] = shifted_times(g.downbeat_times(), shift);
     j["eight_counts"] = shifted_times(g.eight_count_times(), shift);
     j["tracker"] = "motion";
+    if (g.tempo && g.meter != 3)  // which rule put count one, and the bar-line evidence of the figures
+        j["count_one"] = {{"rule", m.count_one_from_repetition ? "repetition" : "start"},
+                          {"repetition_z", std::round(m.count_one_repetition_z * 100) / 100}};
     if (!g.tempo) j["no_beat_reason"] = m.no_beat_reason;
     return j;
 }
