@@ -221,27 +221,29 @@ TEST(MotionBeatGrid, BeatsCoverTheDancedPartAndCountOneIsItsStart) {
 
 namespace {
 
-// A dancer of figures: each letter of `figures` is one bar (four beats at `bpm`) of its own arm
-// movement, the same letter the same movement wherever it is danced; the feet step on every
-// beat. Count one of the first bar is at one_s; the dancer holds it still and starts moving on
-// "two" (the arms) and "three" (the first step lands), as a rumba breaks on two.
-choreoseg::test::DancerScript figures_from_two(const std::string& figures, double bpm, double one_s) {
+// A dancer of figures: each letter of `figures` is `beats_per_figure` beats at `bpm` (a bar by
+// default) of its own arm movement, the same letter the same movement wherever it is danced;
+// the feet step on every beat. Count one of the first bar is at one_s; the dancer holds it
+// still and starts moving on "two" (the arms) and "three" (the first step lands), as a rumba
+// breaks on two.
+choreoseg::test::DancerScript figures_from_two(const std::string& figures, double bpm, double one_s,
+                                               int beats_per_figure = 4) {
     choreoseg::test::DancerScript s;
-    const double period = 60.0 / bpm, bar = 4.0 * period;
+    const double period = 60.0 / bpm, bar = beats_per_figure * period;
     const double end_s = one_s + bar * static_cast<double>(figures.size());
     s.duration_s = end_s + 1.0;
     s.swing_s = 0.6 * period;
     int k = 0;
     for (double t = one_s + 2.0 * period; t <= end_s + 1e-9; t += period, ++k)
         (k % 2 == 0 ? s.left_touchdowns_s : s.right_touchdowns_s).push_back(t);
-    // Each figure bends an elbow m times through a bar by a; both ends straight (150 degrees) so
-    // the figures join smoothly. The first bar is danced from "two" on.
+    // Each figure bends an elbow m times by a; both ends straight (150 degrees) so the figures
+    // join smoothly. The first figure is danced from "two" on.
     auto elbow = [=](bool left) {
         return [=](double t) {
             if (t <= one_s + period || t >= end_s) return 150.0;
             const auto b = static_cast<std::size_t>((t - one_s) / bar);
             double u = (t - one_s) / bar - static_cast<double>(b);
-            if (b == 0) u = (u - 0.25) / 0.75;
+            if (b == 0) u = (u - 1.0 / beats_per_figure) / (1.0 - 1.0 / beats_per_figure);
             const int id = figures[b] - 'A' + 1;
             const double a = left ? 30.0 + 15.0 * (id % 4) : 20.0 + 10.0 * ((3 * id) % 5);
             const int m = left ? 1 + id % 3 : 1 + (2 * id + 1) % 3;
@@ -267,7 +269,7 @@ double first_eight_count_beats(const MotionGrid& g, double one_s, double period)
 // is a beat late; the figures, which begin and end on bar lines, put it back on one.
 TEST(MotionBeatGrid, CountOneFromWhereRepeatedFiguresBeginWhenTheDancerStartsOnTwo) {
     const double bpm = 100.0, period = 60.0 / bpm, one_s = 2.0;
-    const Motion m = choreoseg::test::build_dancer(figures_from_two("ABCADBECAFDBCAEB", bpm, one_s));
+    const Motion m = choreoseg::test::build_dancer(figures_from_two("ABCADBECAFDBCAEBDACBEAFC", bpm, one_s));
     MotionGridParams start_rule;
     start_rule.duple_one_min_repetition_z = 0.0;
     const MotionGrid late = grid_of(m, start_rule), g = grid_of(m);
@@ -288,13 +290,17 @@ TEST(MotionBeatGrid, CountOneFromWhereRepeatedFiguresBeginWhenTheDancerStartsOnT
     EXPECT_GE(g.count_one_repetition_z, 2.0);
 }
 
-// Figures that never recur give no bar lines to go by: count one stays where the dancing starts.
-TEST(MotionBeatGrid, WithoutRepeatedFiguresCountOneIsWhereTheDancingStarts) {
+// Figures of five beats do not keep to the bar: their edges fall on every beat of it alike and
+// say nothing about where it starts, so count one stays where the dancing starts.
+TEST(MotionBeatGrid, FiguresAcrossTheBarLeaveCountOneWhereTheDancingStarts) {
     const double bpm = 100.0, period = 60.0 / bpm, one_s = 2.0;
-    const Motion m = choreoseg::test::build_dancer(figures_from_two("ABCDEFGHIJKLMNOP", bpm, one_s));
-    const MotionGrid g = grid_of(m);
+    const Motion m = choreoseg::test::build_dancer(figures_from_two("ABCADBECAFDBCAEB", bpm, one_s, 5));
+    MotionGridParams four;  // five-beat figures make no clear bar of their own: the meter is given
+    four.meter = 4;
+    const MotionGrid g = grid_of(m, four);
     ASSERT_TRUE(g.grid.tempo) << g.no_beat_reason;
     EXPECT_FALSE(g.count_one_from_repetition) << "z " << g.count_one_repetition_z;
+    EXPECT_LT(g.count_one_repetition_z, 2.0);
     ASSERT_FALSE(g.grid.eight_count_indices.empty());
     EXPECT_NEAR(g.grid.beats[g.grid.eight_count_indices.front()], g.active_start_s, 0.5 * period + 1e-9);
 }
