@@ -79,6 +79,28 @@ TEST(BeatsMocap, FpsOverrideScalesTheTempo) {
     EXPECT_NEAR(j["tempo"]["bpm"].get<double>(), 60.0, 0.2);
 }
 
+// The sample's dancer starts on count one and repeats figures of whole bars: the figures' edges
+// agree with the start (rule "start", evidence above the threshold); with the repetition rule
+// off the evidence is not measured.
+TEST(BeatsMocap, CountOneSaysWhichRulePutIt) {
+    const std::string take = (choreoseg::test::sample_dir() / "dance.bvh").string();
+    const auto r = run_cli({"beats", "--mocap", take});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = json::parse(r.out);
+    ASSERT_TRUE(j.contains("count_one")) << r.out;
+    EXPECT_EQ(j["count_one"]["rule"], "start");
+    EXPECT_GE(j["count_one"]["repetition_z"].get<double>(), 2.0);
+    const auto off = run_cli({"beats", "--mocap", take, "--count-one-min-repetition-z", "0"});
+    ASSERT_EQ(off.exit_code, 0) << off.err;
+    const auto k = json::parse(off.out);
+    EXPECT_EQ(k["count_one"]["rule"], "start");
+    EXPECT_EQ(k["count_one"]["repetition_z"].get<double>(), 0.0);
+    EXPECT_EQ(k["eight_counts"], j["eight_counts"]);
+    const auto bad = run_cli({"beats", "--mocap", take, "--count-one-min-repetition-z", "-1"});
+    EXPECT_EQ(bad.exit_code, 2);
+    EXPECT_EQ(lines(bad.err), 1u) << bad.err;
+}
+
 TEST(BeatsMocap, UsageErrors) {
     const auto both = run_cli({"beats", (choreoseg::test::sample_dir() / "song.wav").string(), "--mocap", (choreoseg::test::sample_dir() / "dance.bvh").string()});
     EXPECT_EQ(both.exit_code, 2);
