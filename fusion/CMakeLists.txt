@@ -3,7 +3,7 @@ file(GLOB CHOREOSEG_FUSION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(choreoseg_fusion STATIC ${CHOREOSEG_FUSION_SOURCES})
 target_include_directories(choreoseg_fusion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(choreoseg_fusion PUBLIC choreoseg_audio choreoseg_motion Eigen3::Eigen)
+target_link_libraries(choreoseg_fusion PUBLIC choreoseg_core choreoseg_motion Eigen3::Eigen)
 choreoseg_target_defaults(choreoseg_fusion)
 
 # The pipeline that joins audio, motion and fusion into one segmentation run.

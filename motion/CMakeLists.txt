@@ -3,5 +3,5 @@ file(GLOB CHOREOSEG_MOTION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(choreoseg_motion STATIC ${CHOREOSEG_MOTION_SOURCES})
 target_include_directories(choreoseg_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(choreoseg_motion PUBLIC choreoseg_audio Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(choreoseg_motion PUBLIC choreoseg_core Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 choreoseg_target_defaults(choreoseg_motion)

@@ -28,6 +28,8 @@ function(choreoseg_test_suite suite)
     PROPERTIES LABELS ${suite})
 endfunction()
 
+# The shared core alone: no audio analysis, motion or fusion behind it.
+choreoseg_test_suite(core choreoseg_core)
 choreoseg_test_suite(audio choreoseg_audio)
 # White-box tests of the decoder's stream handling need its private header.
 target_include_directories(choreoseg_audio_tests PRIVATE ${PROJECT_SOURCE_DIR}/audio/src)

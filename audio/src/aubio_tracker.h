@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 
 namespace choreoseg::audio {
 

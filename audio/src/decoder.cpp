@@ -3,7 +3,7 @@
 
 #include "peak_envelope.h"
 
-#include "choreoseg/input_limits.h"
+#include "choreoseg/core/input_limits.h"
 
 #include <fcntl.h>
 #include <samplerate.h>

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include "choreoseg/median.h"
+#include "choreoseg/core/median.h"
 
 namespace choreoseg::fusion {
 

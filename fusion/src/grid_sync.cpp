@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
-#include "choreoseg/median.h"
+#include "choreoseg/core/median.h"
 
 namespace choreoseg::fusion {
 

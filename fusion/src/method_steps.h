@@ -7,7 +7,7 @@
 #include <iterator>
 #include <vector>
 
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 #include "choreoseg/fusion/refiner.h"
 #include "choreoseg/fusion/segment_params.h"
 #include "choreoseg/fusion/timeline.h"

@@ -7,7 +7,7 @@
 #include "choreoseg/motion/detectors.h"
 #include "choreoseg/motion/features.h"
 #include "choreoseg/motion/forward_kinematics.h"
-#include "choreoseg/median.h"
+#include "choreoseg/core/median.h"
 #include "choreoseg/motion/motion_quality.h"
 #include "choreoseg/motion/root_alignment.h"
 

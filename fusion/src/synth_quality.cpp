@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "choreoseg/median.h"
+#include "choreoseg/core/median.h"
 #include "choreoseg/motion/forward_kinematics.h"
 
 namespace choreoseg::fusion {

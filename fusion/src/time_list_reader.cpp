@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "choreoseg/fusion/time_list_reader.h"
-#include "choreoseg/json_scan.h"
+#include "choreoseg/core/json_scan.h"
 
 #include <nlohmann/json.hpp>
 
@@ -13,7 +13,7 @@
 #include <memory>
 #include <sstream>
 
-#include "choreoseg/quote_input.h"
+#include "choreoseg/core/quote_input.h"
 
 namespace choreoseg::fusion {
 

@@ -5,9 +5,9 @@
 #include "choreoseg/motion/body_map.h"
 #include "choreoseg/motion/parse_error.h"
 #include "text_file.h"
-#include "choreoseg/input_limits.h"
-#include "choreoseg/json_scan.h"
-#include "choreoseg/quote_input.h"
+#include "choreoseg/core/input_limits.h"
+#include "choreoseg/core/json_scan.h"
+#include "choreoseg/core/quote_input.h"
 
 namespace choreoseg::motion {
 

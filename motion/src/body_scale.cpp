@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <vector>
-#include "choreoseg/median.h"
+#include "choreoseg/core/median.h"
 
 namespace choreoseg::motion {
 

@@ -10,7 +10,7 @@
 #include <optional>
 
 #include "text_file.h"
-#include "choreoseg/quote_input.h"
+#include "choreoseg/core/quote_input.h"
 
 namespace choreoseg::motion {
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "choreoseg/input_limits.h"
-#include "choreoseg/json_scan.h"
+#include "choreoseg/core/input_limits.h"
+#include "choreoseg/core/json_scan.h"
 #include "text_file.h"
 
 namespace choreoseg::motion {

@@ -8,7 +8,7 @@
 
 #include "motion_beat_grid_follow.h"
 #include "pulse_spectrum.h"
-#include "choreoseg/median.h"
+#include "choreoseg/core/median.h"
 
 namespace choreoseg::motion {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "choreoseg/motion/root_alignment.h"
-#include "choreoseg/median.h"
+#include "choreoseg/core/median.h"
 
 namespace choreoseg::motion {
 

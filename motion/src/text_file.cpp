@@ -8,7 +8,7 @@
 #include <cstring>
 #include <memory>
 
-#include "choreoseg/input_limits.h"
+#include "choreoseg/core/input_limits.h"
 #include "choreoseg/motion/parse_error.h"
 
 namespace choreoseg::motion {

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "choreoseg/quote_input.h"
+#include "choreoseg/core/quote_input.h"
 #include "support/test_support.h"
 
 using choreoseg::test::run_cli;

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 #include "procedural_dancer.h"
 
 using namespace choreoseg::motion;

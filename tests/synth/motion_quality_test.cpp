@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "choreoseg/median.h"
+#include "choreoseg/core/median.h"
 #include "choreoseg/motion/motion_quality.h"
 
 namespace choreoseg::motion {

@@ -10,7 +10,7 @@
 
 #include "choreoseg/batch_csv.h"
 #include "choreoseg/cli_common.h"
-#include "choreoseg/quote_input.h"
+#include "choreoseg/core/quote_input.h"
 
 namespace choreoseg::cli::batch {
 

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "choreoseg/commands.h"
-#include "choreoseg/input_limits.h"
+#include "choreoseg/core/input_limits.h"
 #include "choreoseg/pipeline/pipeline_error.h"
 #include "number_checks.h"
 #include "usage_errors.h"

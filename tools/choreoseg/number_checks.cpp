@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "choreoseg/quote_input.h"
+#include "choreoseg/core/quote_input.h"
 
 namespace choreoseg::cli {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 #include "choreoseg/fusion/segmentation.h"
 #include "choreoseg/pipeline/beats_json_reader.h"
 #include "choreoseg/pipeline/segment_result.h"

@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "choreoseg/cli_common.h"
-#include "choreoseg/quote_input.h"
+#include "choreoseg/core/quote_input.h"
 
 namespace choreoseg::cli {
 

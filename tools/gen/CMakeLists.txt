@@ -5,7 +5,7 @@ list(REMOVE_ITEM CHOREOSEG_GEN_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(choreoseg_gen STATIC ${CHOREOSEG_GEN_SOURCES})
 # Headers are included as "gen/<name>.h".
 target_include_directories(choreoseg_gen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(choreoseg_gen PUBLIC choreoseg_audio choreoseg_motion Eigen3::Eigen CLI11::CLI11
+target_link_libraries(choreoseg_gen PUBLIC choreoseg_core choreoseg_motion Eigen3::Eigen CLI11::CLI11
                                            nlohmann_json::nlohmann_json PkgConfig::SNDFILE)
 choreoseg_target_defaults(choreoseg_gen)
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 #include "gen/tempo_curve.h"
 
 namespace choreoseg::gen {

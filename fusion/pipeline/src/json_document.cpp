@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "choreoseg/input_limits.h"
-#include "choreoseg/json_scan.h"
+#include "choreoseg/core/input_limits.h"
+#include "choreoseg/core/json_scan.h"
 #include "choreoseg/pipeline/pipeline_error.h"
 
 namespace choreoseg::pipeline {

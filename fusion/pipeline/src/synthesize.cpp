@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "choreoseg/median.h"
+#include "choreoseg/core/median.h"
 #include "choreoseg/motion/motion_quality.h"
 #include "choreoseg/pipeline/pipeline_error.h"
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 #include "choreoseg/audio/bpm_check.h"
 
 namespace choreoseg::audio {

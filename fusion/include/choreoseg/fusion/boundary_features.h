@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 #include "choreoseg/fusion/refiner.h"
 #include "choreoseg/fusion/timeline.h"
 #include "choreoseg/motion/shape_track.h"

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 
 namespace choreoseg::fusion {
 

@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 #include "choreoseg/fusion/offset_estimation.h"
 
 namespace choreoseg::fusion {

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 
 namespace choreoseg::fusion {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 #include "choreoseg/fusion/segmentation.h"
 #include "choreoseg/motion/body_map.h"
 #include "choreoseg/motion/bvh_document.h"

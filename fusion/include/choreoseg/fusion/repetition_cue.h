@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 #include "choreoseg/fusion/refiner.h"
 #include "choreoseg/fusion/timeline.h"
 #include "choreoseg/motion/shape_track.h"

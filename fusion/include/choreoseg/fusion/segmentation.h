@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 #include "choreoseg/fusion/boundary.h"
 #include "choreoseg/fusion/boundary_features.h"
 #include "choreoseg/fusion/timeline.h"

@@ -2,7 +2,7 @@
 // The segmentation methods as pure functions of the grid, the motion candidates and the clocks.
 #pragma once
 
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 #include "choreoseg/fusion/method.h"
 #include "choreoseg/fusion/segment_params.h"
 #include "choreoseg/fusion/segmentation.h"

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 #include "choreoseg/fusion/primitive_library.h"
 #include "choreoseg/fusion/synth_planner.h"
 #include "choreoseg/fusion/synth_render.h"

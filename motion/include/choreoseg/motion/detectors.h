@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 #include "choreoseg/motion/body_map.h"
 #include "choreoseg/motion/candidates.h"
 #include "choreoseg/motion/features.h"

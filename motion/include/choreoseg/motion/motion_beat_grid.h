@@ -13,7 +13,7 @@
 #include <optional>
 #include <string>
 
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 #include "choreoseg/motion/body_map.h"
 #include "choreoseg/motion/features.h"
 #include "choreoseg/motion/motion.h"

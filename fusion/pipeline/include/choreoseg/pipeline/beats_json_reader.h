@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "choreoseg/audio/analyze.h"
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 
 namespace choreoseg::pipeline {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "choreoseg/audio/analyze.h"
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 #include "choreoseg/audio/bpm_check.h"
 #include "choreoseg/motion/body_map.h"
 #include "choreoseg/motion/features.h"

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
-#include "choreoseg/quote_input.h"
+#include "choreoseg/core/quote_input.h"
 
 using choreoseg::printable_text;
 using choreoseg::quote_input;

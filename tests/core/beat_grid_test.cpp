@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "choreoseg/audio/beat_grid.h"
+#include "choreoseg/core/beat_grid.h"
 
 #include <gtest/gtest.h>
 
