@@ -6,5 +6,8 @@ target_include_directories(choreoseg_fusion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
 target_link_libraries(choreoseg_fusion PUBLIC choreoseg_core choreoseg_motion Eigen3::Eigen)
 choreoseg_target_defaults(choreoseg_fusion)
 
+# The units built on segmentation, each a library of its own: synthesis from segmented
+# primitives, and the scores that evaluate beats and boundaries against truth.
+add_subdirectory(synth)
 # The pipeline that joins audio, motion and fusion into one segmentation run.
 add_subdirectory(pipeline)

@@ -49,7 +49,8 @@ choreoseg_test_suite(cli choreoseg_cli nlohmann_json::nlohmann_json)
 if(TARGET choreoseg_cli_tests)
   add_dependencies(choreoseg_cli_tests choreoseg)
 endif()
-choreoseg_test_suite(synth choreoseg_cli nlohmann_json::nlohmann_json)
+# Synthesis: the planner alone, and the `synth` command end to end.
+choreoseg_test_suite(synth choreoseg_synth choreoseg_cli nlohmann_json::nlohmann_json)
 add_dependencies(choreoseg_synth_tests choreoseg)
 
 # End-to-end tests of the HTML report in headless Chromium (skip themselves when it is absent).

@@ -5,8 +5,8 @@
 #include <functional>
 #include <set>
 
-#include "choreoseg/fusion/synth_planner.h"
-#include "choreoseg/fusion/synth_slots.h"
+#include "choreoseg/synth/synth_planner.h"
+#include "choreoseg/synth/synth_slots.h"
 
 namespace choreoseg::fusion {
 namespace {

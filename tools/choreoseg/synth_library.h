@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "choreoseg/fusion/primitive_library.h"
+#include "choreoseg/synth/primitive_library.h"
 
 namespace choreoseg::cli {
 

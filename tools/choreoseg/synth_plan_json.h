@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "choreoseg/core/beat_grid.h"
-#include "choreoseg/fusion/primitive_library.h"
-#include "choreoseg/fusion/synth_planner.h"
-#include "choreoseg/fusion/synth_quality.h"
-#include "choreoseg/fusion/synth_render.h"
-#include "choreoseg/fusion/synth_slots.h"
+#include "choreoseg/synth/primitive_library.h"
+#include "choreoseg/synth/synth_planner.h"
+#include "choreoseg/synth/synth_quality.h"
+#include "choreoseg/synth/synth_render.h"
+#include "choreoseg/synth/synth_slots.h"
 
 namespace choreoseg::cli {
 

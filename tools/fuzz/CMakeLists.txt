@@ -13,7 +13,7 @@ set(CHOREOSEG_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover
                               -fno-omit-frame-pointer)
 # The libraries under test get coverage instrumentation and the sanitizers; anything linking
 # them (the fuzzers, and tests built in this tree) gets the sanitizer runtimes.
-foreach(lib choreoseg_core choreoseg_audio choreoseg_motion choreoseg_fusion choreoseg_pipeline choreoseg_cli)
+foreach(lib choreoseg_core choreoseg_audio choreoseg_motion choreoseg_fusion choreoseg_synth choreoseg_pipeline choreoseg_cli)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${CHOREOSEG_FUZZ_SANITIZERS})
     target_link_options(${lib} INTERFACE -fsanitize=address,undefined)

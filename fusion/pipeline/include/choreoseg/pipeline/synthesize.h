@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "choreoseg/fusion/primitive_library.h"
-#include "choreoseg/fusion/synth_planner.h"
-#include "choreoseg/fusion/synth_quality.h"
-#include "choreoseg/fusion/synth_render.h"
-#include "choreoseg/fusion/synth_slots.h"
+#include "choreoseg/synth/primitive_library.h"
+#include "choreoseg/synth/synth_planner.h"
+#include "choreoseg/synth/synth_quality.h"
+#include "choreoseg/synth/synth_render.h"
+#include "choreoseg/synth/synth_slots.h"
 #include "choreoseg/pipeline/grid_for.h"
 
 namespace choreoseg::pipeline {

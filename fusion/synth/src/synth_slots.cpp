@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "choreoseg/fusion/synth_slots.h"
+#include "choreoseg/synth/synth_slots.h"
 
 #include <algorithm>
 

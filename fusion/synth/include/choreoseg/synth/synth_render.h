@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "choreoseg/core/beat_grid.h"
-#include "choreoseg/fusion/primitive_library.h"
-#include "choreoseg/fusion/synth_planner.h"
-#include "choreoseg/fusion/synth_slots.h"
+#include "choreoseg/synth/primitive_library.h"
+#include "choreoseg/synth/synth_planner.h"
+#include "choreoseg/synth/synth_slots.h"
 #include "choreoseg/motion/bvh_document.h"
 #include "choreoseg/motion/candidates.h"
 

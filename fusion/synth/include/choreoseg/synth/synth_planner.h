@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "choreoseg/fusion/primitive_library.h"
-#include "choreoseg/fusion/synth_slots.h"
+#include "choreoseg/synth/primitive_library.h"
+#include "choreoseg/synth/synth_slots.h"
 
 namespace choreoseg::fusion {
 

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "choreoseg/core/beat_grid.h"
-#include "choreoseg/fusion/primitive_library.h"
-#include "choreoseg/fusion/synth_planner.h"
-#include "choreoseg/fusion/synth_render.h"
+#include "choreoseg/synth/primitive_library.h"
+#include "choreoseg/synth/synth_planner.h"
+#include "choreoseg/synth/synth_render.h"
 #include "choreoseg/motion/motion_quality.h"
 
 namespace choreoseg::fusion {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "choreoseg/fusion/synth_planner.h"
+#include "choreoseg/synth/synth_planner.h"
 
 #include <algorithm>
 #include <cmath>

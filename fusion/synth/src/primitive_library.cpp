@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "choreoseg/fusion/primitive_library.h"
+#include "choreoseg/synth/primitive_library.h"
 
 #include <algorithm>
 #include <cmath>
