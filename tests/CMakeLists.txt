@@ -35,6 +35,8 @@ choreoseg_test_suite(audio choreoseg_audio)
 target_include_directories(choreoseg_audio_tests PRIVATE ${PROJECT_SOURCE_DIR}/audio/src)
 choreoseg_test_suite(motion choreoseg_motion)
 choreoseg_test_suite(fusion choreoseg_fusion)
+# Beat and boundary scores and the truth-file reader.
+choreoseg_test_suite(eval choreoseg_eval nlohmann_json::nlohmann_json)
 choreoseg_test_suite(tools choreoseg_cli)
 # The sample generator (tools/gen) is a library of its own; its tests link it.
 if(TARGET choreoseg_gen)
@@ -42,7 +44,7 @@ if(TARGET choreoseg_gen)
 endif()
 # The segmentation pipeline, called with typed requests on a generated sample.
 if(TARGET choreoseg_gen)
-  choreoseg_test_suite(pipeline choreoseg_pipeline choreoseg_gen)
+  choreoseg_test_suite(pipeline choreoseg_pipeline choreoseg_eval choreoseg_gen)
 endif()
 # End-to-end tests run the built binary, so it must exist first.
 choreoseg_test_suite(cli choreoseg_cli nlohmann_json::nlohmann_json)

@@ -4,7 +4,7 @@ file(GLOB CHOREOSEG_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ch
 list(REMOVE_ITEM CHOREOSEG_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/choreoseg/main.cpp)
 add_library(choreoseg_cli STATIC ${CHOREOSEG_CLI_SOURCES})
 target_include_directories(choreoseg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(choreoseg_cli PUBLIC choreoseg_pipeline choreoseg_audio choreoseg_motion choreoseg_fusion choreoseg_synth
+target_link_libraries(choreoseg_cli PUBLIC choreoseg_pipeline choreoseg_audio choreoseg_motion choreoseg_fusion choreoseg_synth choreoseg_eval
                                            CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(choreoseg_cli PUBLIC CHOREOSEG_VERSION="${PROJECT_VERSION}")
 choreoseg_target_defaults(choreoseg_cli)

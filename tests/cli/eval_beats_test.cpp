@@ -48,13 +48,13 @@ std::string lines_file(const Times& t) {
     return s;
 }
 
-// mir_eval's scores for one case (tests/fusion/mir_eval_beats.py), nullopt when not installed.
+// mir_eval's scores for one case (tests/eval/mir_eval_beats.py), nullopt when not installed.
 std::optional<json> mir_eval(const Times& ref, const Times& est, double trim_s, const TempDir& tmp) {
     json in;
     in["cases"] = json::array({{{"name", "c"}, {"reference", ref}, {"estimated", est}, {"trim_s", trim_s}}});
     write_file(tmp / "cases.json", in.dump());
     const std::string cmd = "/usr/bin/python3 '" +
-                            (choreoseg::test::source_dir() / "tests/fusion/mir_eval_beats.py").string() +
+                            (choreoseg::test::source_dir() / "tests/eval/mir_eval_beats.py").string() +
                             "' '" + (tmp / "cases.json").string() + "' > '" +
                             (tmp / "scores.json").string() + "' 2>/dev/null";
     const int status = std::system(cmd.c_str());
@@ -241,7 +241,7 @@ TEST(EvalBeats, SharedGtzanAnnotationsEqualMirEval) {
     ASSERT_EQ(ours.size(), 11u);  // SOURCES.md lists 11 clips
     write_file(tmp / "cases.json", in.dump());
     const std::string cmd = "/usr/bin/python3 '" +
-                            (choreoseg::test::source_dir() / "tests/fusion/mir_eval_beats.py").string() +
+                            (choreoseg::test::source_dir() / "tests/eval/mir_eval_beats.py").string() +
                             "' '" + (tmp / "cases.json").string() + "' > '" +
                             (tmp / "scores.json").string() + "' 2>/dev/null";
     const int status = std::system(cmd.c_str());

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "choreoseg/fusion/boundary_metrics.h"
+#include "choreoseg/eval/boundary_metrics.h"
 #include "choreoseg/pipeline/pipeline_error.h"
 #include "choreoseg/pipeline/run_segmentation.h"
 #include "generated_take.h"

@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "choreoseg/fusion/boundary_metrics.h"
+#include "choreoseg/eval/boundary_metrics.h"
 #include "choreoseg/report_truth.h"
 
 namespace choreoseg::report {

@@ -8,7 +8,7 @@
 #include "choreoseg/batch_bpm_check.h"
 #include "choreoseg/batch_runners.h"
 #include "choreoseg/cli_common.h"
-#include "choreoseg/fusion/boundary_metrics.h"
+#include "choreoseg/eval/boundary_metrics.h"
 #include "grid_json.h"
 #include "segment_json.h"
 #include "segment_clips.h"

@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "choreoseg/cli_common.h"
-#include "choreoseg/fusion/time_list_reader.h"
+#include "choreoseg/eval/time_list_reader.h"
 
 namespace choreoseg::cli {
 

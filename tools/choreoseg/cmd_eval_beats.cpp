@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "choreoseg/commands.h"
-#include "choreoseg/fusion/beat_metrics.h"
-#include "choreoseg/fusion/time_list_reader.h"
+#include "choreoseg/eval/beat_metrics.h"
+#include "choreoseg/eval/time_list_reader.h"
 #include "number_checks.h"
 #include "json_rounding.h"
 

@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "choreoseg/commands.h"
-#include "choreoseg/fusion/boundary_metrics.h"
+#include "choreoseg/eval/boundary_metrics.h"
 #include "segment_json.h"
 #include "number_checks.h"
 #include "json_rounding.h"

@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "choreoseg/cli_common.h"
-#include "choreoseg/fusion/boundary_metrics.h"
+#include "choreoseg/eval/boundary_metrics.h"
 #include "choreoseg/motion/features.h"
 #include "choreoseg/report_truth.h"
 #include "choreoseg/report_view.h"

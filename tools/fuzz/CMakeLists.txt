@@ -13,7 +13,7 @@ set(CHOREOSEG_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover
                               -fno-omit-frame-pointer)
 # The libraries under test get coverage instrumentation and the sanitizers; anything linking
 # them (the fuzzers, and tests built in this tree) gets the sanitizer runtimes.
-foreach(lib choreoseg_core choreoseg_audio choreoseg_motion choreoseg_fusion choreoseg_synth choreoseg_pipeline choreoseg_cli)
+foreach(lib choreoseg_core choreoseg_audio choreoseg_motion choreoseg_fusion choreoseg_synth choreoseg_eval choreoseg_pipeline choreoseg_cli)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${CHOREOSEG_FUZZ_SANITIZERS})
     target_link_options(${lib} INTERFACE -fsanitize=address,undefined)
@@ -25,7 +25,7 @@ file(GLOB CHOREOSEG_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/f
 foreach(src ${CHOREOSEG_FUZZ_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE choreoseg_audio choreoseg_motion choreoseg_fusion)
+  target_link_libraries(${name} PRIVATE choreoseg_audio choreoseg_motion choreoseg_fusion choreoseg_eval)
   # The batch manifest reader lives in the CLI's library; only its target waits for that.
   if(name STREQUAL "fuzz_batch_manifest")
     target_link_libraries(${name} PRIVATE choreoseg_cli)

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "choreoseg/fusion/beat_metrics.h"
+#include "choreoseg/eval/beat_metrics.h"
 #include "fuzz_check.h"
 
 namespace fu = choreoseg::fusion;

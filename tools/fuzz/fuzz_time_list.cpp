@@ -7,8 +7,8 @@
 #include <string>
 #include <string_view>
 
-#include "choreoseg/fusion/beat_metrics.h"
-#include "choreoseg/fusion/time_list_reader.h"
+#include "choreoseg/eval/beat_metrics.h"
+#include "choreoseg/eval/time_list_reader.h"
 #include "fuzz_check.h"
 
 namespace fu = choreoseg::fusion;

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
-#include "choreoseg/fusion/boundary_metrics.h"
-#include "fusion_fixtures.h"
+#include "choreoseg/eval/boundary_metrics.h"
 
 using namespace choreoseg;
 

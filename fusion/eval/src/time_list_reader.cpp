@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "choreoseg/fusion/time_list_reader.h"
+#include "choreoseg/eval/time_list_reader.h"
 #include "choreoseg/core/json_scan.h"
 
 #include <nlohmann/json.hpp>

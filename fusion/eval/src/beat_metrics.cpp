@@ -2,7 +2,7 @@
 // The definitions follow mir_eval 0.7 (mir_eval/beat.py) wherever it makes a choice, down to
 // its floating-point order of operations, so our numbers equal the ones the field publishes.
 // Where mir_eval departs from the technical report, the comment says so.
-#include "choreoseg/fusion/beat_metrics.h"
+#include "choreoseg/eval/beat_metrics.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Beat metrics: small cases worked out by hand, then agreement with mir_eval itself on a set of
 // generated cases (the reference numbers come from running mir_eval, never from our code).
-#include "choreoseg/fusion/beat_metrics.h"
+#include "choreoseg/eval/beat_metrics.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -265,7 +265,7 @@ std::vector<Case> generated_cases() {
 
 constexpr int kMirEvalMissing = 3;  // the script's exit status when mir_eval cannot be imported
 
-// Runs tests/fusion/mir_eval_beats.py on the cases: its JSON output, or nullopt when mir_eval
+// Runs tests/eval/mir_eval_beats.py on the cases: its JSON output, or nullopt when mir_eval
 // (or /usr/bin/python3) is not installed.
 std::optional<nlohmann::json> mir_eval_scores(const std::vector<Case>& cases, const choreoseg::test::TempDir& tmp) {
     nlohmann::json in;
@@ -274,7 +274,7 @@ std::optional<nlohmann::json> mir_eval_scores(const std::vector<Case>& cases, co
         in["cases"].push_back({{"name", c.name}, {"reference", c.reference},
                                {"estimated", c.estimated}, {"trim_s", c.trim_s}});
     choreoseg::test::write_file(tmp / "cases.json", in.dump());
-    const std::string script = (choreoseg::test::source_dir() / "tests/fusion/mir_eval_beats.py").string();
+    const std::string script = (choreoseg::test::source_dir() / "tests/eval/mir_eval_beats.py").string();
     const std::string cmd = "/usr/bin/python3 '" + script + "' '" + (tmp / "cases.json").string() +
                             "' > '" + (tmp / "scores.json").string() + "' 2>/dev/null";
     const int status = std::system(cmd.c_str());
