@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Bar phase when kicks fall on beats 1 and 3: only the bass line's chord change tells the
-// bar line from the half bar (the commonest GTZAN downbeat error before the bass cue).
+// The bar analyser: meter, downbeat phase and 8-count phase. First through the whole analysis
+// when kicks fall on beats 1 and 3: only the bass line's chord change tells the bar line from
+// the half bar (the commonest GTZAN downbeat error before the bass cue). Then alone, on the
+// beats of a click train with accented downbeats and a bass change on each bar line.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,10 @@
 #include <random>
 
 #include "audio/test_signals.h"
+#include "bar_analyzer.h"
 #include "choreoseg/audio/analyze.h"
+#include "novelty.h"
+#include "onset_features.h"
 
 using namespace choreoseg;
 using namespace choreoseg::test;
@@ -88,4 +93,74 @@ TEST(BarPhase, WithoutABassLineTheKickAccentStillDecides) {
     const auto a = run(render(p, 22));
     ASSERT_EQ(a.grid.meter, 4);
     EXPECT_GE(hit_rate(truth_downbeats(p), a.grid.downbeat_times(), 0.05), 0.9);
+}
+
+// The bar analyser alone: beats given (as the tracker hands them over), features and novelty
+// from a rendered click train whose downbeats carry a louder kick and whose bass tone changes
+// root on every bar line, as a real song's harmony does.
+namespace {
+constexpr double kBarFps = 100.0;  // frames per second of the onset features
+
+struct BarInput {
+    std::vector<double> beat_frames;
+    audio::OnsetFeatures features;
+    std::vector<float> novelty;
+};
+
+BarInput click_train_with_bar_changes(int meter, std::size_t first_downbeat, double bpm) {
+    DrumSpec s;
+    s.rate = audio::OnsetParams{}.sample_rate_hz;
+    s.duration_s = 20.0;
+    s.meter = meter;
+    s.first_downbeat = first_downbeat;
+    s.chord_per_bar = true;  // the bass root changes on each bar line
+    s.beats = steady_beats(bpm, 0.5, 19.5);
+    const auto x = render_drums(s);
+    audio::OnsetAnalyzer onsets;
+    onsets.push(x.data(), x.size());
+    BarInput in;
+    in.features = onsets.finish();
+    in.novelty = audio::combine_novelty(in.features);
+    for (double t : s.beats) in.beat_frames.push_back(t * kBarFps);
+    return in;
+}
+}  // namespace
+
+TEST(BarAnalyzer, AccentsAndBassChangesGiveTheDownbeat) {
+    const auto in = click_train_with_bar_changes(4, 2, 120.0);
+    const auto r = audio::analyse_bars(in.beat_frames, in.features, in.novelty, std::nullopt,
+                                       std::nullopt);
+    EXPECT_EQ(r.meter, 4);
+    EXPECT_EQ(r.first_downbeat, 2u);
+}
+
+TEST(BarAnalyzer, ThreeBeatBarsGiveAThreeFourMeter) {
+    const auto in = click_train_with_bar_changes(3, 1, 132.0);
+    const auto r = audio::analyse_bars(in.beat_frames, in.features, in.novelty, std::nullopt,
+                                       std::nullopt);
+    EXPECT_EQ(r.meter, 3);
+    EXPECT_EQ(r.first_downbeat, 1u);
+}
+
+TEST(BarAnalyzer, AGivenMeterIsKept) {
+    const auto in = click_train_with_bar_changes(4, 0, 120.0);
+    EXPECT_EQ(audio::analyse_bars(in.beat_frames, in.features, in.novelty, 3, std::nullopt).meter,
+              3);
+}
+
+TEST(BarAnalyzer, AGivenDownbeatPinsThePhaseAndStartsAnEightCount) {
+    const auto in = click_train_with_bar_changes(4, 2, 120.0);
+    const auto r =
+        audio::analyse_bars(in.beat_frames, in.features, in.novelty, std::nullopt, 7);
+    EXPECT_EQ(r.meter, 4);
+    EXPECT_EQ(r.first_downbeat, 3u);  // beat 7 is a downbeat: bars start at 3, 7, 11, ...
+    // Downbeats 3, 7, ...: beat 7 is the second, so 8-counts start on the odd downbeats.
+    EXPECT_EQ(r.eight_count_phase, 1u);
+}
+
+TEST(BarAnalyzer, FewerThanTwoBeatsGiveTheDefaultBar) {
+    const auto r = audio::analyse_bars({50.0}, audio::OnsetFeatures{}, {}, std::nullopt,
+                                       std::nullopt);
+    EXPECT_EQ(r.meter, 4);
+    EXPECT_EQ(r.first_downbeat, 0u);
 }
