@@ -2,8 +2,8 @@
 // How big an input the readers accept, in one place (docs/limits.md has the table). Each
 // limit is checked before memory is allocated for what it bounds, so a lying header or a
 // file given by mistake is refused with a one-line error naming it, not an out-of-memory.
-// The header sits in the audio module's include directory because every reader's module
-// (audio, motion, fusion, the CLI) links audio; it is header-only.
+// Part of the core because every reader's module (audio, motion, fusion, the CLI) links
+// the core; it is header-only.
 #pragma once
 
 #include <cstddef>

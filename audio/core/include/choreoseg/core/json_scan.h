@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Scans of JSON text that every JSON reader does before (or after) handing it to the
 // parser: where a byte lies, and whether the nesting stays within a limit. Header-only and
-// beside input_limits.h for the same reason: every reader's module links audio.
+// beside input_limits.h for the same reason: every reader's module links the core.
 #pragma once
 
 #include <algorithm>
