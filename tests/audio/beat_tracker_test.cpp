@@ -108,7 +108,7 @@ TEST(BeatTracker, RenderedDrumsWithATempoChangeAreTrackedBeatForBeat) {
 
 TEST(BeatTracker, NoBeatsRunOnIntoSilence) {
     // Clicks from 3 s to 12 s of a 15 s piece that is silent outside them: the chain could
-    // run on at the tempo for free, but beats there have nothing to be heard.
+    // run on at the tempo for free, but beats there have no onset of their own.
     const auto clicks = clicks_with_tempo_change(3.0, 100.0, 12.0, 120.0, 120.0);
     const std::size_t frames = 1500;
     auto f = even_loud_features(frames);
@@ -120,6 +120,23 @@ TEST(BeatTracker, NoBeatsRunOnIntoSilence) {
     EXPECT_NEAR(beats.front(), clicks.front(), kTrackerTolS);
     EXPECT_NEAR(beats.back(), clicks.back(), kTrackerTolS);
     EXPECT_EQ(beats.size(), clicks.size());
+}
+
+TEST(BeatTracker, ClicksFarBelowTheLoudPartAreNotBeats) {
+    // Clicks over the whole 15 s, but from 3 s to 12 s only is there sound above the -50 dB
+    // floor: the clicks outside are onsets of something inaudible, and get no beat.
+    const auto clicks = clicks_with_tempo_change(0.5, 100.0, 14.6, 120.0, 120.0);
+    const std::size_t frames = 1500;
+    auto f = even_loud_features(frames);
+    for (std::size_t k = 0; k < frames; ++k)
+        if (k < 290 || k > 1210) f.frame_energy[k] = 0.0f;
+    const auto beats = frames_to_s(track_beats(click_novelty(clicks, frames),
+                                               std::vector<double>(frames, 50.0), f));
+    ASSERT_FALSE(beats.empty());
+    // A beat is audible when sound lies within half a period of it: 3.0 s and 12.0 s are.
+    EXPECT_NEAR(beats.front(), 3.0, kTrackerTolS);
+    EXPECT_NEAR(beats.back(), 12.0, kTrackerTolS);
+    EXPECT_EQ(beats.size(), 19u);
 }
 
 TEST(BeatTracker, KicksOnTheBeatOutvoteLouderOffbeatOnsets) {

@@ -72,6 +72,8 @@ TEST(Novelty, DetrendingRemovesASlowSwellButKeepsAnOnset) {
     const auto y = detrend_rectify(x, window);
     ASSERT_EQ(y.size(), x.size());
     EXPECT_GT(y[150], 4.9f);
+    // Rectified: around the onset the local mean exceeds the ramp, and nothing goes negative.
+    EXPECT_GE(*std::min_element(y.begin(), y.end()), 0.0f);
     for (std::size_t i = window / 2; i < x.size() - window / 2; ++i)
         if (i != 150) {
             EXPECT_LT(y[i], 1e-3f) << "frame " << i;
