@@ -28,11 +28,15 @@ function(choreoseg_test_suite suite)
     PROPERTIES LABELS ${suite})
 endfunction()
 
+# The shared core alone: no audio analysis, motion or fusion behind it.
+choreoseg_test_suite(core choreoseg_core)
 choreoseg_test_suite(audio choreoseg_audio)
 # White-box tests of the decoder's stream handling need its private header.
 target_include_directories(choreoseg_audio_tests PRIVATE ${PROJECT_SOURCE_DIR}/audio/src)
 choreoseg_test_suite(motion choreoseg_motion)
 choreoseg_test_suite(fusion choreoseg_fusion)
+# Beat and boundary scores and the truth-file reader.
+choreoseg_test_suite(eval choreoseg_eval nlohmann_json::nlohmann_json)
 choreoseg_test_suite(tools choreoseg_cli)
 # The sample generator (tools/gen) is a library of its own; its tests link it.
 if(TARGET choreoseg_gen)
@@ -40,14 +44,15 @@ if(TARGET choreoseg_gen)
 endif()
 # The segmentation pipeline, called with typed requests on a generated sample.
 if(TARGET choreoseg_gen)
-  choreoseg_test_suite(pipeline choreoseg_pipeline choreoseg_gen)
+  choreoseg_test_suite(pipeline choreoseg_pipeline choreoseg_eval choreoseg_gen)
 endif()
 # End-to-end tests run the built binary, so it must exist first.
 choreoseg_test_suite(cli choreoseg_cli nlohmann_json::nlohmann_json)
 if(TARGET choreoseg_cli_tests)
   add_dependencies(choreoseg_cli_tests choreoseg)
 endif()
-choreoseg_test_suite(synth choreoseg_cli nlohmann_json::nlohmann_json)
+# Synthesis: the planner alone, and the `synth` command end to end.
+choreoseg_test_suite(synth choreoseg_synth choreoseg_cli nlohmann_json::nlohmann_json)
 add_dependencies(choreoseg_synth_tests choreoseg)
 
 # End-to-end tests of the HTML report in headless Chromium (skip themselves when it is absent).

@@ -9,7 +9,7 @@
 #include "motion_beat_grid_bar_phase.h"
 #include "motion_beat_grid_follow.h"
 #include "pulse_spectrum.h"
-#include "choreoseg/median.h"
+#include "choreoseg/core/median.h"
 #include "choreoseg/motion/repetition.h"
 #include "choreoseg/motion/shape_track.h"
 

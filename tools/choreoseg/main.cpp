@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "choreoseg/commands.h"
-#include "choreoseg/input_limits.h"
+#include "choreoseg/core/input_limits.h"
 #include "choreoseg/pipeline/pipeline_error.h"
 #include "help_layout.h"
 #include "number_checks.h"
