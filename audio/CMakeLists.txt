@@ -15,3 +15,4 @@ target_link_options(choreoseg_audio INTERFACE "LINKER:--as-needed")
 # The learned beat activation runs its network with Eigen; its shipped weights are embedded.
 target_link_libraries(choreoseg_audio PUBLIC Eigen3::Eigen)
 include(${CMAKE_CURRENT_SOURCE_DIR}/embed_beat_model.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/embed_bar_phase_model.cmake)

@@ -46,9 +46,16 @@ void check_options(const AnalysisOptions& o) {
         throw std::invalid_argument("--min-flux-peakiness must be >= 0");
     if (!(o.envelope_step_s >= 0) || !std::isfinite(o.envelope_step_s))
         throw std::invalid_argument("envelope step must be a time >= 0");
+    if (!(t.beat_net_weight >= 0) || !(t.beat_net_weight <= 1))
+        throw std::invalid_argument("--beat-net-weight must be in [0, 1]");
+    if (!(t.downbeat_net_weight >= 0) || !std::isfinite(t.downbeat_net_weight))
+        throw std::invalid_argument("--downbeat-net-weight must be >= 0");
 }
 
-AudioAnalysis analyse_features(AudioAnalysis a, OnsetFeatures f, const AnalysisOptions& opts) {
+// `learned`: the network's activations when the options mix them into the beat tracking or
+// the bar decision (tunables.*_net_weight > 0), else nullptr.
+AudioAnalysis analyse_features(AudioAnalysis a, OnsetFeatures f, const AnalysisOptions& opts,
+                               const BeatActivations* learned = nullptr) {
     const PipelineParams pp;
     a.frame_rate_hz = f.frame_rate_hz;
     const double loudest = f.frame_energy.empty()
@@ -64,10 +71,12 @@ AudioAnalysis analyse_features(AudioAnalysis a, OnsetFeatures f, const AnalysisO
             return a;
         }
     }
-    auto d = decode_grid(a.novelty, f, opts);
+    auto d = learned ? decode_grid(a.novelty, f, opts, {}, &learned->beat, &learned->downbeat)
+                     : decode_grid(a.novelty, f, opts);
     a.grid = std::move(d.grid);
     a.evidence = d.evidence;
     if (!a.grid.empty()) a.tempo_levels = std::move(d.tempo_levels);
+    if (!a.grid.empty()) a.bar_candidates = std::move(d.bar_candidates);
     for (auto& w : d.warnings) a.warnings.push_back(a.info.path + ": " + w);
     return a;
 }
@@ -92,8 +101,47 @@ BeatActivationModel load_beat_model(const AnalysisOptions& opts) {
                                    : BeatActivationModel::from_file(opts.beat_model);
 }
 
+// The onset features and the filterbank the network reads, fed by one transform of each
+// frame when their framing agrees (it does by default: a second FFT was a fifth of the run).
+class LearnedFrontEnd {
+  public:
+    LearnedFrontEnd()
+        : shared_(fb_.shares_frames_with(onsets_.params().frame_samples, onsets_.params().hop_samples,
+                                         onsets_.params().sample_rate_hz)) {
+        if (shared_) onsets_.on_frame([this](const FrameSpectrum& s) { fb_.add_frame(s); });
+    }
+    LearnedFrontEnd(const LearnedFrontEnd&) = delete;
+    LearnedFrontEnd& operator=(const LearnedFrontEnd&) = delete;
+    int sample_rate_hz() const { return onsets_.params().sample_rate_hz; }
+    void push(const float* s, std::size_t n) {
+        onsets_.push(s, n);
+        if (!shared_) fb_.push(s, n);
+    }
+    // Onset features first: their padding flushes the shared filterbank's last frames.
+    OnsetFeatures finish_onsets() { return onsets_.finish(); }
+    Spectrogram finish_filterbank() { return shared_ ? fb_.take() : fb_.finish(); }
+
+  private:
+    OnsetAnalyzer onsets_;
+    LogFilterbank fb_;
+    bool shared_;
+};
+
+bool mixes_learned_beat(const AnalysisOptions& opts) {
+    return opts.tracker == Tracker::Choreoseg &&
+           (opts.tunables.beat_net_weight > 0 || opts.tunables.downbeat_net_weight > 0);
+}
+
+bool needs_beat_model(const AnalysisOptions& opts) {
+    return opts.tracker == Tracker::Net || mixes_learned_beat(opts);
+}
+
 AudioAnalysis analyse_net(AudioAnalysis a, const BeatActivationModel& model, OnsetFeatures f,
                           const Spectrogram& s, const AnalysisOptions& opts) {
+    if (mixes_learned_beat(opts)) {
+        const auto act = model.run(s);
+        return analyse_features(std::move(a), std::move(f), opts, &act);
+    }
     analyse_activations(a, model.run(s), f, opts);
     return a;
 }
@@ -119,16 +167,15 @@ AudioAnalysis analyse_decoded(const std::string& name, const AnalysisOptions& op
                 [&](const float* s, std::size_t n) { tracker.push(s, n); }, a.warnings, envelope);
             return analyse_aubio(std::move(a), tracker.finish(), opts);
         }
-        if (opts.tracker == Tracker::Net) {
+        if (needs_beat_model(opts)) {
             // The model loads first: a bad weights file fails before any decoding.
             const auto model = load_beat_model(opts);
-            OnsetAnalyzer onsets;
-            LogFilterbank fb;
+            LearnedFrontEnd fe;
             a.info = decode(
-                onsets.params().sample_rate_hz,
-                [&](const float* s, std::size_t n) { onsets.push(s, n), fb.push(s, n); },
+                fe.sample_rate_hz(), [&](const float* s, std::size_t n) { fe.push(s, n); },
                 a.warnings, envelope);
-            return analyse_net(std::move(a), model, onsets.finish(), fb.finish(), opts);
+            auto f = fe.finish_onsets();
+            return analyse_net(std::move(a), model, std::move(f), fe.finish_filterbank(), opts);
         }
         OnsetAnalyzer onsets;
         a.info = decode(
@@ -187,17 +234,15 @@ AudioAnalysis analyze_samples(const float* samples, std::size_t n, int sample_ra
         rs.finish(sink);
         return analyse_aubio(std::move(a), tracker.finish(), opts);
     }
-    if (opts.tracker == Tracker::Net) {
+    if (needs_beat_model(opts)) {
         const auto model = load_beat_model(opts);
-        OnsetAnalyzer onsets;
-        LogFilterbank fb;
-        StreamResampler rs(sample_rate, onsets.params().sample_rate_hz);
-        const SampleSink sink = [&](const float* s, std::size_t k) {
-            onsets.push(s, k), fb.push(s, k);
-        };
+        LearnedFrontEnd fe;
+        StreamResampler rs(sample_rate, fe.sample_rate_hz());
+        const SampleSink sink = [&](const float* s, std::size_t k) { fe.push(s, k); };
         rs.push(samples, n, sink);
         rs.finish(sink);
-        return analyse_net(std::move(a), model, onsets.finish(), fb.finish(), opts);
+        auto f = fe.finish_onsets();
+        return analyse_net(std::move(a), model, std::move(f), fe.finish_filterbank(), opts);
     }
     OnsetAnalyzer onsets;
     StreamResampler rs(sample_rate, onsets.params().sample_rate_hz);

@@ -150,32 +150,59 @@ double energy_between_frames(const OnsetFeatures& f, double a, double b) {
 
 BarResult analyse_bars(const std::vector<double>& beats, const OnsetFeatures& f,
                        const std::vector<float>& novelty, std::optional<int> meter,
-                       std::optional<std::size_t> first_downbeat_beat, const BarParams& p) {
+                       std::optional<std::size_t> first_downbeat_beat, const BarParams& p,
+                       const std::vector<float>* learned_downbeat) {
     BarResult res;
     res.meter = meter.value_or(4);
     if (beats.size() < 2) return res;
     const auto kick_curve = low_band_onset(f, 3);
-    std::vector<double> kick(beats.size()), accent(beats.size());
+    std::vector<double> kick(beats.size()), accent(beats.size()), learned(beats.size(), 0.0);
+    const bool has_learned = learned_downbeat != nullptr;
+    const bool use_learned = has_learned && p.learned_downbeat_weight > 0;
     for (std::size_t i = 0; i < beats.size(); ++i) {
         kick[i] = window_max(kick_curve, beats[i], p.search_frames);
         accent[i] = window_max(novelty, beats[i], p.search_frames);
+        if (has_learned) learned[i] = window_max(*learned_downbeat, beats[i], p.search_frames);
     }
     const auto chroma = beat_chroma(beats, f);
     const auto bass = beat_bass(beats, f.frame_rate_hz, f.bass);
-    auto bar_score = [&](std::size_t m, std::size_t phase) {
-        const auto harm = chroma_change(chroma, m);
-        return p.kick_weight * contrast(kick, m, phase) +
-               p.harmony_weight * contrast(harm, m, phase) +
-               p.accent_weight * contrast(accent, m, phase);
-    };
-    double best = -1e300;
+    const bool bass_held = bass_line_sustained(bass.energy, p.bass_sustain_min_ratio);
     std::vector<int> meters = meter ? std::vector<int>{*meter} : std::vector<int>{4, 3};
     for (int m : meters) {
         const auto um = static_cast<std::size_t>(std::max(1, m));
+        const auto harm = chroma_change(chroma, um);
+        const auto bass_change = chroma_change(bass.chroma, um);
         for (std::size_t ph = 0; ph < um; ++ph) {
-            const double s = bar_score(um, ph) - (m == 3 ? p.triple_margin : 0.0);
-            if (s > best) best = s, res.meter = m, res.first_downbeat = ph;
+            BarFeatures x{};
+            x[static_cast<std::size_t>(BarFeature::Kick)] = contrast(kick, um, ph);
+            x[static_cast<std::size_t>(BarFeature::Harmony)] = contrast(harm, um, ph);
+            x[static_cast<std::size_t>(BarFeature::Accent)] = contrast(accent, um, ph);
+            const double bc = contrast(bass_change, um, ph);
+            x[static_cast<std::size_t>(BarFeature::BassChange)] = bc;
+            x[static_cast<std::size_t>(BarFeature::BassChangeHeld)] = bass_held ? bc : 0.0;
+            x[static_cast<std::size_t>(BarFeature::LearnedDownbeat)] = has_learned ? contrast(learned, um, ph) : 0.0;
+            x[static_cast<std::size_t>(BarFeature::Triple)] = m == 3 ? 1.0 : 0.0;
+            res.candidates.push_back({m, ph, std::vector<double>(x.begin(), x.end())});
         }
+    }
+    auto rule_score = [&](const BarCandidate& c) {
+        const auto& x = c.features;
+        return p.kick_weight * x[static_cast<std::size_t>(BarFeature::Kick)] +
+               p.harmony_weight * x[static_cast<std::size_t>(BarFeature::Harmony)] +
+               p.accent_weight * x[static_cast<std::size_t>(BarFeature::Accent)] +
+               (use_learned ? p.learned_downbeat_weight * x[static_cast<std::size_t>(BarFeature::LearnedDownbeat)]
+                            : 0.0) -
+               (c.meter == 3 ? p.triple_margin : 0.0);
+    };
+    auto model_score = [&](const BarCandidate& c) {
+        BarFeatures x{};
+        std::copy(c.features.begin(), c.features.end(), x.begin());
+        return p.model->score(x);
+    };
+    double best = -1e300;
+    for (const auto& c : res.candidates) {
+        const double s = p.model ? model_score(c) : rule_score(c);
+        if (s > best) best = s, res.meter = c.meter, res.first_downbeat = c.first_downbeat;
     }
     // A given downbeat says where the bar starts, not how long it is: the meter is decided over
     // every phase as above (restricting each meter to the given phase would let a 3/4 bar win
@@ -183,9 +210,10 @@ BarResult analyse_bars(const std::vector<double>& beats, const OnsetFeatures& f,
     if (first_downbeat_beat) res.first_downbeat = *first_downbeat_beat % static_cast<std::size_t>(res.meter);
     // In an even meter the kicks often fall on 1 and 3 alike, so the cues above can put the
     // bar half a bar late (the commonest GTZAN error). Between the two strong beats the bass
-    // decides: the bass line moves to the new chord's root on the bar line.
-    if (p.bass_decides_half_bar && !first_downbeat_beat && res.meter % 2 == 0 && res.meter >= 4 &&
-        bass_line_sustained(bass.energy, p.bass_sustain_min_ratio)) {
+    // decides: the bass line moves to the new chord's root on the bar line. (The learned
+    // choice weighs the bass change itself.)
+    if (!p.model && p.bass_decides_half_bar && !first_downbeat_beat && res.meter % 2 == 0 && res.meter >= 4 &&
+        bass_held) {
         const auto um = static_cast<std::size_t>(res.meter);
         const auto bass_change = chroma_change(bass.chroma, um);
         const std::size_t alt = (res.first_downbeat + um / 2) % um;

@@ -6,6 +6,8 @@
 #include <optional>
 #include <vector>
 
+#include "bar_phase_model.h"
+#include "choreoseg/audio/analyze.h"
 #include "onset_features.h"
 
 namespace choreoseg::audio {
@@ -30,17 +32,28 @@ struct BarParams {
     double phrase_accent_weight = 1.0;  // crash (bright onset) on the downbeat that starts a phrase
     double phrase_fill_weight = 1.0;    // drum fill in the beat that leads into a phrase
     int search_frames = 3;              // +-30 ms window around a beat for onset cues
+    // Weight of the learned downbeat activation's contrast (a cue beside kick, harmony and
+    // accent) when analyse_bars is given one; chosen by cross-validation
+    // (--downbeat-net-weight, docs/beat-accuracy.md).
+    double learned_downbeat_weight = 0.0;
+    // The learned bar-phase choice (bar_phase_model.h): when given, its score over the
+    // candidates decides meter and phase instead of the weights above and the bass step.
+    const BarPhaseModel* model = nullptr;
 };
 
 struct BarResult {
     int meter = 4;
     std::size_t first_downbeat = 0;     // beat index
     std::size_t eight_count_phase = 0;  // 0 or 1 among the downbeats
+    // Every (meter, phase) the decision weighed, with its features (kBarFeatureNames).
+    std::vector<BarCandidate> candidates;
 };
 
-// beats: beat frames. meter / first_downbeat_beat: overrides when given.
+// beats: beat frames. meter / first_downbeat_beat: overrides when given. learned_downbeat:
+// a learned downbeat activation at the onset frames (optional).
 BarResult analyse_bars(const std::vector<double>& beats, const OnsetFeatures& f,
                        const std::vector<float>& novelty, std::optional<int> meter,
-                       std::optional<std::size_t> first_downbeat_beat, const BarParams& p = {});
+                       std::optional<std::size_t> first_downbeat_beat, const BarParams& p = {},
+                       const std::vector<float>* learned_downbeat = nullptr);
 
 }  // namespace choreoseg::audio

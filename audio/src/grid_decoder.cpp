@@ -27,7 +27,9 @@ bool has_onsets(const std::vector<float>& activation) {
 // Beats, bars and 8-counts from beat frames; false when fewer than two beats remain.
 bool fill_grid(BeatGrid& g, const std::vector<double>& beat_frames, double fps,
                const OnsetFeatures& f, const std::vector<float>& activation,
-               const AnalysisOptions& opts, double offset_s) {
+               const AnalysisOptions& opts, double offset_s,
+               const std::vector<float>* learned_downbeat, const BarPhaseModel* bar_model,
+               std::vector<BarCandidate>& bar_candidates) {
     g.beats.clear();
     for (double b : beat_frames) {
         const double t = std::max(0.0, b / fps + offset_s);
@@ -41,7 +43,11 @@ bool fill_grid(BeatGrid& g, const std::vector<double>& beat_frames, double fps,
     if (opts.first_downbeat_s) fd = *g.nearest_beat(*opts.first_downbeat_s);
     std::vector<double> frames;
     for (double t : g.beats) frames.push_back((t - offset_s) * fps);
-    const auto bars = analyse_bars(frames, f, activation, opts.meter, fd);
+    BarParams bp;
+    if (learned_downbeat) bp.learned_downbeat_weight = opts.tunables.downbeat_net_weight;
+    bp.model = bar_model;
+    auto bars = analyse_bars(frames, f, activation, opts.meter, fd, bp, learned_downbeat);
+    bar_candidates = std::move(bars.candidates);
     g.meter = bars.meter;
     assign_downbeats(g, bars.first_downbeat);
     assign_eight_counts(g, bars.eight_count_phase);
@@ -68,6 +74,23 @@ DecodedGrid manual_fallback(const AnalysisOptions& opts, double duration_s, cons
 }
 }  // namespace
 
+std::vector<float> mix_beat_curve(const std::vector<float>& activation,
+                                  const std::vector<float>& learned, double w) {
+    if (!(w > 0) || learned.empty()) return activation;
+    double sum_a = 0, sum_l = 0;
+    for (float v : activation) sum_a += v;
+    const std::size_t n = std::min(activation.size(), learned.size());
+    for (std::size_t i = 0; i < n; ++i) sum_l += learned[i];
+    if (!(sum_l > 0)) return activation;
+    // Mean over the shared frames: a learned curve a frame shorter keeps the same scale.
+    const double scale = (sum_a / static_cast<double>(activation.size())) /
+                         (sum_l / static_cast<double>(n));
+    std::vector<float> out = activation;
+    for (std::size_t i = 0; i < n; ++i)
+        out[i] = static_cast<float>((1 - w) * activation[i] + w * scale * learned[i]);
+    return out;
+}
+
 TempoBands tempo_bands(const OnsetFeatures& f) {
     const TempoCandidateParams cp;
     const auto window = static_cast<int>(cp.detrend_window_s * f.frame_rate_hz);
@@ -76,7 +99,9 @@ TempoBands tempo_bands(const OnsetFeatures& f) {
 }
 
 DecodedGrid decode_grid(const std::vector<float>& activation, const OnsetFeatures& f,
-                        const AnalysisOptions& opts, const GridDecoderParams& p) {
+                        const AnalysisOptions& opts, const GridDecoderParams& p,
+                        const std::vector<float>* learned_beat,
+                        const std::vector<float>* learned_downbeat) {
     const double fps = f.frame_rate_hz;
     const double duration_s = static_cast<double>(activation.size()) / fps;
     if (opts.bpm && !has_onsets(activation)) return manual_fallback(opts, duration_s, "flat");
@@ -119,8 +144,16 @@ DecodedGrid decode_grid(const std::vector<float>& activation, const OnsetFeature
         bt.min_interval_ratio = 1 - p.held_interval_tolerance_pct / 100;
         bt.max_interval_ratio = 1 + p.held_interval_tolerance_pct / 100;
     }
-    const auto beats = track_beats(activation, period, f, bt);
-    if (!fill_grid(d.grid, beats, fps, f, activation, opts, p.beat_offset_s)) {
+    const double w = learned_beat ? std::clamp(tun.beat_net_weight, 0.0, 1.0) : 0.0;
+    const auto beats = w > 0 ? track_beats(mix_beat_curve(activation, *learned_beat, w), period, f, bt)
+                             : track_beats(activation, period, f, bt);
+    const double offset_s = (1 - w) * p.beat_offset_s + w * p.learned_beat_offset_s;
+    const std::optional<BarPhaseModel> bar_model =
+        opts.bar_phase != BarPhase::Learned ? std::nullopt
+        : opts.bar_model.empty()            ? std::optional(BarPhaseModel::shipped())
+                                            : std::optional(BarPhaseModel::from_file(opts.bar_model));
+    if (!fill_grid(d.grid, beats, fps, f, activation, opts, offset_s, learned_downbeat,
+                   bar_model ? &*bar_model : nullptr, d.bar_candidates)) {
         if (opts.bpm) return manual_fallback(opts, duration_s, "too few beats");
         d.warnings.push_back("no beat found (too few regular onsets)");
         return d;

@@ -28,6 +28,9 @@ struct GridDecoderParams {
     // Log flux rises as soon as an onset enters the 64 ms window, so novelty peaks lead the
     // onset; measured on the synthetic corpus (exact truth): -7 ms. See docs/beat-accuracy.md.
     double beat_offset_s = 0.007;
+    // The learned activation is trained on the annotated beat frames: its peaks need no
+    // lead correction, so a mixed curve's offset is beat_offset_s times the novelty's share.
+    double learned_beat_offset_s = 0.0;
 };
 
 struct DecodedGrid {
@@ -35,6 +38,7 @@ struct DecodedGrid {
     BeatEvidence evidence;              // what the no-beat gate judged
     std::vector<TempoLevel> tempo_levels;  // the level model's candidates (free listening)
     std::vector<std::string> warnings;  // without the file name; the caller prefixes it
+    std::vector<BarCandidate> bar_candidates;  // the bar readings weighed (bar_analyzer.h)
 };
 
 // The low- and high-band onset curves the tempo-level features read (tempo_candidates.h).
@@ -43,7 +47,20 @@ TempoBands tempo_bands(const OnsetFeatures& f);
 // `activation`: beat strength per frame at features.frame_rate_hz (frame k centred at
 // k / frame_rate_hz s), non-negative, mean about 1 where there is music. `features` supply
 // the kick band, chroma and energy that the phase check and the bar analyser read.
+// `learned_beat` (optional, same frames): a learned beat activation; the beat dynamic
+// programme then reads opts.tunables.beat_net_weight of it (scaled to the activation's mean)
+// and the rest of `activation`. Tempo, no-beat gate and local period read `activation`.
+// `learned_downbeat` (optional): a learned downbeat activation, a bar-phase cue of weight
+// opts.tunables.downbeat_net_weight.
 DecodedGrid decode_grid(const std::vector<float>& activation, const OnsetFeatures& features,
-                        const AnalysisOptions& opts, const GridDecoderParams& p = {});
+                        const AnalysisOptions& opts, const GridDecoderParams& p = {},
+                        const std::vector<float>* learned_beat = nullptr,
+                        const std::vector<float>* learned_downbeat = nullptr);
+
+// The curve the beat dynamic programme reads: (1 - w) * activation + w * learned, the learned
+// one scaled to the activation's mean; `activation` itself when w is 0 or `learned` is
+// empty or silent. Frames beyond the shorter curve take the activation alone.
+std::vector<float> mix_beat_curve(const std::vector<float>& activation,
+                                  const std::vector<float>& learned, double w);
 
 }  // namespace choreoseg::audio

@@ -44,7 +44,7 @@ LogFilterbank::LogFilterbank(const LogFilterbankParams& params)
 
 void LogFilterbank::push(const float* samples, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i)
-        if (spectrum_.push(samples[i])) process_frame();
+        if (spectrum_.push(samples[i])) add_frame(spectrum_);
 }
 
 Spectrogram LogFilterbank::finish() {
@@ -53,11 +53,13 @@ Spectrogram LogFilterbank::finish() {
     return std::move(out_);
 }
 
-void LogFilterbank::process_frame() {
+Spectrogram LogFilterbank::take() { return std::move(out_); }
+
+void LogFilterbank::add_frame(const FrameSpectrum& s) {
     std::fill(acc_.begin(), acc_.end(), 0.0f);
     for (const Tap& t : taps_)
         acc_[static_cast<std::size_t>(t.band)] +=
-            t.weight * std::sqrt(spectrum_.power(static_cast<std::size_t>(t.bin)));
+            t.weight * std::sqrt(s.power(static_cast<std::size_t>(t.bin)));
     const auto g = static_cast<float>(params_.log_gain);
     for (float a : acc_) out_.values.push_back(std::log1p(g * a));
 }

@@ -38,6 +38,16 @@ class LogFilterbank {
     void push(const float* samples, std::size_t n);
     // Flushes the tail (zero padding, as the onset features do) and hands over the frames.
     Spectrogram finish();
+
+    // The other way in: one frame's spectrum computed elsewhere with the same frame, hop and
+    // gain (shares_frames_with), e.g. the onset features' own, so a stream is transformed
+    // once. take() then hands over the frames without padding (the source padded already).
+    void add_frame(const FrameSpectrum& s);
+    Spectrogram take();
+    bool shares_frames_with(int frame_samples, int hop_samples, int sample_rate_hz) const {
+        return frame_samples == params_.frame_samples && hop_samples == params_.hop_samples &&
+               sample_rate_hz == params_.sample_rate_hz;
+    }
     const LogFilterbankParams& params() const { return params_; }
 
   private:
@@ -46,8 +56,6 @@ class LogFilterbank {
         int band;
         float weight;
     };
-    void process_frame();
-
     LogFilterbankParams params_;
     FrameSpectrum spectrum_;
     std::vector<Tap> taps_;  // triangular mel filters as a sparse (bin, band, weight) list

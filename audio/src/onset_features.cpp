@@ -70,6 +70,7 @@ OnsetFeatures OnsetAnalyzer::finish() {
 }
 
 void OnsetAnalyzer::process_frame() {
+    if (listener_) listener_(spectrum_);
     const std::size_t bins = spectrum_.bins();
     float energy = 0, low = 0;
     std::array<float, 12> chroma{};

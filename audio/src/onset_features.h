@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "bass_chroma.h"
@@ -50,6 +51,9 @@ class OnsetAnalyzer {
     // Flushes the tail (zero padding) and hands over the features.
     OnsetFeatures finish();
     const OnsetParams& params() const { return params_; }
+    // Called with every frame's spectrum (the padded tail's too), so another analysis of the
+    // same frames (the learned activation's filterbank) needs no transform of its own.
+    void on_frame(std::function<void(const FrameSpectrum&)> listener) { listener_ = std::move(listener); }
 
   private:
     void process_frame();
@@ -62,6 +66,7 @@ class OnsetAnalyzer {
     std::vector<int> bin_band_, bin_chroma_;
     int low_lo_bin_ = 0, low_hi_bin_ = 0;
     BassChromaAnalyzer bass_;
+    std::function<void(const FrameSpectrum&)> listener_;
     OnsetFeatures out_;
 };
 

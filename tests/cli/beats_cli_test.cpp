@@ -249,6 +249,36 @@ TEST(BeatsCli, GivenBpmIsObeyedAndEchoedWithTheTunables) {
     EXPECT_EQ(run_cli({"beats", song(), "--tempo-prior-width-octaves", "0"}).exit_code, 2);
 }
 
+// The learned activations' weights are tracker tunables: every subcommand that hears a song
+// takes them, `beats` echoes them, weight 0 is the onset tracker itself, a weight out of range
+// is a usage error and a missing weights file an input error naming it.
+TEST(BeatsCli, NetWeightsAreTrackerTunables) {
+    const auto plain = run_cli({"beats", song()});
+    ASSERT_EQ(plain.exit_code, 0) << plain.err;
+    const auto zero = run_cli({"beats", song(), "--beat-net-weight", "0", "--downbeat-net-weight", "0"});
+    ASSERT_EQ(zero.exit_code, 0) << zero.err;
+    EXPECT_EQ(zero.out, plain.out);
+    const auto mixed = run_cli({"beats", song(), "--beat-net-weight", "0.5", "--downbeat-net-weight", "1"});
+    ASSERT_EQ(mixed.exit_code, 0) << mixed.err;
+    const auto p = nlohmann::json::parse(mixed.out)["parameters"];
+    EXPECT_DOUBLE_EQ(p["beat_net_weight"].get<double>(), 0.5);
+    EXPECT_DOUBLE_EQ(p["downbeat_net_weight"].get<double>(), 1.0);
+    EXPECT_DOUBLE_EQ(nlohmann::json::parse(plain.out)["parameters"]["beat_net_weight"].get<double>(), 0.0);
+    EXPECT_EQ(run_cli({"beats", song(), "--beat-net-weight", "1.5"}).exit_code, 2);
+    EXPECT_EQ(run_cli({"beats", song(), "--downbeat-net-weight", "-1"}).exit_code, 2);
+    const auto missing =
+        run_cli({"beats", song(), "--beat-net-weight", "0.5", "--beat-model", "/nonexistent/dir/fold9.bin"});
+    EXPECT_EQ(missing.exit_code, 1);
+    EXPECT_NE(missing.err.find("fold9.bin"), std::string::npos) << missing.err;
+    EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
+    EXPECT_TRUE(missing.out.empty());
+    for (const char* cmd : {"segment", "report", "plot", "batch"}) {
+        const auto h = run_cli({cmd, "--help"});
+        EXPECT_NE(h.out.find("--beat-net-weight"), std::string::npos) << cmd;
+        EXPECT_NE(h.out.find("--downbeat-net-weight"), std::string::npos) << cmd;
+    }
+}
+
 TEST(BeatsCli, CheckBpmAgreesWithEveryProbableLevelAndOnlyThose) {
     // The JSON lists the tempo levels the model weighed; a given BPM at a level of at least
     // kMinLevelProbability agrees (the music supports that count), one at a less probable

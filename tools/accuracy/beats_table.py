@@ -298,8 +298,9 @@ def run_cached(binary, cache, clip, flags, extra=()):
     """One `choreoseg beats` run (JSON, or {'exit': code, 'stderr': ...} on failure), cached."""
     # A per-clip --bpm is "the annotated tempo": one cache folder for all clips.
     key = setting_key(flags) + ('--bpm=annotated' if '--bpm' in extra else ''.join(extra))
-    if 'tempo-model' in flags:  # the weights file's content, not only its name
-        key += ' tempo-model-sha1=' + file_hash(flags['tempo-model'])
+    for model in ('tempo-model', 'bar-model', 'beat-model'):  # the weights file's content, not only its name
+        if model in flags:
+            key += f' {model}-sha1=' + file_hash(flags[model])
     d = os.path.join(cache, hashlib.sha1(key.encode()).hexdigest()[:16])
     path = os.path.join(d, clip['name'] + '.json')
     if os.path.exists(path):
@@ -459,6 +460,8 @@ def cv_main(argv):
     ap.add_argument('--objective', default='F,DbF,Acc1', help='metrics whose genre-balanced mean is maximised')
     ap.add_argument('--genres', default='', help='only these genres (quick looks; not for reporting)')
     ap.add_argument('--diagnose', action='store_true', help='failure kinds per genre and per clip')
+    ap.add_argument('--downbeat-diagnose', action='store_true', help='what the downbeat errors are, on the '
+                    'clips whose beats are right (beat F > 0.8)')
     ap.add_argument('--bpm-obey', action='store_true', help='also run --bpm <annotated> with the shipped setting')
     ap.add_argument('--bpm-obey-only', action='store_true', help='only the --bpm measurement, with the first '
                     'setting of the grids (no cross-validation)')
@@ -578,12 +581,71 @@ def cv_main(argv):
                 bpm = f'{bpm:.2f}' if bpm else 'null'
                 print(f"| {c['name']} | {c['fold']} | {c.get('bpm') or '–'} | {bpm} | "
                       f"{s.get('F', float('nan')):.2f} | {s.get('DbF', float('nan')):.2f} | {s['kind']} |")
+    if a.downbeat_diagnose:
+        downbeat_diagnose(clips, oof, [apply_gate(preds_oof[chosen[c['fold']][0], ci], gates[chosen[c['fold']][1]])
+                                       for ci, c in enumerate(clips)])
     if a.check_levels:
         check_levels(clips, preds_oof, lambda c: chosen[c['fold']][0])
     if a.bpm_obey:
         flags = dict(runs[shipped[0]])
         flags.update(gates[shipped[1]])
         bpm_obey(a, cache, clips, flags)
+
+
+DOWNBEAT_BEATS_RIGHT_F = 0.8  # only clips whose beats are right tell about the bar decision
+DOWNBEAT_RIGHT_F = 0.5        # a shifted bar phase that scores this explains the error
+
+
+def annotated_meter(clip):
+    """The commonest number of annotated beats from one downbeat to the next."""
+    b, d = clip['beats'], clip.get('downbeats')
+    if d is None or len(d) < 2:
+        return None
+    idx = [int(np.argmin(np.abs(b - t))) for t in d]
+    gaps = np.diff(idx)
+    gaps = gaps[gaps > 0]
+    return int(np.bincount(gaps).argmax()) if len(gaps) else None
+
+
+def downbeat_kind(clip, pred):
+    """'ok', 'meter M for N', 'phase +k beats' (the heard bars k beats late would be right) or
+    'other' (no shift of the heard bars scores)."""
+    t = mir_eval.beat.trim_beats
+    beats = np.array(pred.get('beats') or [])
+    downs = np.array(pred.get('downbeats') or [])
+    ref = t(clip['downbeats'])
+    m_ref, m = annotated_meter(clip), pred.get('meter')
+    if not len(beats) or not len(downs) or not m:
+        return 'other'
+    idx = np.array([int(np.argmin(np.abs(beats - x))) for x in downs])
+    f = {k: mir_eval.beat.f_measure(ref, t(beats[idx[idx + k < len(beats)] + k])) for k in range(m)}
+    if m_ref and m != m_ref:
+        return f'meter {m} for {m_ref}'
+    if f[0] >= DOWNBEAT_RIGHT_F:
+        return 'ok'
+    k = max(f, key=f.get)
+    return f'phase +{k} beats' if f[k] >= DOWNBEAT_RIGHT_F else 'other'
+
+
+def downbeat_diagnose(clips, scores, preds):
+    """Downbeat failure kinds on the real clips whose beats are right."""
+    rows = {}
+    for c, s, p in zip(clips, scores, preds):
+        if not c.get('real') or c.get('downbeats') is None or len(c['downbeats']) < 2:
+            continue
+        if s.get('F', 0) <= DOWNBEAT_BEATS_RIGHT_F or not p:
+            continue
+        rows.setdefault(c['genre'], []).append((downbeat_kind(c, p), s.get('DbF', 0.0)))
+    kinds = sorted({k for r in rows.values() for k, _ in r}, key=lambda k: (k != 'ok', k))
+    print(f'\n### Downbeat errors, out of fold, on the clips with beat F > {DOWNBEAT_BEATS_RIGHT_F} (clips per kind)\n')
+    print('| genre | clips | downbeat F | ' + ' | '.join(kinds) + ' |')
+    print('|---|---|---|' + '---|' * len(kinds))
+    for g in GENRES + ['all']:
+        r = [x for gg in GENRES for x in rows.get(gg, []) if g in ('all', gg)]
+        if not r:
+            continue
+        print(f'| {g} | {len(r)} | {np.mean([d for _, d in r]):.3f} | ' +
+              ' | '.join(str(sum(1 for k, _ in r if k == kk)) for kk in kinds) + ' |')
 
 
 CHECK_TOLERANCE = 0.02  # --bpm-tolerance's default

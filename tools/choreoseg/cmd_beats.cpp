@@ -30,8 +30,10 @@ struct BeatsOptions {
     std::string output;
     std::string format;  // empty: text on a terminal, json otherwise
     std::string tracker = "choreoseg";
-    std::string beat_model;  // --tracker net: weights file instead of the shipped ones
+    std::string beat_model;  // beat-network weights file instead of the shipped ones
     std::string tempo_model;  // tempo-level weights file instead of the shipped ones
+    std::string bar_phase;    // "rule" or "learned"; empty: the default (audio::kDefaultBarPhase)
+    std::string bar_model;    // bar-phase weights file instead of the shipped ones
     // The tracker's tempo range and tunables (tracker_params_cli.h). The range's defaults are
     // the song's; --mocap takes the dancer's (motion::MotionGridParams) unless they are given.
     audio::AnalysisOptions hearing;
@@ -133,8 +135,13 @@ int run_beats(const BeatsOptions& o) {
     ao.tracker = pipeline::parse_tracker(o.tracker).value_or(audio::Tracker::Choreoseg);
     ao.beat_model = o.beat_model;
     ao.tempo_model = o.tempo_model;
-    if (!o.beat_model.empty() && o.tracker != "net")
-        throw CLI::ValidationError("--beat-model", "needs --tracker net");
+    if (!o.bar_phase.empty())
+        ao.bar_phase = o.bar_phase == "learned" ? audio::BarPhase::Learned : audio::BarPhase::Rule;
+    ao.bar_model = o.bar_model;
+    if (!o.bar_model.empty() && ao.bar_phase != audio::BarPhase::Learned)
+        throw CLI::ValidationError("--bar-model", "needs --bar-phase learned");
+    if (!o.beat_model.empty() && o.tracker == "aubio")
+        throw CLI::ValidationError("--beat-model", "not used by --tracker aubio");
     if (ao.min_bpm >= ao.max_bpm) throw CLI::ValidationError("--min-bpm", "must be below --max-bpm");
     const auto a = pipeline::grid_for(pipeline::GridFromAudio{o.song, ao});
     for (const auto& w : a.warnings) std::cerr << "choreoseg beats: " << w << "\n";
@@ -218,10 +225,18 @@ void add_beats_command(CLI::App& app, CommandRunner& selected) {
     cmd->add_option("--tracker", opts->tracker, "Beat tracker: " + pipeline::tracker_help())
         ->check(CLI::IsMember(pipeline::tracker_choices(false)));
     cmd->add_option("--beat-model", opts->beat_model,
-                    "--tracker net: weights file to use instead of the shipped model");
+                    "Beat-network weights file to use instead of the shipped model (--tracker net, "
+                    "--beat-net-weight)");
     cmd->add_option("--tempo-model", opts->tempo_model,
                     "Tempo-level (octave, 3:2) weights file to use instead of the shipped ones "
                     "(tools/train/fit_tempo_level.py)");
+    cmd->add_option("--bar-phase", opts->bar_phase,
+                    std::string("Meter and first downbeat from the hand-weighted cues (rule) or their learned "
+                                "score (learned); default ") +
+                        (audio::kDefaultBarPhase == audio::BarPhase::Learned ? "learned" : "rule"))
+        ->check(CLI::IsMember({"rule", "learned"}));
+    cmd->add_option("--bar-model", opts->bar_model,
+                    "Bar-phase weights file to use instead of the shipped ones (tools/train/fit_bar_phase.py)");
     cmd->add_option("--bpm", opts->bpm, "Track beats with the tempo held near this BPM")
         ->check(number_in(10.0, 1000.0));
     cmd->add_option("--check-bpm", opts->check_bpm,

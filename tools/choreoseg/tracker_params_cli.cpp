@@ -30,6 +30,13 @@ const ParamRow<AO> kTrackerParamRows[] = {
     {"min-flux-peakiness", "min_flux_peakiness", "times",
      [](AO& o) -> ParamField { return &o.tunables.min_flux_peakiness; }, {0.0, 1000.0},
      "No beat when the flux peaks are under this many times its median: stationary noise (0: never)"},
+    {"beat-net-weight", "beat_net_weight", "share", [](AO& o) -> ParamField { return &o.tunables.beat_net_weight; },
+     {0.0, 1.0}, "Share of the learned beat activation in the curve the beat chain follows (0: onset curve "
+     "alone, no network run; tempo and no-beat decisions stay the onset curve's)"},
+    {"downbeat-net-weight", "downbeat_net_weight", "weight",
+     [](AO& o) -> ParamField { return &o.tunables.downbeat_net_weight; }, {0.0, 100.0},
+     "Weight of the learned downbeat activation among the bar-phase cues (kick 2, harmony 1, accent 0.5; "
+     "0: not used)"},
 };
 
 const ParamTable<AO> kTrackerParamTable{

@@ -12,3 +12,10 @@ target_include_directories(choreoseg-tempo-candidates PRIVATE ${PROJECT_SOURCE_D
 target_link_libraries(choreoseg-tempo-candidates PRIVATE choreoseg_audio)
 choreoseg_target_defaults(choreoseg-tempo-candidates)
 set_target_properties(choreoseg-tempo-candidates PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# choreoseg-bar-candidates: dumps the beats and the bar readings (meter, phase) the bar decision
+# weighs with their features, for the learned bar-phase choice (fit_bar_phase.py).
+add_executable(choreoseg-bar-candidates dump_bar_candidates.cpp)
+target_include_directories(choreoseg-bar-candidates PRIVATE ${PROJECT_SOURCE_DIR}/audio/src)
+target_link_libraries(choreoseg-bar-candidates PRIVATE choreoseg_audio)
+choreoseg_target_defaults(choreoseg-bar-candidates)
+set_target_properties(choreoseg-bar-candidates PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -15,8 +15,10 @@ weighted by 1 / (clips of its genre), so the ten genres count alike, as the repo
 genre-balanced figures do. The L2 strength is chosen by leave-one-fold-out over the folds the fit
 sees (nested inside the outer five folds), maximising the genre-balanced Acc1 of the choice.
 
-Writes DIR/fold{k}.txt (fitted without fold k: what `beats_table.py --cv --per-fold` runs on
-fold k) and DIR/all.txt (all folds: the shipped weights), and with --header the C++ defaults.
+Writes OUT/ACTIVATION/fold{k}.txt (OUT is --out, ACTIVATION --activation: by default
+build/tempo_level/dsp/fold{k}.txt; fitted without fold k: what `beats_table.py --cv --per-fold`
+runs on fold k) and OUT/ACTIVATION/all.txt (all folds: the shipped weights), the candidate dump
+cached in OUT, and with --header the C++ defaults.
 
 Usage: /usr/bin/python3 tools/train/fit_tempo_level.py [--dump-bin build/choreoseg-tempo-candidates]
        [--data DIR] [--out build/tempo_level] [--header audio/src/tempo_level_model_defaults.h]
@@ -92,7 +94,7 @@ def genre_weights(items):
 
 def fit(items, l2):
     """Weights on raw features (standardisation folded in) of the L2 conditional logit."""
-    train = [it for it in items if it['y'] >= 0 and len(it['bpm']) > 1]
+    train = [it for it in items if it['y'] >= 0 and len(it['X']) > 1]
     allx = np.vstack([it['X'] for it in train])
     mu, sd = allx.mean(0), allx.std(0)
     sd[sd < 1e-9] = 1.0

@@ -21,6 +21,10 @@ struct AudioInfo {
 
 enum class Tracker { Choreoseg, Aubio, Net };  // Net: learned activation (beat_activation.h)
 
+enum class BarPhase { Rule, Learned };
+// The cross-validated choice (docs/beat-accuracy.md, "Bar phase").
+inline constexpr BarPhase kDefaultBarPhase = BarPhase::Rule;
+
 // The tempo and no-beat decisions a user (or the accuracy script's cross-validation) may
 // move. Defaults are the cross-validated choice recorded in docs/beat-accuracy.md.
 struct TrackerTunables {
@@ -40,6 +44,15 @@ struct TrackerTunables {
     // No beat when the flux's 95th percentile is less than this many times its median:
     // stationary noise changes evenly, music in onsets.
     double min_flux_peakiness = 1.45;
+    // Share of the learned beat activation (beat_activation.h) in the curve the beat dynamic
+    // programme reads, the onset novelty taking the rest (0: the onset novelty alone, no
+    // network run). Tempo level, no-beat gate and bars stay with the onset features: the
+    // network places beats better, the onset features choose the tempo level better.
+    double beat_net_weight = 0.0;
+    // Weight of the learned downbeat activation among the bar-phase cues (kick 2, harmony 1,
+    // accent 0.5; each a standardised contrast of the beats a phase puts on bar lines); 0: not
+    // used. The network runs when this or beat_net_weight is above 0.
+    double downbeat_net_weight = 0.0;
 };
 
 struct AnalysisOptions {
@@ -52,11 +65,18 @@ struct AnalysisOptions {
     std::optional<int> meter;   // beats per bar; decided from the music when absent
     std::optional<double> first_downbeat_s;
     Tracker tracker = Tracker::Choreoseg;
-    // Tracker::Net only: weights file to use instead of the shipped ones (empty: shipped).
+    // Tracker::Net, or the default tracker with a tunables.*_net_weight above 0: beat-network
+    // weights file to use instead of the shipped ones (empty: shipped).
     std::string beat_model;
     // Weights file of the tempo-level decision (tools/train/fit_tempo_level.py) to use
     // instead of the shipped ones (empty: shipped); the cross-validation's per-fold models.
     std::string tempo_model;
+    // How meter and first downbeat are chosen: the hand-weighted cues and bass step
+    // (Rule) or the learned score over the same cues (Learned, docs/beat-accuracy.md).
+    BarPhase bar_phase = kDefaultBarPhase;
+    // BarPhase::Learned: weights file (tools/train/fit_bar_phase.py) to use instead of the
+    // shipped ones (empty: shipped); the cross-validation's per-fold models.
+    std::string bar_model;
     // Also measure the song's peak envelope, one value per this many seconds (0: none): a
     // drawing of the waveform then comes from this decode instead of a second one.
     double envelope_step_s = 0.0;
@@ -67,6 +87,15 @@ struct AnalysisOptions {
 struct PeakEnvelope {
     double step_s = 0.0;  // the true step: a whole number of the file's samples
     std::vector<float> peaks;
+};
+
+// One bar reading the bar decision weighed: `meter` beats per bar, the first downbeat on beat
+// `first_downbeat`, and its cues (audio/src/bar_phase_model.h: kBarFeatureNames), for fitting
+// the learned choice (tools/train/fit_bar_phase.py).
+struct BarCandidate {
+    int meter = 4;
+    std::size_t first_downbeat = 0;
+    std::vector<double> features;
 };
 
 // The no-beat gate's statistics (see TrackerTunables).
@@ -92,6 +121,8 @@ struct AudioAnalysis {
     std::optional<BeatEvidence> evidence;
     // Empty unless AnalysisOptions::envelope_step_s asked for it.
     PeakEnvelope envelope;
+    // The bar readings the default tracker weighed (empty for aubio and net, or no beat).
+    std::vector<BarCandidate> bar_candidates;
 };
 
 // A file that cannot be decoded. what(): "PATH: problem", one line.
