@@ -95,7 +95,9 @@ TEST(BarPhaseModel, EveryReadingOfBothMetersIsWeighedWithItsFeatures) {
     // The marked phase has the largest learned contrast.
     const auto ld = static_cast<std::size_t>(BarFeature::LearnedDownbeat);
     for (const auto& c : r.candidates)
-        if (!(c.meter == 4 && c.first_downbeat == 1)) EXPECT_LT(c.features[ld], r.candidates[1].features[ld]);
+        if (!(c.meter == 4 && c.first_downbeat == 1)) {
+            EXPECT_LT(c.features[ld], r.candidates[1].features[ld]);
+        }
     // A given meter: only its readings.
     EXPECT_EQ(analyse_bars(beats, f, nov, 3, std::nullopt, {}, &learned).candidates.size(), 3u);
 }
