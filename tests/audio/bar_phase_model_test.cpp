@@ -35,14 +35,14 @@ std::vector<double> bar_model_beats() {
 }
 
 // A learned downbeat curve that marks every `every`-th beat from `first`.
-std::vector<float> marks(const std::vector<double>& beats, std::size_t first, std::size_t every, std::size_t frames) {
+std::vector<float> bar_model_marks(const std::vector<double>& beats, std::size_t first, std::size_t every, std::size_t frames) {
     std::vector<float> a(frames, 0.05f);
     for (std::size_t i = first; i < beats.size(); i += every) a[static_cast<std::size_t>(beats[i])] = 0.9f;
     return a;
 }
 
 // A model with one weight set, the rest 0.
-BarPhaseModel only(const std::string& feature, double w) {
+BarPhaseModel bar_model_only(const std::string& feature, double w) {
     std::string text = "choreoseg-bar-phase 1\nname test\n";
     for (auto n : kBarFeatureNames) text += std::string(n) + " " + (n == feature ? std::to_string(w) : "0") + "\n";
     return BarPhaseModel::from_text(text, "test.txt");
@@ -82,7 +82,7 @@ TEST(BarPhaseModel, EveryReadingOfBothMetersIsWeighedWithItsFeatures) {
     const std::size_t n = 2100;
     const auto f = bar_model_flat_features(n);
     const std::vector<float> nov(n, 1.0f);
-    const auto learned = marks(beats, 1, 4, n);
+    const auto learned = bar_model_marks(beats, 1, 4, n);
     const auto r = analyse_bars(beats, f, nov, std::nullopt, std::nullopt, {}, &learned);
     std::set<std::pair<int, std::size_t>> seen;
     for (const auto& c : r.candidates) {
@@ -107,19 +107,19 @@ TEST(BarPhaseModel, ItsScoreDecidesMeterAndPhase) {
     const std::size_t n = 2100;
     const auto f = bar_model_flat_features(n);
     const std::vector<float> nov(n, 1.0f);
-    const auto learned = marks(beats, 2, 4, n);
+    const auto learned = bar_model_marks(beats, 2, 4, n);
     BarParams p;  // the hand rule does not read the learned cue at weight 0
     const auto rule = analyse_bars(beats, f, nov, std::nullopt, std::nullopt, p, &learned);
-    const auto follows = only("learned_downbeat", 1.0);
+    const auto follows = bar_model_only("learned_downbeat", 1.0);
     p.model = &follows;
     const auto r = analyse_bars(beats, f, nov, std::nullopt, std::nullopt, p, &learned);
     EXPECT_EQ(r.meter, 4);
     EXPECT_EQ(r.first_downbeat, 2u);
     EXPECT_NE(rule.first_downbeat, 2u) << "the test needs a case the rule gets otherwise";
-    const auto against = only("learned_downbeat", -1.0);
+    const auto against = bar_model_only("learned_downbeat", -1.0);
     p.model = &against;
     EXPECT_NE(analyse_bars(beats, f, nov, std::nullopt, std::nullopt, p, &learned).first_downbeat, 2u);
-    const auto triple = only("triple", 1.0);
+    const auto triple = bar_model_only("triple", 1.0);
     p.model = &triple;
     EXPECT_EQ(analyse_bars(beats, f, nov, std::nullopt, std::nullopt, p, &learned).meter, 3);
 }
