@@ -279,6 +279,20 @@ TEST(BeatsCli, NetWeightsAreTrackerTunables) {
     }
 }
 
+// The learned bar-phase choice: its weights file is named when it cannot be read, and a file
+// without the learned choice asked for is a usage error, not silently ignored.
+TEST(BeatsCli, BarPhaseOptionsAndTheirErrors) {
+    const auto learned = run_cli({"beats", song(), "--bar-phase", "learned"});
+    ASSERT_EQ(learned.exit_code, 0) << learned.err;
+    EXPECT_EQ(nlohmann::json::parse(learned.out)["meter"], 4);
+    EXPECT_EQ(run_cli({"beats", song(), "--bar-phase", "guess"}).exit_code, 2);
+    EXPECT_EQ(run_cli({"beats", song(), "--bar-model", "/nonexistent/bar7.txt"}).exit_code, 2);
+    const auto missing = run_cli({"beats", song(), "--bar-phase", "learned", "--bar-model", "/nonexistent/bar7.txt"});
+    EXPECT_EQ(missing.exit_code, 1);
+    EXPECT_NE(missing.err.find("/nonexistent/bar7.txt"), std::string::npos) << missing.err;
+    EXPECT_TRUE(missing.out.empty());
+}
+
 TEST(BeatsCli, CheckBpmAgreesWithEveryProbableLevelAndOnlyThose) {
     // The JSON lists the tempo levels the model weighed; a given BPM at a level of at least
     // kMinLevelProbability agrees (the music supports that count), one at a less probable
