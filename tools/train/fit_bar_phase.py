@@ -39,9 +39,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, '..', '..'))
 sys.path.insert(0, os.path.join(HERE, '..', 'accuracy'))
 from beats_table import GENRES, cv_corpus  # noqa: E402
-from fit_tempo_level import fit, git_head  # noqa: E402
+from conditional_logit import cross_fit, fit, choose, git_head, select_l2, write_model  # noqa: E402
 
 FOLDS = 5
+MAGIC = 'choreoseg-bar-phase 1'  # the first line audio/src/bar_phase_model.cpp expects
 RIGHT_F = 0.5  # a reading whose downbeats score less explains nothing: no label
 L2_GRID = [0.001, 0.003, 0.01, 0.03, 0.1, 0.3, 1.0, 3.0]  # per unit of total clip weight
 
@@ -104,10 +105,6 @@ def build(clips, dumped):
     return items
 
 
-def choose(it, w):
-    return int(np.argmax(it['X'] @ w)) if len(it['X']) else -1
-
-
 def picked_f(it, k):
     return float(it['F'][k]) if k >= 0 else 0.0
 
@@ -124,32 +121,8 @@ def balanced(rows):
     return float(np.mean([np.mean(rows[g]) for g in GENRES if g in rows]))
 
 
-def select_l2(items, folds):
-    """The L2 strength whose leave-one-fold-out choice over `folds` is best (ties: stronger)."""
-    best, best_l2 = -1.0, L2_GRID[-1]
-    for l2 in L2_GRID:
-        held, picks = [], []
-        for k in folds:
-            w = fit([it for it in items if it['clip']['fold'] in folds and it['clip']['fold'] != k], l2)
-            for it in items:
-                if it['clip']['fold'] == k:
-                    held.append(it)
-                    picks.append(choose(it, w))
-        v = balanced(per_genre(held, picks))
-        if v >= best - 1e-9:
-            best, best_l2 = v, l2
-    return best_l2, best
-
-
-def write_model(path, names, w, name, note):
-    with open(path + '.tmp', 'w') as f:
-        f.write('choreoseg-bar-phase 1\n')
-        for line in note:
-            f.write(f'# {line}\n')
-        f.write(f'name {name}\n')
-        for n, v in zip(names, w):
-            f.write(f'{n} {v:.9g}\n')
-    os.replace(path + '.tmp', path)
+def balanced_downbeat_f(items, picks):
+    return balanced(per_genre(items, picks))
 
 
 def main():
@@ -172,18 +145,13 @@ def main():
     out = os.path.join(a.out, kind)
     os.makedirs(out, exist_ok=True)
     folds = list(range(FOLDS))
-    oof = [None] * len(items)
-    chosen_l2 = {}
-    for k in folds:
-        l2, _ = select_l2(items, [f for f in folds if f != k])
-        chosen_l2[k] = l2
-        w = fit([it for it in items if it['clip']['fold'] != k], l2)
-        write_model(os.path.join(out, f'fold{k}.txt'), names, w, f'gtzan349+gen-{kind}-without-fold{k}',
+
+    def write_fold(k, l2, w):
+        write_model(os.path.join(out, f'fold{k}.txt'), MAGIC, names, w, f'gtzan349+gen-{kind}-without-fold{k}',
                     [f'fitted without fold {k} (L2 {l2}); fit_bar_phase.py at {git_head()}'])
-        for i, it in enumerate(items):
-            if it['clip']['fold'] == k:
-                oof[i] = choose(it, w)
-    l2_all, _ = select_l2(items, folds)
+
+    oof, chosen_l2 = cross_fit(items, FOLDS, L2_GRID, balanced_downbeat_f, write_fold)
+    l2_all, _ = select_l2(items, folds, L2_GRID, balanced_downbeat_f)
     w_all = fit(items, l2_all)
     infold = [choose(it, w_all) for it in items]
     rule = [it['rule'] for it in items]
@@ -211,9 +179,9 @@ def main():
             f'downbeat F of the choice, genre-balanced: out of fold {balanced(A):.3f}, in fold {balanced(B):.3f}, '
             f'hand rule {balanced(C):.3f}']
     name = f'gtzan349+gen-{kind}-l2{l2_all}'
-    write_model(os.path.join(out, 'all.txt'), names, w_all, name, note)
+    write_model(os.path.join(out, 'all.txt'), MAGIC, names, w_all, name, note)
     if a.shipped:
-        write_model(a.shipped, names, w_all, name, note)
+        write_model(a.shipped, MAGIC, names, w_all, name, note)
 
 
 if __name__ == '__main__':

@@ -31,16 +31,17 @@ import subprocess
 import sys
 
 import numpy as np
-from scipy.optimize import minimize
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, '..', '..'))
 sys.path.insert(0, os.path.join(HERE, '..', 'accuracy'))
 from beats_table import GENRES, cv_corpus  # noqa: E402
+from conditional_logit import cross_fit, fit, choose, git_head, select_l2, write_model  # noqa: E402
 
 ACC1_TOL = 0.04        # mir_eval's Acc1 tolerance: the right candidate is within 4%
 L2_GRID = [0.0003, 0.001, 0.003, 0.01, 0.03, 0.1, 0.3, 1.0]  # per unit of total clip weight
 FOLDS = 5
+MAGIC = 'choreoseg-tempo-level 1'  # the first line audio/src/tempo_level_model.cpp expects
 
 
 def dump(dump_bin, clips, cache, activation, bpm_range):
@@ -85,44 +86,6 @@ def build(clips, names, rows):
     return out
 
 
-def genre_weights(items):
-    n = {}
-    for it in items:
-        n[it['clip']['genre']] = n.get(it['clip']['genre'], 0) + 1
-    return np.array([1.0 / n[it['clip']['genre']] for it in items])
-
-
-def fit(items, l2):
-    """Weights on raw features (standardisation folded in) of the L2 conditional logit."""
-    train = [it for it in items if it['y'] >= 0 and len(it['X']) > 1]
-    allx = np.vstack([it['X'] for it in train])
-    mu, sd = allx.mean(0), allx.std(0)
-    sd[sd < 1e-9] = 1.0
-    Xs = [(it['X'] - mu) / sd for it in train]
-    ys = [it['y'] for it in train]
-    g = genre_weights(train)
-    g = g / g.sum()
-
-    def f(w):
-        loss, grad = 0.5 * l2 * w @ w, l2 * w
-        for X, y, gi in zip(Xs, ys, g):
-            s = X @ w
-            s = s - s.max()
-            p = np.exp(s)
-            p /= p.sum()
-            loss -= gi * np.log(p[y] + 1e-300)
-            grad = grad - gi * (X[y] - p @ X)
-        return loss, grad
-
-    r = minimize(f, np.zeros(allx.shape[1]), jac=True, method='L-BFGS-B',
-                 options=dict(maxiter=2000, gtol=1e-9))
-    return r.x / sd
-
-
-def choose(it, w):
-    return int(np.argmax(it['X'] @ w)) if len(it['bpm']) else -1
-
-
 def balanced_acc1(items, picks):
     per = {}
     for it, k in zip(items, picks):
@@ -130,38 +93,6 @@ def balanced_acc1(items, picks):
             continue
         per.setdefault(it['clip']['genre'], []).append(float(k >= 0 and k == it['y']))
     return float(np.mean([np.mean(per[g]) for g in GENRES if g in per]))
-
-
-def select_l2(items, folds):
-    """The L2 strength whose leave-one-fold-out choice over `folds` is best (ties: stronger)."""
-    best, best_l2 = -1.0, L2_GRID[-1]
-    for l2 in L2_GRID:
-        picks, held = [], []
-        for k in folds:
-            w = fit([it for it in items if it['clip']['fold'] in folds and it['clip']['fold'] != k], l2)
-            for it in items:
-                if it['clip']['fold'] == k:
-                    held.append(it)
-                    picks.append(choose(it, w))
-        v = balanced_acc1(held, picks)
-        if v >= best - 1e-9:
-            best, best_l2 = v, l2
-    return best_l2, best
-
-
-def write_model(path, names, w, name, note):
-    with open(path + '.tmp', 'w') as f:
-        f.write('choreoseg-tempo-level 1\n')
-        f.write(f'# {note}\n')
-        f.write(f'name {name}\n')
-        for n, v in zip(names, w):
-            f.write(f'{n} {v:.9g}\n')
-    os.replace(path + '.tmp', path)
-
-
-def git_head():
-    r = subprocess.run(['git', '-C', ROOT, 'rev-parse', '--short', 'HEAD'], stdout=subprocess.PIPE, text=True)
-    return r.stdout.strip() or 'unknown'
 
 
 def per_genre(items, picks):
@@ -194,19 +125,13 @@ def main():
     out = os.path.join(a.out, a.activation)
     os.makedirs(out, exist_ok=True)
     folds = list(range(FOLDS))
-    oof = [None] * len(items)
-    chosen_l2 = {}
-    for k in folds:
-        inner = [f for f in folds if f != k]
-        l2, _ = select_l2(items, inner)
-        chosen_l2[k] = l2
-        w = fit([it for it in items if it['clip']['fold'] != k], l2)
-        write_model(os.path.join(out, f'fold{k}.txt'), names, w, f'gtzan349+gen-{a.activation}-without-fold{k}',
-                    f'fitted without fold {k} (L2 {l2}); fit_tempo_level.py at {git_head()}')
-        for i, it in enumerate(items):
-            if it['clip']['fold'] == k:
-                oof[i] = choose(it, w)
-    l2_all, _ = select_l2(items, folds)
+
+    def write_fold(k, l2, w):
+        write_model(os.path.join(out, f'fold{k}.txt'), MAGIC, names, w, f'gtzan349+gen-{a.activation}-without-fold{k}',
+                    [f'fitted without fold {k} (L2 {l2}); fit_tempo_level.py at {git_head()}'])
+
+    oof, chosen_l2 = cross_fit(items, FOLDS, L2_GRID, balanced_acc1, write_fold)
+    l2_all, _ = select_l2(items, folds, L2_GRID, balanced_acc1)
     w_all = fit(items, l2_all)
     infold = [choose(it, w_all) for it in items]
     base = [0 if len(it['bpm']) else -1 for it in items]  # the comb peak under the prior
@@ -227,8 +152,8 @@ def main():
     for n, v in zip(names, w_all):
         print(f'| {n} | {v:+.4f} |')
     name = f'gtzan349+gen-{a.activation}-l2{l2_all}'
-    write_model(os.path.join(out, 'all.txt'), names, w_all, name,
-                f'fitted on all folds (L2 {l2_all}); fit_tempo_level.py at {git_head()}')
+    write_model(os.path.join(out, 'all.txt'), MAGIC, names, w_all, name,
+                [f'fitted on all folds (L2 {l2_all}); fit_tempo_level.py at {git_head()}'])
     if a.header:
         per = ', '.join(f'{g} {np.mean(A[g]):.2f}' for g in GENRES if g in A)
         with open(a.header + '.tmp', 'w') as f:
