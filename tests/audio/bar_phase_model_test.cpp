@@ -10,6 +10,7 @@
 #include "bar_analyzer.h"
 #include "bar_phase_model.h"
 #include "choreoseg/audio/analyze.h"
+#include "audio/flat_onset_features.h"
 
 using namespace choreoseg::audio;
 using namespace choreoseg::test;
@@ -17,16 +18,6 @@ using namespace choreoseg::test;
 namespace {
 constexpr double kBarModelFps = 100.0;
 constexpr std::size_t kBarModelBeats = 40;
-
-OnsetFeatures bar_model_flat_features(std::size_t frames) {
-    OnsetFeatures f;
-    f.frame_rate_hz = kBarModelFps;
-    f.band_flux.assign(frames * kBands, 0.0f);
-    f.low_energy.assign(frames, 0.0f);
-    f.frame_energy.assign(frames, 0.01f);
-    f.chroma.assign(frames * 12, 0.0f);
-    return f;
-}
 
 std::vector<double> bar_model_beats() {
     std::vector<double> b;
@@ -80,7 +71,7 @@ TEST(BarPhaseModel, BadFilesNameTheFileAndLine) {
 TEST(BarPhaseModel, EveryReadingOfBothMetersIsWeighedWithItsFeatures) {
     const auto beats = bar_model_beats();
     const std::size_t n = 2100;
-    const auto f = bar_model_flat_features(n);
+    const auto f = flat_onset_features(n, kBarModelFps);
     const std::vector<float> nov(n, 1.0f);
     const auto learned = bar_model_marks(beats, 1, 4, n);
     const auto r = analyse_bars(beats, f, nov, std::nullopt, std::nullopt, {}, &learned);
@@ -105,7 +96,7 @@ TEST(BarPhaseModel, EveryReadingOfBothMetersIsWeighedWithItsFeatures) {
 TEST(BarPhaseModel, ItsScoreDecidesMeterAndPhase) {
     const auto beats = bar_model_beats();
     const std::size_t n = 2100;
-    const auto f = bar_model_flat_features(n);
+    const auto f = flat_onset_features(n, kBarModelFps);
     const std::vector<float> nov(n, 1.0f);
     const auto learned = bar_model_marks(beats, 2, 4, n);
     BarParams p;  // the hand rule does not read the learned cue at weight 0

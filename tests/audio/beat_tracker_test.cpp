@@ -12,6 +12,7 @@
 
 #include "audio/test_signals.h"
 #include "novelty.h"
+#include "audio/flat_onset_features.h"
 #include "onset_features.h"
 
 using namespace choreoseg;
@@ -30,17 +31,6 @@ std::vector<double> clicks_with_tempo_change(double first_s, double change_s, do
     std::vector<double> t;
     for (double x = first_s; x < end_s; x += 60.0 / (x < change_s ? a_bpm : b_bpm)) t.push_back(x);
     return t;
-}
-
-// A loud, even sound with no kick: every frame audible, nothing for the anti-phase check.
-OnsetFeatures even_loud_features(std::size_t frames) {
-    OnsetFeatures f;
-    f.frame_rate_hz = kTrackerFps;
-    f.band_flux.assign(frames * kBands, 0.0f);
-    f.low_energy.assign(frames, 0.0f);
-    f.frame_energy.assign(frames, 0.01f);
-    f.chroma.assign(frames * 12, 0.0f);
-    return f;
 }
 
 // Novelty with a Gaussian bump (sd 1 frame, peak `height`) at each time.
@@ -82,7 +72,7 @@ TEST(BeatTracker, FollowsAClickTrainThroughATempoChange) {
     const std::size_t frames = 2100;
     const auto beats = frames_to_s(track_beats(click_novelty(clicks, frames),
                                                true_period_frames(clicks, frames),
-                                               even_loud_features(frames)));
+                                               flat_onset_features(frames, kTrackerFps)));
     ASSERT_EQ(beats.size(), clicks.size());
     for (std::size_t i = 0; i < clicks.size(); ++i)
         EXPECT_NEAR(beats[i], clicks[i], kTrackerTolS) << "beat " << i;
@@ -111,7 +101,7 @@ TEST(BeatTracker, NoBeatsRunOnIntoSilence) {
     // run on at the tempo for free, but beats there have no onset of their own.
     const auto clicks = clicks_with_tempo_change(3.0, 100.0, 12.0, 120.0, 120.0);
     const std::size_t frames = 1500;
-    auto f = even_loud_features(frames);
+    auto f = flat_onset_features(frames, kTrackerFps);
     for (std::size_t k = 0; k < frames; ++k)
         if (k < 290 || k > 1210) f.frame_energy[k] = 0.0f;
     const auto beats = frames_to_s(track_beats(click_novelty(clicks, frames),
@@ -127,7 +117,7 @@ TEST(BeatTracker, ClicksFarBelowTheLoudPartAreNotBeats) {
     // floor: the clicks outside are onsets of something inaudible, and get no beat.
     const auto clicks = clicks_with_tempo_change(0.5, 100.0, 14.6, 120.0, 120.0);
     const std::size_t frames = 1500;
-    auto f = even_loud_features(frames);
+    auto f = flat_onset_features(frames, kTrackerFps);
     for (std::size_t k = 0; k < frames; ++k)
         if (k < 290 || k > 1210) f.frame_energy[k] = 0.0f;
     const auto beats = frames_to_s(track_beats(click_novelty(clicks, frames),
@@ -148,7 +138,7 @@ TEST(BeatTracker, KicksOnTheBeatOutvoteLouderOffbeatOnsets) {
     auto novelty = click_novelty(hats, frames, 3.0f);
     const auto kick_novelty = click_novelty(kicks, frames, 1.0f);
     for (std::size_t k = 0; k < frames; ++k) novelty[k] += kick_novelty[k];
-    auto f = even_loud_features(frames);
+    auto f = flat_onset_features(frames, kTrackerFps);
     for (double t : kicks) {  // kick-band energy steps up at each kick, then decays
         const auto c = static_cast<std::size_t>(std::lround(t * kTrackerFps));
         for (std::size_t k = c; k < std::min(frames, c + 10); ++k)

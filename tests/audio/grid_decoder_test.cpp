@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "audio/flat_onset_features.h"
 #include "onset_features.h"
 
 using namespace choreoseg;
@@ -16,17 +17,6 @@ using namespace choreoseg::audio;
 
 namespace {
 constexpr double kDecoderFps = 100.0;
-
-// Features of a steady, loud, featureless sound: energy everywhere, no flux, no chroma.
-OnsetFeatures flat_features(std::size_t frames) {
-    OnsetFeatures f;
-    f.frame_rate_hz = kDecoderFps;
-    f.band_flux.assign(frames * kBands, 0.0f);
-    f.low_energy.assign(frames, 0.0f);
-    f.frame_energy.assign(frames, 0.01f);
-    f.chroma.assign(frames * 12, 0.0f);
-    return f;
-}
 
 // Gaussian bumps (sd 1.5 frames) at the given times: a smooth activation, mean ~1.
 std::vector<float> bumps(const std::vector<double>& times_s, std::size_t frames) {
@@ -81,7 +71,7 @@ TEST(GridDecoder, PulsesBecomeBeatsAtTheirTempo) {
     const auto truth = pulse(112, 0.4, 19.6);
     GridDecoderParams p;
     p.beat_offset_s = 0;  // a hand-made activation has no onset lead
-    const auto d = decode_grid(bumps(truth, n), flat_features(n), activation_only(), p);
+    const auto d = decode_grid(bumps(truth, n), test::flat_onset_features(n, kDecoderFps), activation_only(), p);
     ASSERT_TRUE(d.grid.tempo);
     EXPECT_NEAR(d.grid.tempo->bpm, 112, 112 * 0.01);
     ASSERT_TRUE(d.evidence.periodicity);
@@ -98,7 +88,7 @@ TEST(GridDecoder, RandomActivationIsNoBeat) {
     for (auto& v : a) v = e(rng);
     auto o = activation_only();
     o.tunables.min_periodicity = 0.2;  // a regular pulse gives > 0.5 (test above)
-    const auto d = decode_grid(a, flat_features(n), o);
+    const auto d = decode_grid(a, test::flat_onset_features(n, kDecoderFps), o);
     EXPECT_FALSE(d.grid.tempo);
     EXPECT_TRUE(d.grid.beats.empty());
     ASSERT_EQ(d.warnings.size(), 1u);
@@ -113,7 +103,7 @@ TEST(GridDecoder, GivenTempoIsObeyedWithThePhaseOfThePulses) {
     GridDecoderParams p;
     p.beat_offset_s = 0;
     // The pulses alone would be heard at 100; a 3:2 misreading of them must not leak in.
-    const auto d = decode_grid(bumps(truth, n), flat_features(n), o, p);
+    const auto d = decode_grid(bumps(truth, n), test::flat_onset_features(n, kDecoderFps), o, p);
     ASSERT_TRUE(d.grid.tempo);
     EXPECT_NEAR(60.0 / median_interval(d.grid.beats), 100, 100 * 0.02);
     EXPECT_LE(max_miss(truth, d.grid.beats), 0.02) << "phase from the activation";
@@ -129,7 +119,7 @@ TEST(GridDecoder, GivenTempoOnNoiseStillGivesBeatsAtThatTempo) {
     for (auto& v : a) v = e(rng);
     AnalysisOptions o;
     o.bpm = 90;
-    const auto d = decode_grid(a, flat_features(n), o);
+    const auto d = decode_grid(a, test::flat_onset_features(n, kDecoderFps), o);
     ASSERT_TRUE(d.grid.tempo);
     ASSERT_GE(d.grid.beats.size(), 20u);
     EXPECT_NEAR(60.0 / median_interval(d.grid.beats), 90, 90 * 0.02);
@@ -139,7 +129,7 @@ TEST(GridDecoder, GivenTempoWithoutAnyOnsetLaysTheGridAndWarns) {
     const std::size_t n = 1500;
     AnalysisOptions o;
     o.bpm = 120;
-    const auto d = decode_grid(std::vector<float>(n, 0.0f), flat_features(n), o);
+    const auto d = decode_grid(std::vector<float>(n, 0.0f), test::flat_onset_features(n, kDecoderFps), o);
     ASSERT_TRUE(d.grid.tempo);
     EXPECT_DOUBLE_EQ(d.grid.tempo->bpm, 120);
     ASSERT_GE(d.grid.beats.size(), 29u);

@@ -14,6 +14,7 @@
 #include "choreoseg/audio/analyze.h"
 #include "grid_decoder.h"
 #include "log_filterbank.h"
+#include "audio/flat_onset_features.h"
 #include "onset_features.h"
 #include "support/test_support.h"
 
@@ -23,16 +24,6 @@ using namespace choreoseg::test;
 
 namespace {
 constexpr double kMixFps = 100.0;
-
-OnsetFeatures mix_flat_features(std::size_t frames) {
-    OnsetFeatures f;
-    f.frame_rate_hz = kMixFps;
-    f.band_flux.assign(frames * kBands, 0.0f);
-    f.low_energy.assign(frames, 0.0f);
-    f.frame_energy.assign(frames, 0.01f);
-    f.chroma.assign(frames * 12, 0.0f);
-    return f;
-}
 
 // One-frame spikes at the given times over a small floor, so no frame is exactly zero.
 std::vector<float> mix_spikes(const std::vector<double>& times_s, std::size_t frames, float height) {
@@ -105,7 +96,7 @@ TEST(BeatCurveMix, TheWeightMovesThePhaseButNotTheTempo) {
     auto o = mix_gate_open();
     for (double w : {0.0, 1.0}) {
         o.tunables.beat_net_weight = w;
-        const auto d = decode_grid(nov, mix_flat_features(n), o, p, &learned);
+        const auto d = decode_grid(nov, flat_onset_features(n, kMixFps), o, p, &learned);
         ASSERT_TRUE(d.grid.tempo) << w;
         EXPECT_NEAR(d.grid.tempo->bpm, bpm, bpm * 0.01) << w;
         const auto& truth = w > 0 ? off : on;
@@ -121,9 +112,9 @@ TEST(BeatCurveMix, WithoutALearnedCurveTheWeightChangesNothing) {
     const auto on = steady_beats(100, 0.3, 14.6);
     const auto nov = mix_spikes(on, n, 3.0f);
     auto o = mix_gate_open();
-    const auto plain = decode_grid(nov, mix_flat_features(n), o);
+    const auto plain = decode_grid(nov, flat_onset_features(n, kMixFps), o);
     o.tunables.beat_net_weight = 1.0;
-    const auto weighted = decode_grid(nov, mix_flat_features(n), o);
+    const auto weighted = decode_grid(nov, flat_onset_features(n, kMixFps), o);
     EXPECT_EQ(plain.grid.beats, weighted.grid.beats);
 }
 
@@ -198,7 +189,7 @@ TEST(LearnedDownbeatCue, ThePhaseTheActivationMarksWinsWhenWeighted) {
     const std::size_t n = 2100, beats_n = 40;
     std::vector<double> beats;
     for (std::size_t i = 0; i < beats_n; ++i) beats.push_back(20.0 + 50.0 * static_cast<double>(i));
-    const auto f = mix_flat_features(n);
+    const auto f = flat_onset_features(n, kMixFps);
     const std::vector<float> nov(n, 1.0f);
     std::vector<float> learned(n, 0.05f);
     for (std::size_t i = 1; i < beats_n; i += 4) learned[static_cast<std::size_t>(beats[i])] = 0.9f;
