@@ -22,7 +22,9 @@ struct AudioInfo {
 enum class Tracker { Choreoseg, Aubio, Net };  // Net: learned activation (beat_activation.h)
 
 enum class BarPhase { Rule, Learned };
-// The cross-validated choice (docs/beat-accuracy.md, "Bar phase").
+// Rule, though Learned scores higher out of fold (downbeat F 0.546 against 0.529,
+// docs/beat-accuracy.md): it moves the downbeats and 8-counts of every heard grid, and what
+// that does to segmentation on heard grids is not measured yet.
 inline constexpr BarPhase kDefaultBarPhase = BarPhase::Rule;
 
 // The tempo and no-beat decisions a user (or the accuracy script's cross-validation) may
