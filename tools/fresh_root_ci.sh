@@ -3,7 +3,9 @@
 # Runs .ci/run on a clean clone inside a fresh Debian 12 root: debootstrap --variant=minbase
 # plus git, nothing else installed, no compiler cache. This is the cold machine CI must fit
 # on; the stage times it prints are the ones README quotes.
-#   tools/fresh_root_ci.sh [--root DIR] [--rev REV] [--shared DIR] [--keep]
+#   tools/fresh_root_ci.sh [--root DIR] [--rev REV] [--shared DIR] [--keep] [--first-result]
+# --first-result runs the README's first command (setup, then segmenting the sample) instead
+# of .ci/run: how long a new user waits for a first result.
 # Needs root and debootstrap (apt-get install debootstrap). The clone goes to
 # DIR/ci/choreoseg and ../shared beside it is bind-mounted read-only (as CI has it), so the
 # shared-data tests run too. The log is DIR/ci/ci.log; the exit code is .ci/run's.
@@ -13,13 +15,15 @@ root=/var/tmp/choreoseg-fresh-root
 rev=HEAD
 shared="$src/../shared"
 keep=0
+first_result=0
 while (($#)); do
   case "$1" in
     --root) root=$2; shift 2 ;;
     --rev) rev=$2; shift 2 ;;
     --shared) shared=$2; shift 2 ;;
     --keep) keep=1; shift ;;
-    *) echo "usage: $0 [--root DIR] [--rev REV] [--shared DIR] [--keep]" >&2; exit 2 ;;
+    --first-result) first_result=1; shift ;;
+    *) echo "usage: $0 [--root DIR] [--rev REV] [--shared DIR] [--keep] [--first-result]" >&2; exit 2 ;;
   esac
 done
 [[ $(id -u) -eq 0 ]] || { echo "fresh_root_ci: must run as root (debootstrap, chroot, mounts)" >&2; exit 2; }
@@ -71,12 +75,19 @@ fi
 git clone -q --no-local "$src" "$root/ci/choreoseg"
 git -C "$root/ci/choreoseg" checkout -q --detach "$(git -C "$src" rev-parse "$rev")"
 
-echo "fresh_root_ci: running .ci/run in $root (log: $root/ci/ci.log)" >&2
+what='.ci/run'
+run='time bash .ci/run'
+if ((first_result)); then
+  # The README's first command, word for word.
+  what='the first command'
+  run='time bash -c "tools/setup.sh && build/choreoseg segment data/sample/dance.bvh --audio data/sample/song.wav --offset 0.25 >/dev/null"'
+fi
+echo "fresh_root_ci: running $what in $root (log: $root/ci/ci.log)" >&2
 status=0
 chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
-  LANG=C.UTF-8 CI=true bash -c 'cd /ci/choreoseg && time bash .ci/run' </dev/null >"$root/ci/ci.log" 2>&1 ||
+  LANG=C.UTF-8 CI=true bash -c "cd /ci/choreoseg && $run" </dev/null >"$root/ci/ci.log" 2>&1 ||
   status=$?
 grep -E "^ci: |tests passed|tests failed|skipped|^real" "$root/ci/ci.log" >&2 || true
-echo "fresh_root_ci: .ci/run exited $status after $((SECONDS - start)) s in all" >&2
+echo "fresh_root_ci: $what exited $status after $((SECONDS - start)) s in all" >&2
 ((keep)) && echo "fresh_root_ci: kept $root" >&2
 exit "$status"
