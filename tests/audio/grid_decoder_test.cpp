@@ -10,6 +10,7 @@
 #include <random>
 
 #include "audio/flat_onset_features.h"
+#include "audio/test_signals.h"
 #include "onset_features.h"
 
 using namespace choreoseg;
@@ -34,22 +35,6 @@ std::vector<float> bumps(const std::vector<double>& times_s, std::size_t frames)
     return a;
 }
 
-std::vector<double> pulse(double bpm, double first_s, double end_s) {
-    std::vector<double> t;
-    for (double x = first_s; x < end_s; x += 60.0 / bpm) t.push_back(x);
-    return t;
-}
-
-double max_miss(const std::vector<double>& truth, const std::vector<double>& est) {
-    double worst = 0;
-    for (double t : truth) {
-        double d = 1e9;
-        for (double e : est) d = std::min(d, std::abs(e - t));
-        worst = std::max(worst, d);
-    }
-    return worst;
-}
-
 // The flux gate reads the features, which are flat here: judge the activation alone.
 AnalysisOptions activation_only() {
     AnalysisOptions o;
@@ -68,7 +53,7 @@ double median_interval(const std::vector<double>& b) {
 
 TEST(GridDecoder, PulsesBecomeBeatsAtTheirTempo) {
     const std::size_t n = 2000;  // 20 s
-    const auto truth = pulse(112, 0.4, 19.6);
+    const auto truth = test::steady_beats(112, 0.4, 19.6);
     GridDecoderParams p;
     p.beat_offset_s = 0;  // a hand-made activation has no onset lead
     const auto d = decode_grid(bumps(truth, n), test::flat_onset_features(n, kDecoderFps), activation_only(), p);
@@ -76,7 +61,7 @@ TEST(GridDecoder, PulsesBecomeBeatsAtTheirTempo) {
     EXPECT_NEAR(d.grid.tempo->bpm, 112, 112 * 0.01);
     ASSERT_TRUE(d.evidence.periodicity);
     EXPECT_GT(*d.evidence.periodicity, 0.5);
-    EXPECT_LE(max_miss(truth, d.grid.beats), 0.02);
+    EXPECT_LE(test::worst_miss_s(truth, d.grid.beats), 0.02);
     EXPECT_TRUE(d.warnings.empty());
 }
 
@@ -97,7 +82,7 @@ TEST(GridDecoder, RandomActivationIsNoBeat) {
 
 TEST(GridDecoder, GivenTempoIsObeyedWithThePhaseOfThePulses) {
     const std::size_t n = 2000;
-    const auto truth = pulse(100, 0.33, 19.6);
+    const auto truth = test::steady_beats(100, 0.33, 19.6);
     AnalysisOptions o;
     o.bpm = 100;
     GridDecoderParams p;
@@ -106,7 +91,7 @@ TEST(GridDecoder, GivenTempoIsObeyedWithThePhaseOfThePulses) {
     const auto d = decode_grid(bumps(truth, n), test::flat_onset_features(n, kDecoderFps), o, p);
     ASSERT_TRUE(d.grid.tempo);
     EXPECT_NEAR(60.0 / median_interval(d.grid.beats), 100, 100 * 0.02);
-    EXPECT_LE(max_miss(truth, d.grid.beats), 0.02) << "phase from the activation";
+    EXPECT_LE(test::worst_miss_s(truth, d.grid.beats), 0.02) << "phase from the activation";
 }
 
 TEST(GridDecoder, GivenTempoOnNoiseStillGivesBeatsAtThatTempo) {

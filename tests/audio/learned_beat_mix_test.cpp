@@ -41,16 +41,6 @@ AnalysisOptions mix_gate_open() {
     o.tunables.min_flux_peakiness = 0;
     return o;
 }
-
-double mix_worst_miss(const std::vector<double>& truth, const std::vector<double>& est) {
-    double worst = 0;
-    for (double t : truth) {
-        double d = 1e9;
-        for (double e : est) d = std::min(d, std::abs(e - t));
-        worst = std::max(worst, d);
-    }
-    return worst;
-}
 }  // namespace
 
 TEST(BeatCurveMix, WeightZeroOrASilentLearnedCurveLeavesTheNoveltyAlone) {
@@ -102,7 +92,7 @@ TEST(BeatCurveMix, TheWeightMovesThePhaseButNotTheTempo) {
         const auto& truth = w > 0 ? off : on;
         // Interior beats: the chain may start or stop a beat early at either end.
         const std::vector<double> inner(truth.begin() + 2, truth.end() - 2);
-        EXPECT_LE(mix_worst_miss(inner, d.grid.beats), 0.011) << "weight " << w;
+        EXPECT_LE(test::worst_miss_s(inner, d.grid.beats), 0.011) << "weight " << w;
     }
 }
 

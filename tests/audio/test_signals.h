@@ -4,6 +4,7 @@
 
 #include <sndfile.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -132,6 +133,17 @@ inline double hit_rate(const std::vector<double>& truth, const std::vector<doubl
             }
     }
     return static_cast<double>(hits) / static_cast<double>(truth.size());
+}
+
+// The largest distance from a truth beat to its nearest estimate (1e9 when there is none).
+inline double worst_miss_s(const std::vector<double>& truth, const std::vector<double>& est) {
+    double worst = 0;
+    for (double t : truth) {
+        double d = 1e9;
+        for (double e : est) d = std::min(d, std::abs(e - t));
+        worst = std::max(worst, d);
+    }
+    return worst;
 }
 
 }  // namespace choreoseg::test
