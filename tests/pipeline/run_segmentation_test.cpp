@@ -11,6 +11,7 @@
 #include "choreoseg/eval/boundary_metrics.h"
 #include "choreoseg/pipeline/pipeline_error.h"
 #include "choreoseg/pipeline/run_segmentation.h"
+#include "gen/music_synth.h"
 #include "generated_take.h"
 
 namespace choreoseg::pipeline {
@@ -164,6 +165,53 @@ TEST(RunSegmentation, KeepsTheHeardSongAndItsEnvelopeWhenSegmentingOnTheMotionGr
     EXPECT_DOUBLE_EQ(env.step_s, std::round(rate * 0.01) / rate);
     EXPECT_NEAR(static_cast<double>(env.peaks.size()) * env.step_s, out.song->info.duration_s, env.step_s);
     EXPECT_GT(*std::max_element(env.peaks.begin(), env.peaks.end()), 0.1f) << "the drums are loud";
+}
+
+// The sample's dancer on a song whose bars start one beat before the dancer's "one" (a
+// pickup the dance does not take): the heard bar lines are the music's, the dancer's count
+// decides where the 8-counts start, and the units are found again.
+TEST(RunSegmentation, CountsTheEightCountsFromTheDancersOneWhereTheDancerFollows) {
+    const auto& take = generated_take();
+    const double period_s = 60.0 / take.options.bpm;
+    gen::MusicSpec spec;
+    spec.tempo = gen::TempoCurve::constant(take.options.bpm);
+    spec.first_beat_s = take.options.first_beat_s - period_s;
+    spec.duration_s = 40.0;
+    spec.chord_pad = true;
+    spec.sample_rate = 22050;
+    const auto song = gen::render_music(spec);
+    test::TempDir dir;
+    const auto wav = dir.path() / "early_bars.wav";
+    test::write_wav_pcm16(wav, song.samples, spec.sample_rate);
+
+    auto r = request_with_song();
+    r.audio = wav.string();
+    r.count_with_dancer = false;
+    const auto as_heard = run_segmentation(r);
+    const auto heard_ones = as_heard.music.grid.eight_count_times();
+    ASSERT_TRUE(has_time_near(heard_ones, spec.first_beat_s + 8 * period_s, 0.05)) << "the music's phase is heard";
+    ASSERT_FALSE(has_time_near(heard_ones, take.options.first_beat_s + 8 * period_s, 0.05));
+    EXPECT_FALSE(as_heard.dancer_count);
+
+    r.count_with_dancer = true;
+    const auto counted = run_segmentation(r);
+    ASSERT_TRUE(counted.sync && counted.sync->follows_audio) << (counted.sync ? counted.sync->reason : "no sync");
+    ASSERT_TRUE(counted.dancer_count && counted.dancer_count->moved_beats);
+    EXPECT_EQ(*counted.dancer_count->moved_beats, 1);
+    EXPECT_FALSE(counted.dancer_count->heard_bpm) << "same tempo: not heard again";
+    EXPECT_TRUE(has_time_near(counted.music.grid.eight_count_times(), take.options.first_beat_s + 8 * period_s, 0.05));
+    EXPECT_EQ(counted.music.grid.beats, as_heard.music.grid.beats) << "only the count moves";
+    ASSERT_EQ(counted.warnings.size(), 1u);
+    EXPECT_NE(counted.warnings[0].find("count one is 1 beat after the heard one"), std::string::npos) << counted.warnings[0];
+    EXPECT_GT(f1_against_truth(counted), 0.9);
+    EXPECT_GT(f1_against_truth(counted), f1_against_truth(as_heard) + 0.2);
+
+    // A count one given by hand wins over the dancer's.
+    r.first_downbeat_s = spec.first_beat_s;
+    const auto pinned = run_segmentation(r);
+    ASSERT_TRUE(pinned.dancer_count);
+    EXPECT_FALSE(pinned.dancer_count->moved_beats);
+    EXPECT_TRUE(has_time_near(pinned.music.grid.eight_count_times(), spec.first_beat_s + 8 * period_s, 0.05));
 }
 
 TEST(RunSegmentation, OkadaPaperRecordsThePapersParameters) {

@@ -123,6 +123,22 @@ def corpus_synthetic(root):
     return out
 
 
+POP909_SONGS = 40  # the first 40 qualifying songs by id: about 3 CPU-minutes to render once
+
+
+def corpus_pop909(data, cache):
+    """POP909 piano arrangements rendered with fluidsynth (soundtrack_table.py's selection of
+    constant-tempo 4/4 songs, the first POP909_SONGS by id); never used to choose a default."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from soundtrack_table import pop909_songs, render_pop909
+    root = os.path.join(data, 'pop909')
+    if not os.path.isdir(root):
+        return []
+    return [dict(name='pop909 ' + sid, audio=render_pop909(root, sid, cache), beats=beats, downbeats=down,
+                 bpm=round(bpm, 2))
+            for sid, bpm, beats, down in pop909_songs(root)[:POP909_SONGS]]
+
+
 def run_aubiotrack(audio):
     """aubio's own CLI at the file's native rate: beats only; tempo from the median interval."""
     r = subprocess.run(['aubiotrack', '-i', audio], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -215,7 +231,10 @@ def main():
     ap.add_argument('--data', default=os.environ.get('CHOREOSEG_SHARED_DATA', os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..', 'shared', 'data')))
     ap.add_argument('--synthetic', help='directory written by choreoseg-gen music-corpus')
     ap.add_argument('--trackers', default='choreoseg,aubio')
-    ap.add_argument('--corpora', default='gtzan,misc,dance,synthetic')
+    ap.add_argument('--corpora', default='gtzan,misc,dance,synthetic',
+                    help='comma-separated; also pop909 (rendered POP909 songs, held out: never tuned on)')
+    ap.add_argument('--cache', default=os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'build',
+                                                    'soundtrack_cache'), help='where pop909 renders are kept')
     ap.add_argument('--per-file', action='store_true')
     a = ap.parse_args()
     trackers = a.trackers.split(',')
@@ -226,6 +245,9 @@ def main():
         table('madmom sample and BeatNet 808 loop', corpus_misc(a.data), trackers, a.bin, a.per_file)
     if 'dance' in want:
         table('Dance with Melody (tempo only)', corpus_dance(a.data), trackers, a.bin, a.per_file)
+    if 'pop909' in want:
+        table(f'POP909 rendered with fluidsynth (first {POP909_SONGS} constant-tempo 4/4 songs; held out)',
+              corpus_pop909(a.data, a.cache), trackers, a.bin, a.per_file)
     if 'synthetic' in want and a.synthetic:
         table('Synthetic (choreoseg-gen music-corpus)', corpus_synthetic(a.synthetic), trackers, a.bin, a.per_file)
 

@@ -20,6 +20,7 @@ struct KindOptions {
     double truth_tolerance_beats = 0.5; // as `eval boundaries`: one count off is wrong, a frame off is not
     bool auto_offset = false;           // as `segment --auto-offset`, around each item's offset_s
     double offset_range_s = 30.0;       // as `segment --offset-range`
+    bool count_with_dancer = true;      // as `segment --count-with-dancer`
     fusion::SegmentParams params;       // as `segment`'s tunables
     motion::DetectorParams detectors;   // as `segment`'s detector tunables
     std::optional<double> fps;          // as `segment --fps`: overrides every take's frame rate

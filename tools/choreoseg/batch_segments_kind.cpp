@@ -59,6 +59,7 @@ ItemResult run_segment(const BatchItem& item, const KindOptions& options) {
     request.offset_s = item.offset_s;
     request.auto_offset = options.auto_offset;
     request.offset_range_s = options.offset_range_s;
+    request.count_with_dancer = options.count_with_dancer;
     request.method = *fusion::parse_method(options.method);  // checked by segments_kind
     request.params = options.params;
     request.detectors = options.detectors;
@@ -89,6 +90,7 @@ ItemKind segments_kind(const KindOptions& options) {
     k.parameters = {{"method", method_name},
                     {"auto_offset", options.auto_offset},
                     {"offset_range_s", options.offset_range_s},
+                    {"count_with_dancer", options.count_with_dancer},
                     {"bpm_tolerance_pct", options.bpm_tolerance_pct},
                     {"truth_tolerance_beats", options.truth_tolerance_beats},
                     {"segment_params", segment_params_json(options.params)},

@@ -41,6 +41,8 @@ void add_batch_command(CLI::App& app, CommandRunner& selected) {
         ->capture_default_str();
     cmd->add_flag("--auto-offset", kind->auto_offset,
                   "Estimate each item's offset (searching around its offset_s), as `segment --auto-offset`");
+    cmd->add_flag("--count-with-dancer,!--no-count-with-dancer", kind->count_with_dancer,
+                  "Count each item's heard grid as its dancer does, as `segment --count-with-dancer` (default: on)");
     cmd->add_option("--offset-range", kind->offset_range_s, "With --auto-offset: search within +-this many seconds")
         ->check(non_negative_number())
         ->capture_default_str();

@@ -17,7 +17,8 @@ namespace {
 // What builds or hears the beat grid and aligns the clocks: nothing to do when the
 // segmentation is read from a file.
 constexpr std::array kGridAndClock = {"--grid", "--bpm", "--first-beat", "--first-downbeat",
-                                      "--meter", "--tracker", "--offset", "--auto-offset", "--offset-range"};
+                                      "--meter", "--tracker", "--offset", "--auto-offset", "--offset-range",
+                                      "--count-with-dancer"};
 
 const CLI::Option* find(const CLI::App& cmd, const std::string& name) {
     return cmd.get_option_no_throw(name);
@@ -72,6 +73,8 @@ void grid_rules(const CLI::App& cmd) {
         if (given(cmd, "--meter")) refuse("--meter", "the --grid file already fixes the bars");
     }
     if (given(cmd, "--tracker") && !audio) refuse("--tracker", "chooses how --audio is heard; no --audio given");
+    if (given(cmd, "--count-with-dancer") && !audio)
+        refuse("--count-with-dancer", "counts the heard --audio grid as the dancer does; no --audio given");
     if (!audio) refuse_rows(cmd, tracker_param_table(), "tunes how --audio is heard; no --audio given");
 }
 
@@ -132,8 +135,8 @@ void batch_rules(const CLI::App& cmd) {
     }
     if (given(cmd, "--beats-only")) {
         const std::string why = "--beats-only computes beat grids; segmentation settings do not apply";
-        for (const char* f : {"--method", "--auto-offset", "--offset-range", "--tolerance-beats", "--fps", "--joint",
-                              "--clips"})
+        for (const char* f : {"--method", "--auto-offset", "--offset-range", "--count-with-dancer", "--tolerance-beats",
+                              "--fps", "--joint", "--clips"})
             if (given(cmd, f)) refuse(f, why);
         refuse_rows(cmd, segment_param_table(), why);
         return;

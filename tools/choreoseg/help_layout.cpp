@@ -18,6 +18,7 @@ const std::map<std::string, std::string>& headings() {
         // The beat grid and the clocks.
         {"--bpm", "Grid"}, {"--first-beat", "Grid"}, {"--first-downbeat", "Grid"}, {"--meter", "Grid"},
         {"--tracker", "Grid"}, {"--offset", "Grid"}, {"--auto-offset", "Grid"}, {"--offset-range", "Grid"},
+        {"--count-with-dancer", "Grid"},
         {"--min-bpm", "Grid"}, {"--max-bpm", "Grid"}, {"--check-bpm", "Grid"}, {"--bpm-tolerance", "Grid"},
         {"--beats", "Grid"}, {"--grid-from", "Grid"}, {"--beat-model", "Grid"},
         // Which method.

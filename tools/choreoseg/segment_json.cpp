@@ -84,6 +84,13 @@ json sync_json(const fusion::GridSync& s) {
             {"reason", s.reason}};
 }
 
+// null: the grid is as heard (no --audio, --no-count-with-dancer, or no beat in the motion).
+json dancer_count_json(const std::optional<pipeline::DancerCount>& d) {
+    if (!d) return nullptr;
+    return {{"heard_bpm", d->heard_bpm ? json(std::round(*d->heard_bpm * 100) / 100) : json(nullptr)},
+            {"moved_beats", d->moved_beats ? json(*d->moved_beats) : json(nullptr)}};
+}
+
 json mocap_json(const pipeline::SegmentResult& r) {
     const auto& d = r.description;
     json j = {{"path", d.path}, {"format", d.format}, {"frames", d.frames}, {"fps", d.fps}};
@@ -152,12 +159,14 @@ json segment_result_json(const pipeline::SegmentResult& r, bool include_candidat
     j["grid"] = music_grid_json(r.music, r.description, r.offset_s);
     j["grid_source"] = grid_source_name(r.music.source);
     if (r.sync) j["sync"] = sync_json(*r.sync);
+    if (r.song) j["dancer_count"] = dancer_count_json(r.dancer_count);
     j["offset_s"] = r.offset_s;
     if (r.offset_decision) j["offset_estimate"] = offset_decision_json(*r.offset_decision);
     j["method"] = fusion::method_name(r.method);
     j["parameters"] = segment_params_json(r.params);
     j["parameters"]["auto_offset"] = r.auto_offset;
     j["parameters"]["offset_range_s"] = r.offset_range_s;
+    j["parameters"]["count_with_dancer"] = r.count_with_dancer;
     j["parameters"]["detectors"] = detector_params_json(r.detectors);
     if (r.song) j["parameters"]["tracker"] = tracker_params_json(r.song->analysis);
     j["boundaries"] = boundaries_json(r.segmentation);

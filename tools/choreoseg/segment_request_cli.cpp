@@ -58,6 +58,10 @@ void add_segment_request_options(CLI::App* cmd, SegmentFlags& f) {
     cmd->add_option("--offset-range", r.offset_range_s, "With --auto-offset: search within +-this many seconds")
         ->check(non_negative_number())
         ->capture_default_str();
+    cmd->add_flag("--count-with-dancer,!--no-count-with-dancer", r.count_with_dancer,
+                  "With --audio: hear the song at the dancer's tempo level where it keeps half or double the "
+                  "heard one, and count the 8-counts from the dancer's count one where it follows the music "
+                  "(default: on)");
     cmd->add_option("--bpm", r.bpm, "Tempo: without --audio builds the grid by hand; with it, holds the tracker there")
         ->check(positive_number());
     cmd->add_option("--first-beat", r.first_beat_s,

@@ -2,6 +2,7 @@
 #include "choreoseg/pipeline/run_segmentation.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "choreoseg/fusion/boundary_model.h"
@@ -9,6 +10,7 @@
 #include "choreoseg/fusion/segmenter.h"
 #include "choreoseg/fusion/timeline.h"
 #include "choreoseg/motion/detectors.h"
+#include "choreoseg/pipeline/dancer_count.h"
 #include "choreoseg/pipeline/pipeline_error.h"
 #include "offset_decision.h"
 #include "warning_text.h"
@@ -41,7 +43,9 @@ class Run {
     MusicGrid hear(double take_s) const;
     void decide_offset(bool heard, bool hand);
     void check_overlap(double take_s);
-    void compare_with_heard(bool use_motion);
+    void compare_with_heard();
+    void count_with_dancer();
+    void warn_unless_following(bool use_motion);
     void segment();
     fusion::OffsetSearch search() const {
         fusion::OffsetSearch s;
@@ -148,9 +152,44 @@ void Run::check_overlap(double take_s) {
         warn(src + ": the take starts " + fixed_text(-offset) + " s before the audio; that part gets no beat boundaries");
 }
 
-void Run::compare_with_heard(bool use_motion) {
-    const auto sync = fusion::compare_grids(out_.music.grid, out_.dancer.grid, search());
-    out_.sync = sync;
+void Run::compare_with_heard() { out_.sync = fusion::compare_grids(out_.music.grid, out_.dancer.grid, search()); }
+
+void Run::count_with_dancer() {
+    if (!r_.count_with_dancer || r_.audio.empty() || !out_.dancer.grid.tempo || !out_.sync) return;
+    DancerCount done;
+    const auto level = dancer_tempo_level(*out_.sync, fusion::SyncParams{}.tempo_tolerance);
+    if (level && *level != 1.0 && !r_.bpm) {
+        const double heard_bpm = out_.sync->audio_bpm;
+        audio::AnalysisOptions again = hearing();
+        again.bpm = heard_bpm * *level;
+        MusicGrid regrid = grid_for(GridFromAudio{r_.audio, again});
+        if (regrid.grid.beats.size() >= 2) {
+            warn("the dancer keeps the beat at " + std::string(*level < 1.0 ? "half" : "double") + " the heard " +
+                 fixed_text(heard_bpm, 1) + " BPM: the song is heard again at " + fixed_text(*again.bpm, 1) +
+                 " BPM, the dancer's count (--no-count-with-dancer keeps the heard tempo)");
+            for (const auto& w : regrid.warnings) warn(w);
+            out_.music.grid = std::move(regrid.grid);
+            if (out_.song) out_.song->analysis.bpm = again.bpm;
+            done.heard_bpm = heard_bpm;
+            compare_with_heard();
+        }
+    }
+    if (out_.sync->follows_audio && !r_.first_downbeat_s) {
+        // Followed at the sync's best offset; the count one must also land on a heard beat at
+        // the offset the take is segmented with.
+        done.moved_beats = follow_dancer_count_one(out_.music.grid, out_.dancer.grid, out_.offset_s,
+                                                   fusion::SyncParams{}.on_beat_tolerance_beats);
+        if (done.moved_beats && *done.moved_beats != 0)
+            warn("the dancer's count one is " + std::to_string(std::labs(*done.moved_beats)) + " beat" +
+                 (std::labs(*done.moved_beats) == 1 ? "" : "s") + (*done.moved_beats > 0 ? " after" : " before") +
+                 " the heard one: the 8-counts follow the dancer (--first-downbeat S sets it by hand, "
+                 "--no-count-with-dancer keeps the heard one)");
+    }
+    out_.dancer_count = done;
+}
+
+void Run::warn_unless_following(bool use_motion) {
+    const auto& sync = *out_.sync;
     // A take without a beat of its own says nothing about following (the sync says why).
     if (!sync.follows_audio && out_.dancer.grid.tempo)
         warn("the dancer does not follow the music (" + sync.reason + "; motion " + fixed_text(sync.motion_bpm, 1) +
@@ -176,6 +215,7 @@ void Run::segment() {
     }
     out_.params = fusion::applied_params(out_.method, params);
     out_.auto_offset = r_.auto_offset;
+    out_.count_with_dancer = r_.count_with_dancer;
     out_.offset_range_s = r_.offset_range_s;
 }
 
@@ -204,7 +244,11 @@ SegmentResult Run::go() {
     }
     decide_offset(heard, hand);
     if (!use_motion) check_overlap(take_s);
-    if (heard) compare_with_heard(use_motion);
+    if (heard) {
+        compare_with_heard();
+        if (!use_motion) count_with_dancer();
+        warn_unless_following(use_motion);
+    }
     if (use_motion) {
         out_.music = out_.dancer;
         for (double& t : out_.music.grid.beats) t += out_.offset_s;

@@ -54,6 +54,12 @@ struct SegmentRequest {
     std::optional<double> offset_s;
     bool auto_offset = false;
     double offset_range_s = 30.0;  // a take rarely starts later than that
+    // With `audio`: where the dancer keeps the music's beat at half or double the heard tempo,
+    // hear it again at the dancer's; where the dancer follows it, count the 8-counts from the
+    // dancer's count one. Choreographic units live on the dancer's count, and the dancer's bar
+    // phase is the better guess (docs/soundtrack-accuracy.md). A --bpm or --first-downbeat
+    // given by hand wins over the dancer.
+    bool count_with_dancer = true;
     fusion::Method method = fusion::Method::Okada;
     fusion::SegmentParams params;
     motion::DetectorParams detectors;  // how features and candidates are found in the take

@@ -61,6 +61,15 @@ struct HeardSong {
     audio::PeakEnvelope envelope;  // when the request asked for one (hearing.envelope_step_s)
 };
 
+// What the dancer changed in the heard grid (SegmentRequest::count_with_dancer).
+struct DancerCount {
+    // Set when the song was heard again at the dancer's tempo level: the tempo first heard.
+    std::optional<double> heard_bpm;
+    // Set when the 8-counts were moved to the dancer's count one: by how many beats (later
+    // positive; 0 when the heard phase already agreed).
+    std::optional<long> moved_beats;
+};
+
 struct SegmentResult {
     motion::LoadedMocap take;
     TakeDescription description;
@@ -76,10 +85,12 @@ struct SegmentResult {
     OffsetSource offset_source = OffsetSource::Default;
     std::optional<OffsetDecision> offset_decision;  // with auto_offset and something to align with
     std::optional<fusion::GridSync> sync;           // with a heard grid: does the dancer follow it
+    std::optional<DancerCount> dancer_count;        // with audio and count_with_dancer
     fusion::Method method = fusion::Method::Okada;
     fusion::SegmentParams params;  // as applied (the paper's for okada-paper, the model read)
     bool auto_offset = false;
     double offset_range_s = 0.0;
+    bool count_with_dancer = false;  // as requested (dancer_count says what it changed)
     fusion::Segmentation segmentation;
     std::vector<std::string> warnings;
 };
