@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace choreoseg::pipeline {
 namespace {
 
@@ -38,12 +40,12 @@ TEST(DancerTempoLevel, NamesHalfSameOrDoubleWithinTheTolerance) {
     EXPECT_FALSE(dancer_tempo_level(sync_with_ratio(0.0), 0.02)) << "no beat in the motion";
 }
 
-TEST(FollowDancerCountOne, MovesTheHeardEightCountsOntoTheDancersOne) {
+TEST(FollowDancerEightCounts, MovesTheHeardEightCountsOntoTheDancersOne) {
     // Heard: 8-counts from the first beat (1.0 s). The dancer, from offset 0.25 s, counts
     // "one" at mocap 1.75 s = audio 2.0 s: heard beat 2, so the 8-counts move 2 beats later.
     auto heard = grid_120(1.0, 64, 4, 0);
     const auto dancer = grid_120(1.75, 40, 4, 0);
-    const auto moved = follow_dancer_count_one(heard, dancer, 0.25, kTolerance);
+    const auto moved = follow_dancer_eight_counts(heard, dancer, 0.25, kTolerance);
     ASSERT_TRUE(moved);
     EXPECT_EQ(*moved, 2);
     ASSERT_FALSE(heard.eight_count_indices.empty());
@@ -53,24 +55,43 @@ TEST(FollowDancerCountOne, MovesTheHeardEightCountsOntoTheDancersOne) {
     heard.validate();
 }
 
-TEST(FollowDancerCountOne, ReportsTheShortWayRoundAndZeroWhenTheyAgree) {
+TEST(FollowDancerEightCounts, ReportsTheShortWayRoundAndZeroWhenTheyAgree) {
     auto heard = grid_120(1.0, 64, 4, 0);
     // One at audio 4.0 s = heard beat 6: six beats later is two beats earlier in an 8-count.
-    EXPECT_EQ(follow_dancer_count_one(heard, grid_120(3.75, 40, 4, 0), 0.25, kTolerance), -2);
+    EXPECT_EQ(follow_dancer_eight_counts(heard, grid_120(3.75, 40, 4, 0), 0.25, kTolerance), -2);
     auto again = grid_120(1.0, 64, 4, 0);
-    EXPECT_EQ(follow_dancer_count_one(again, grid_120(4.75, 40, 4, 0), 0.25, kTolerance), 0) << "beat 8: already a one";
+    EXPECT_EQ(follow_dancer_eight_counts(again, grid_120(4.75, 40, 4, 0), 0.25, kTolerance), 0) << "beat 8: already a one";
     EXPECT_EQ(again.eight_count_indices.front() % 8, 0u);
 }
 
-TEST(FollowDancerCountOne, LeavesTheGridAloneWhenTheCountsCannotBeCompared) {
+TEST(FollowDancerEightCounts, ABeatTheTrackerAddedShiftsOneBarNotEveryBarAfterIt) {
+    // Heard: 120 BPM from 1.0 s with one extra beat at 16.25 s, counted from the first beat.
+    auto heard = grid_120(1.0, 64, 4, 0);
+    heard.beats.insert(heard.beats.begin() + 31, 16.25);
+    audio::assign_downbeats(heard, 0);
+    audio::assign_eight_counts(heard, 0);
+    const auto dancer = grid_120(1.0, 64, 4, 0);  // offset 0: the dancer's ones at 1 + 4k s
+    ASSERT_TRUE(follow_dancer_eight_counts(heard, dancer, 0.0, kTolerance));
+    heard.validate();
+    const auto ones = heard.eight_count_times();
+    for (double t : dancer.eight_count_times()) {
+        if (t > heard.beats.back()) break;
+        bool found = false;
+        for (double o : ones) found = found || std::abs(o - t) < 1e-9;
+        EXPECT_TRUE(found) << "no heard 8-count at the dancer's one " << t;
+    }
+    for (double o : ones) EXPECT_NE(o, 16.25);
+}
+
+TEST(FollowDancerEightCounts, LeavesTheGridAloneWhenTheCountsCannotBeCompared) {
     const auto original = grid_120(1.0, 64, 4, 0);
     auto heard = original;
-    EXPECT_FALSE(follow_dancer_count_one(heard, grid_120(1.75, 40, 3, 0), 0.25, kTolerance)) << "3/4 dancer, 4/4 music";
+    EXPECT_FALSE(follow_dancer_eight_counts(heard, grid_120(1.75, 40, 3, 0), 0.25, kTolerance)) << "3/4 dancer, 4/4 music";
     auto dancer_without = grid_120(1.75, 40, 4, 0);
     dancer_without.eight_count_indices.clear();
-    EXPECT_FALSE(follow_dancer_count_one(heard, dancer_without, 0.25, kTolerance));
-    EXPECT_FALSE(follow_dancer_count_one(heard, grid_120(1.75, 40, 4, 0), 60.0, kTolerance)) << "after the music ends";
-    EXPECT_FALSE(follow_dancer_count_one(heard, grid_120(1.75, 40, 4, 0), 0.5, kTolerance))
+    EXPECT_FALSE(follow_dancer_eight_counts(heard, dancer_without, 0.25, kTolerance));
+    EXPECT_FALSE(follow_dancer_eight_counts(heard, grid_120(1.75, 40, 4, 0), 60.0, kTolerance)) << "after the music ends";
+    EXPECT_FALSE(follow_dancer_eight_counts(heard, grid_120(1.75, 40, 4, 0), 0.5, kTolerance))
         << "at this offset the dancer's one falls between two heard beats";
     EXPECT_EQ(heard.eight_count_indices, original.eight_count_indices);
     EXPECT_EQ(heard.downbeat_indices, original.downbeat_indices);

@@ -177,8 +177,8 @@ void Run::count_with_dancer() {
     if (out_.sync->follows_audio && !r_.first_downbeat_s) {
         // Followed at the sync's best offset; the count one must also land on a heard beat at
         // the offset the take is segmented with.
-        done.moved_beats = follow_dancer_count_one(out_.music.grid, out_.dancer.grid, out_.offset_s,
-                                                   fusion::SyncParams{}.on_beat_tolerance_beats);
+        done.moved_beats = follow_dancer_eight_counts(out_.music.grid, out_.dancer.grid, out_.offset_s,
+                                                      fusion::SyncParams{}.on_beat_tolerance_beats);
         if (done.moved_beats && *done.moved_beats != 0)
             warn("the dancer's count one is " + std::to_string(std::labs(*done.moved_beats)) + " beat" +
                  (std::labs(*done.moved_beats) == 1 ? "" : "s") + (*done.moved_beats > 0 ? " after" : " before") +

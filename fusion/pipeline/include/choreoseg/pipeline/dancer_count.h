@@ -17,13 +17,15 @@ namespace choreoseg::pipeline {
 // `tolerance` (relative) of it, else nullopt (the two tempi are unrelated, or either is missing).
 std::optional<double> dancer_tempo_level(const fusion::GridSync& sync, double tolerance);
 
-// Moves the heard 8-counts (and bar lines) so that one starts on the heard beat nearest the
-// dancer's first count one, `offset_s` + its mocap time. Returns by how many beats the 8-count
-// starts moved, in (-meter, meter] (0: they already agreed), or nullopt when nothing was
-// moved: either grid has no 8-count, the meters differ, or the count one lies more than
-// `tolerance_beats` from every heard beat (at this offset the dancer's beats fall between the
-// music's, or the one lies before or after the music).
-std::optional<long> follow_dancer_count_one(audio::BeatGrid& heard, const audio::BeatGrid& dancer, double offset_s,
-                                            double tolerance_beats);
+// Re-counts the heard bars and 8-counts from the dancer's: every dancer 8-count start
+// (mocap time + offset_s) that lies within tolerance_beats of a heard beat makes that beat an
+// 8-count start, and the bars are counted in heard beats from it up to the next one (before
+// the first, back from it). The heard beats stay. Returns by how many beats the first such
+// start lies from the nearest 8-count start heard, in (-meter, meter] (0: they agreed), or
+// nullopt when nothing was changed: the heard grid has no 8-count, the meters differ, or no
+// dancer 8-count lands on a heard beat (at this offset the dancer's beats fall between the
+// music's, or the take lies outside the music).
+std::optional<long> follow_dancer_eight_counts(audio::BeatGrid& heard, const audio::BeatGrid& dancer, double offset_s,
+                                               double tolerance_beats);
 
 }  // namespace choreoseg::pipeline
