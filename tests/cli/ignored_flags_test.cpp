@@ -107,3 +107,16 @@ TEST(IgnoredFlags, BatchRefusesSegmentSettingsInBeatsOnlyAndEverythingBesideMerg
     expect_refused({"batch", "--merge", "a", "--out", "/nonexistent-choreoseg/out", "--resume"}, "--resume");
     expect_accepted({"batch", "no-dir", "--out", "/nonexistent-choreoseg/out", "--beats-only", "--bpm-tolerance", "3"});
 }
+
+TEST(IgnoredFlags, CountingWithTheDancerNeedsASongToCount) {
+    for (const char* sub : {"segment", "report", "plot"}) {
+        for (const char* flag : {"--count-with-dancer", "--no-count-with-dancer"}) {
+            expect_refused({sub, "no.bvh", flag}, "--count-with-dancer");
+            expect_refused({sub, "no.bvh", "--grid", "no.json", flag}, "--count-with-dancer");
+            expect_refused({sub, "no.bvh", "--bpm", "120", flag}, "--count-with-dancer");
+            expect_accepted({sub, "no.bvh", "--audio", "no.wav", flag});
+        }
+    }
+    expect_refused({"batch", "no-dir", "--out", "/nonexistent-choreoseg/out", "--beats-only", "--no-count-with-dancer"},
+                   "--count-with-dancer");
+}

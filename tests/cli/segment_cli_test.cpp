@@ -173,6 +173,24 @@ TEST(SegmentCli, FirstDownbeatPinsTheHeardEightCounts) {
     EXPECT_FALSE(was_eight);
 }
 
+// The segment JSON says whether the heard grid was counted as the dancer counts it. The
+// sample's dancer follows its song and counts where the song does: nothing moves.
+TEST(SegmentCli, SaysWhatTheDancerChangedInTheHeardGrid) {
+    const auto sample = choreoseg::test::sample_dir();
+    const std::string bvh = (sample / "dance.bvh").string(), wav = (sample / "song.wav").string();
+    const auto counted = run_json({"segment", bvh, "--audio", wav, "--offset", "0.25"});
+    EXPECT_EQ(counted["parameters"]["count_with_dancer"], true);
+    ASSERT_TRUE(counted["dancer_count"].is_object()) << counted["dancer_count"];
+    EXPECT_TRUE(counted["dancer_count"]["heard_bpm"].is_null()) << "same tempo: heard once";
+    EXPECT_EQ(counted["dancer_count"]["moved_beats"], 0);
+    const auto as_heard = run_json({"segment", bvh, "--audio", wav, "--offset", "0.25", "--no-count-with-dancer"});
+    EXPECT_EQ(as_heard["parameters"]["count_with_dancer"], false);
+    EXPECT_TRUE(as_heard["dancer_count"].is_null());
+    EXPECT_EQ(as_heard["grid"], counted["grid"]);
+    const auto hand = run_json({"segment", bvh, "--bpm", "120"});
+    EXPECT_FALSE(hand.contains("dancer_count")) << "no song: nothing to count";
+}
+
 // okada reports the repetition cue's evidence, one value per grid beat (null outside the
 // take); a method that does not use the cue reports none.
 TEST(SegmentCli, OkadaReportsTheRepetitionEvidencePerBeat) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
 
 #include "choreoseg/fusion/boundary_model.h"
@@ -45,6 +46,7 @@ class Run {
     void check_overlap(double take_s);
     void compare_with_heard();
     void count_with_dancer();
+    std::optional<double> hear_at_dancers_level();
     void warn_unless_following(bool use_motion);
     void segment();
     fusion::OffsetSearch search() const {
@@ -157,35 +159,42 @@ void Run::compare_with_heard() { out_.sync = fusion::compare_grids(out_.music.gr
 void Run::count_with_dancer() {
     if (!r_.count_with_dancer || r_.audio.empty() || !out_.dancer.grid.tempo || !out_.sync) return;
     DancerCount done;
-    const auto level = dancer_tempo_level(*out_.sync, fusion::SyncParams{}.tempo_tolerance);
-    if (level && *level != 1.0 && !r_.bpm) {
-        const double heard_bpm = out_.sync->audio_bpm;
-        audio::AnalysisOptions again = hearing();
-        again.bpm = heard_bpm * *level;
-        MusicGrid regrid = grid_for(GridFromAudio{r_.audio, again});
-        if (regrid.grid.beats.size() >= 2) {
-            warn("the dancer keeps the beat at " + std::string(*level < 1.0 ? "half" : "double") + " the heard " +
-                 fixed_text(heard_bpm, 1) + " BPM: the song is heard again at " + fixed_text(*again.bpm, 1) +
-                 " BPM, the dancer's count (--no-count-with-dancer keeps the heard tempo)");
-            for (const auto& w : regrid.warnings) warn(w);
-            out_.music.grid = std::move(regrid.grid);
-            if (out_.song) out_.song->analysis.bpm = again.bpm;
-            done.heard_bpm = heard_bpm;
-            compare_with_heard();
-        }
-    }
+    if (!r_.bpm) done.heard_bpm = hear_at_dancers_level();
+    // Followed at the sync's best offset; the dancer's 8-counts must also land on heard
+    // beats at the offset the take is segmented with.
     if (out_.sync->follows_audio && !r_.first_downbeat_s) {
-        // Followed at the sync's best offset; the count one must also land on a heard beat at
-        // the offset the take is segmented with.
         done.moved_beats = follow_dancer_eight_counts(out_.music.grid, out_.dancer.grid, out_.offset_s,
                                                       fusion::SyncParams{}.on_beat_tolerance_beats);
-        if (done.moved_beats && *done.moved_beats != 0)
-            warn("the dancer's count one is " + std::to_string(std::labs(*done.moved_beats)) + " beat" +
-                 (std::labs(*done.moved_beats) == 1 ? "" : "s") + (*done.moved_beats > 0 ? " after" : " before") +
+        if (done.moved_beats && *done.moved_beats != 0) {
+            const long n = std::labs(*done.moved_beats);
+            warn("the dancer's count one is " + std::to_string(n) + (n == 1 ? " beat" : " beats") +
+                 (*done.moved_beats > 0 ? " after" : " before") +
                  " the heard one: the 8-counts follow the dancer (--first-downbeat S sets it by hand, "
                  "--no-count-with-dancer keeps the heard one)");
+        }
     }
     out_.dancer_count = done;
+}
+
+// Where the dancer keeps half or double the heard tempo (and that tempo lies in the range
+// the song may be heard in), hears the song again at it. Returns the tempo first heard then.
+std::optional<double> Run::hear_at_dancers_level() {
+    const auto level = dancer_tempo_level(*out_.sync, fusion::SyncParams{}.tempo_tolerance);
+    if (!level || *level == 1.0) return std::nullopt;
+    const double heard_bpm = out_.sync->audio_bpm;
+    audio::AnalysisOptions again = hearing();
+    again.bpm = heard_bpm * *level;
+    if (*again.bpm < again.min_bpm || *again.bpm > again.max_bpm) return std::nullopt;
+    MusicGrid regrid = grid_for(GridFromAudio{r_.audio, again});
+    if (regrid.grid.beats.size() < 2) return std::nullopt;
+    warn("the dancer keeps the beat at " + std::string(*level < 1.0 ? "half" : "double") + " the heard " +
+         fixed_text(heard_bpm, 1) + " BPM: the song is heard again at " + fixed_text(*again.bpm, 1) +
+         " BPM, the dancer's count (--no-count-with-dancer keeps the heard tempo)");
+    for (const auto& w : regrid.warnings) warn(w);
+    out_.music.grid = std::move(regrid.grid);
+    if (out_.song) out_.song->analysis.bpm = again.bpm;
+    compare_with_heard();
+    return heard_bpm;
 }
 
 void Run::warn_unless_following(bool use_motion) {

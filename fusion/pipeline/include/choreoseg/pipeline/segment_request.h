@@ -58,7 +58,7 @@ struct SegmentRequest {
     // hear it again at the dancer's; where the dancer follows it, count the 8-counts from the
     // dancer's count one. Choreographic units live on the dancer's count, and the dancer's bar
     // phase is the better guess (docs/soundtrack-accuracy.md). A --bpm or --first-downbeat
-    // given by hand wins over the dancer.
+    // given by hand wins over the dancer, and the dancer's tempo must lie in the tempo range.
     bool count_with_dancer = true;
     fusion::Method method = fusion::Method::Okada;
     fusion::SegmentParams params;
