@@ -214,6 +214,60 @@ TEST(RunSegmentation, CountsTheEightCountsFromTheDancersOneWhereTheDancerFollows
     EXPECT_TRUE(has_time_near(pinned.music.grid.eight_count_times(), spec.first_beat_s + 8 * period_s, 0.05));
 }
 
+// The sample's dancer (120 BPM) on a song at 60 BPM whose beats fall on every other one of
+// the dancer's: the song is heard at 60, the dancer keeps double that, and the song is heard
+// again at the dancer's tempo.
+TEST(RunSegmentation, HearsTheSongAgainAtTheDancersTempoLevel) {
+    const auto& take = generated_take();
+    gen::MusicSpec spec;
+    spec.tempo = gen::TempoCurve::constant(take.options.bpm / 2);
+    spec.first_beat_s = take.options.first_beat_s;
+    spec.duration_s = 40.0;
+    spec.sample_rate = 22050;
+    const auto song = gen::render_music(spec);
+    test::TempDir dir;
+    const auto wav = dir.path() / "half_time.wav";
+    test::write_wav_pcm16(wav, song.samples, spec.sample_rate);
+
+    auto r = request_with_song();
+    r.audio = wav.string();
+    r.count_with_dancer = false;
+    const auto as_heard = run_segmentation(r);
+    ASSERT_TRUE(as_heard.music.grid.tempo);
+    ASSERT_NEAR(as_heard.music.grid.tempo->bpm, take.options.bpm / 2, 1.0) << "the song's own level is heard";
+
+    r.count_with_dancer = true;
+    const auto counted = run_segmentation(r);
+    ASSERT_TRUE(counted.dancer_count && counted.dancer_count->heard_bpm);
+    EXPECT_NEAR(*counted.dancer_count->heard_bpm, take.options.bpm / 2, 1.0);
+    ASSERT_TRUE(counted.music.grid.tempo);
+    EXPECT_NEAR(counted.music.grid.tempo->bpm, take.options.bpm, 1.0);
+    ASSERT_TRUE(counted.song && counted.song->analysis.bpm);
+    EXPECT_NEAR(*counted.song->analysis.bpm, take.options.bpm, 1.0) << "the report knows how it was heard";
+    ASSERT_TRUE(counted.sync);
+    EXPECT_TRUE(counted.sync->follows_audio) << counted.sync->reason;
+    ASSERT_FALSE(counted.warnings.empty());
+    EXPECT_NE(counted.warnings[0].find("heard again at"), std::string::npos) << counted.warnings[0];
+    EXPECT_GT(f1_against_truth(counted), 0.9);
+    // Every bar line of the dancer's is one of the segmented grid's (on the 60 BPM grid only
+    // every other one is).
+    const auto bars = counted.music.grid.downbeat_times();
+    for (double t : counted.dancer.grid.downbeat_times()) {
+        const double at = t + counted.offset_s;
+        if (at > bars.front() && at < bars.back()) {
+            EXPECT_TRUE(has_time_near(bars, at, 0.05)) << at;
+        }
+    }
+
+    // A tempo given by hand wins: the song is held at it, not re-heard.
+    r.bpm = take.options.bpm / 2;
+    const auto held = run_segmentation(r);
+    ASSERT_TRUE(held.dancer_count);
+    EXPECT_FALSE(held.dancer_count->heard_bpm);
+    ASSERT_TRUE(held.music.grid.tempo);
+    EXPECT_NEAR(held.music.grid.tempo->bpm, take.options.bpm / 2, 1.0);
+}
+
 TEST(RunSegmentation, OkadaPaperRecordsThePapersParameters) {
     auto r = request_with_song();
     r.method = fusion::Method::OkadaPaper;
