@@ -109,6 +109,19 @@ std::vector<double> correlations(const ActivityEnvelope& audio, const ActivityEn
     return out;
 }
 
+// Where between the scan's steps the score peaks: a parabola through the best step and its
+// two neighbours. The score is a sum of smooth kernels, so its top is a parabola to well
+// below a step; without this the offset is quantised to the step (up to half of it off).
+// 0 at either end of the scan or on a plateau (no curvature), where the best step stays.
+double sub_step_peak_s(const std::vector<double>& offsets, const std::vector<double>& scores, std::size_t best) {
+    if (best == 0 || best + 1 >= scores.size()) return 0.0;
+    const double a = scores[best - 1], b = scores[best], c = scores[best + 1];
+    const double curvature = a - 2.0 * b + c;
+    if (!(curvature < 0.0)) return 0.0;
+    const double step = offsets[best + 1] - offsets[best];
+    return std::clamp(0.5 * (a - c) / curvature, -0.5, 0.5) * step;
+}
+
 // The best offset of a scan, its runner-up at least half a beat away, and the confidences.
 OffsetEstimate summarise(const std::vector<double>& offsets, const std::vector<double>& scores,
                          const std::vector<double>& phase_scores, const std::vector<double>& beats,
@@ -124,7 +137,7 @@ OffsetEstimate summarise(const std::vector<double>& offsets, const std::vector<d
             best = i;
     }
     OffsetEstimate out;
-    out.offset_s = offsets[best];
+    out.offset_s = offsets[best] + sub_step_peak_s(offsets, scores, best);
     out.score = scores[best];
     // Median beat period: "half a beat away" for the runner-up.
     std::vector<double> periods;

@@ -61,6 +61,16 @@ TEST(OffsetFromGrids, BeatsAndEightCountsFindTheOffset) {
     EXPECT_GT(e.whole_beat_margin, 0.2);
 }
 
+// The same take with its first beat 1.2 ms off the 5 ms scan: the offset is found between the
+// steps, not rounded to one.
+TEST(OffsetFromGrids, OffsetBetweenScanStepsIsFoundBetweenThem) {
+    const auto heard = steady(120.0, 0.5, 60.0);
+    const double offset = 0.5 + 8 * 0.5 - 2.1312;  // 2.3688 s: 1.2 ms from the nearest step
+    const auto motion = steady(120.0, 2.1312, 40.0);
+    const auto e = fusion::estimate_offset_from_grids(heard, motion, around(2.0, 1.5));
+    EXPECT_NEAR(e.offset_s, offset, 0.0003);
+}
+
 TEST(OffsetFromGrids, WithoutEightCountsWholeBeatsAreATie) {
     auto heard = steady(120.0, 0.5, 60.0);
     auto motion = steady(120.0, 2.13, 40.0);

@@ -87,3 +87,19 @@ TEST(OffsetEstimation, ActivityEnvelopesPickTheWholeBeatShift) {
     EXPECT_GT(fusion::envelope_correlation(audio, motion, 6.0),
               fusion::envelope_correlation(audio, motion, 3.0));
 }
+
+TEST(OffsetEstimation, OffsetBetweenScanStepsIsNotRoundedToAStep) {
+    // True offsets at a quarter and at half of the 5 ms step: rounded to the scan they would be
+    // 1.25 and 2.5 ms off.
+    const auto beats = drifting_beats(150);
+    for (const double true_offset : {7.30125, 7.3025}) {
+        std::vector<double> events;
+        for (std::size_t i = 20; i < 120; ++i) events.push_back(beats[i] - true_offset);
+        fusion::OffsetSearch s;
+        s.center_s = 7.0;
+        s.range_s = 1.0;
+        ASSERT_NEAR(s.step_s, 0.005, 1e-12);
+        const auto e = fusion::estimate_offset(beats, events, s);
+        EXPECT_NEAR(e.offset_s, true_offset, 0.0003) << true_offset;
+    }
+}

@@ -205,6 +205,46 @@ TEST(MotionBeatGrid, BeatsFollowAnInsertedHalfBeat) {
         EXPECT_GT(followed.grid.beats[i] - followed.grid.beats[i - 1], 0.5 * period);
 }
 
+namespace {
+
+// The median signed distance (s) of the grid's beats to the nearest of `steps`, inside them.
+double median_timing_s(const std::vector<double>& beats, const std::vector<double>& steps) {
+    std::vector<double> d;
+    for (double b : beats) {
+        if (b < steps.front() || b > steps.back()) continue;
+        const auto it = std::lower_bound(steps.begin(), steps.end(), b);
+        const double after = it == steps.end() ? 1e300 : *it - b;
+        const double before = it == steps.begin() ? 1e300 : b - *(it - 1);
+        d.push_back(after < before ? -after : before);
+    }
+    std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+    return d[d.size() / 2];
+}
+
+}  // namespace
+
+// The beat phase is fitted over the whole take, not read off frames: a dancer whose steps start
+// a fraction of a frame later gets beats later by that fraction. At 25 fps a frame is 40 ms, so
+// beats rounded to frames would move in 40 ms jumps and miss these shifts by up to 20 ms.
+TEST(MotionBeatGrid, BeatsMoveWithTheStepsByFractionsOfAFrame) {
+    const double fps = 25.0, period = 0.5;
+    double reference = 0.0;
+    for (const double shift_s : {0.0, 0.008, 0.016, 0.024, 0.032}) {
+        std::vector<double> steps;
+        for (int k = 0; k < 80; ++k) steps.push_back(1.0 + shift_s + period * k);
+        auto s = stepping_on(steps, steps.back() + 1.0);
+        s.fps = fps;
+        const MotionGrid g = grid_of(choreoseg::test::build_dancer(s));
+        ASSERT_TRUE(g.grid.tempo) << g.no_beat_reason;
+        // Against the unshifted steps: the grid has moved by the shift.
+        std::vector<double> unshifted;
+        for (double t : steps) unshifted.push_back(t - shift_s);
+        const double moved = median_timing_s(g.grid.beats, unshifted);
+        if (shift_s == 0.0) reference = moved;
+        EXPECT_NEAR(moved - reference, shift_s, 0.002) << "shift " << shift_s;
+    }
+}
+
 // Standing still before and after: the grid covers the danced part only, and count one is
 // where the dancing starts.
 TEST(MotionBeatGrid, BeatsCoverTheDancedPartAndCountOneIsItsStart) {

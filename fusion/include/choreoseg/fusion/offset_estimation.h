@@ -11,7 +11,8 @@ namespace choreoseg::fusion {
 struct OffsetSearch {
     double center_s = 0.0;  // search around this offset
     double range_s = 30.0;  // +- this much: a take rarely starts later than that
-    // Scan step; 5 ms is a fifth of a 40 fps frame, far below any beat-phase error that matters.
+    // Scan step; 5 ms is a fifth of a 40 fps frame. The best step is then refined between its
+    // neighbours (a parabola through the three scores), so the offset is not quantised to it.
     double step_s = 0.005;
     // Width (standard deviation, in beats) of the kernel that scores how close a motion event
     // lies to a beat: a tenth of a beat tolerates mocap jitter of a frame or two.
