@@ -186,8 +186,7 @@ TEST(SegmentMotionGrid, GridFromMotionWithAudioSegmentsOnTheDancersGrid) {
     EXPECT_EQ(bad.exit_code, 2);
 }
 
-// Beats against beats: the sample's offset from its song (measured: +15 ms; the motion grid's
-// beats sit 10 ms early and the heard ones 5 ms late, docs/motion-grid.md).
+// Beats against beats: the sample's offset from its song, within 10 ms (docs/motion-grid.md).
 TEST(SegmentMotionGrid, AutoOffsetAlignsTheBeats) {
     const auto t = sample_truth();
     const auto r = run_cli({"segment", (choreoseg::test::sample_dir() / "dance.bvh").string(), "--audio", (choreoseg::test::sample_dir() / "song.wav").string(),
@@ -197,7 +196,7 @@ TEST(SegmentMotionGrid, AutoOffsetAlignsTheBeats) {
     const auto& e = j["offset_estimate"];
     EXPECT_EQ(e["method"], "beats");
     EXPECT_EQ(e["accepted"], true) << e.dump();
-    EXPECT_NEAR(j["offset_s"].get<double>(), t["offset_s"].get<double>(), 0.020) << e.dump();
+    EXPECT_NEAR(j["offset_s"].get<double>(), t["offset_s"].get<double>(), 0.010) << e.dump();
     EXPECT_GE(std::fabs(e["runner_up_offset_s"].get<double>() - e["offset_s"].get<double>()), 0.25 - 1e-6);
 }
 

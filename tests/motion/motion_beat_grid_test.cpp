@@ -64,6 +64,20 @@ double beat_f(const std::vector<double>& found, const std::vector<double>& truth
     return p + r > 0 ? 2 * p * r / (p + r) : 0.0;
 }
 
+
+// The median signed distance (s) of the grid's beats to the nearest of `steps`, inside them.
+double median_timing_s(const std::vector<double>& beats, const std::vector<double>& steps) {
+    std::vector<double> d;
+    for (double b : beats) {
+        if (b < steps.front() || b > steps.back()) continue;
+        const auto it = std::lower_bound(steps.begin(), steps.end(), b);
+        const double after = it == steps.end() ? 1e300 : *it - b;
+        const double before = it == steps.begin() ? 1e300 : b - *(it - 1);
+        d.push_back(after < before ? -after : before);
+    }
+    std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+    return d[d.size() / 2];
+}
 }  // namespace
 
 // The sample's dancer follows its song exactly: tempo, meter, beats and count one from truth.json.
@@ -88,6 +102,9 @@ TEST(MotionBeatGrid, GeneratedSampleGivesItsSongsGrid) {
     }
     ASSERT_GT(want.size(), 40u);
     EXPECT_GE(beat_f(g.grid.beats, want, 0.03), 0.95);
+    // Where its beats sit: the phase constant, chosen on real dances, puts them within 10 ms of
+    // the song's (0.44 of a beat, the value before, put them 15 ms early).
+    EXPECT_NEAR(median_timing_s(g.grid.beats, want), 0.0, 0.010);
     // The dance starts on an 8-count: the first 8-count start is the song's first beat.
     ASSERT_FALSE(g.grid.eight_count_indices.empty());
     const double first_eight = g.grid.beats[g.grid.eight_count_indices.front()];
@@ -107,7 +124,13 @@ TEST(MotionBeatGrid, SteppingDancerAtAnyTempoAndFrameRate) {
         const double period = 60.0 / g.grid.tempo->bpm;
         for (std::size_t i = 1; i < g.grid.beats.size(); ++i)
             EXPECT_NEAR(g.grid.beats[i] - g.grid.beats[i - 1], period, 1e-9);
-        EXPECT_EQ(g.grid.downbeat_indices.size(), (g.grid.beats.size() + 3) / 4);
+        // A downbeat every four beats from count one, which lies within the first bar (where
+        // the dancing starts, or moved within the bar by the figures' edges).
+        ASSERT_FALSE(g.grid.downbeat_indices.empty());
+        EXPECT_LT(g.grid.downbeat_indices.front(), 4u);
+        for (std::size_t i = 1; i < g.grid.downbeat_indices.size(); ++i)
+            EXPECT_EQ(g.grid.downbeat_indices[i] - g.grid.downbeat_indices[i - 1], 4u);
+        EXPECT_EQ(g.grid.downbeat_indices.size(), (g.grid.beats.size() - g.grid.downbeat_indices.front() + 3) / 4);
         // A steady dancer followed: the same beats, give or take a frame.
         const MotionGrid followed = grid_of(m, following());
         ASSERT_TRUE(followed.grid.tempo);
@@ -204,24 +227,6 @@ TEST(MotionBeatGrid, BeatsFollowAnInsertedHalfBeat) {
     for (std::size_t i = 1; i < followed.grid.beats.size(); ++i)
         EXPECT_GT(followed.grid.beats[i] - followed.grid.beats[i - 1], 0.5 * period);
 }
-
-namespace {
-
-// The median signed distance (s) of the grid's beats to the nearest of `steps`, inside them.
-double median_timing_s(const std::vector<double>& beats, const std::vector<double>& steps) {
-    std::vector<double> d;
-    for (double b : beats) {
-        if (b < steps.front() || b > steps.back()) continue;
-        const auto it = std::lower_bound(steps.begin(), steps.end(), b);
-        const double after = it == steps.end() ? 1e300 : *it - b;
-        const double before = it == steps.begin() ? 1e300 : b - *(it - 1);
-        d.push_back(after < before ? -after : before);
-    }
-    std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
-    return d[d.size() / 2];
-}
-
-}  // namespace
 
 // The beat phase is fitted over the whole take, not read off frames: a dancer whose steps start
 // a fraction of a frame later gets beats later by that fraction. At 25 fps a frame is 40 ms, so

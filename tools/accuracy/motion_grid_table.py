@@ -11,9 +11,12 @@ Truth:
     also scores a grid of exactly 4 frames a beat from frame 0 (see docs/motion-grid.md).
   Perfume (six clips, no audio): 130 BPM, first beat 0.42 s.
   The generated sample (data/sample, choreoseg-gen): truth.json.
-Leave-one-dance-out: the two beat-phase constants are re-chosen on the other dances of the same
-meter for each held-out dance (a change of the constant shifts every beat by the same fraction
-of a beat, so it is applied to the printed grid); the tempo prior is re-chosen over a grid of
+Leave-one-dance-out: the two beat-phase constants are re-chosen on the other Dance-with-Melody
+dances of the same meter for each held-out dance (a change of the constant shifts every beat by
+the same fraction of a beat, so it is applied to the printed grid): in 4/4 the constant that
+centres their beats on the true ones (least mean |median timing|), then the follow window with
+the best beat F; in 3/4 the pair with the best beat F. Perfume and the sample are never chosen
+on: their constants come from all seven 4/4 dances. The tempo prior is re-chosen over a grid of
 centres and widths with --tempo-prior/--tempo-prior-width.
 
 Usage: /usr/bin/python3 tools/accuracy/motion_grid_table.py [--bin build/choreoseg]
@@ -32,7 +35,7 @@ DWM = ["DANCE_C_2", "DANCE_C_6", "DANCE_C_7", "DANCE_R_2", "DANCE_R_4", "DANCE_R
       [f"DANCE_W_{i}" for i in range(1, 11)]
 PERFUME = ["aachan", "kashiyuka", "nocchi", "A_test", "B_test", "C_test"]
 TOL_S = 0.07
-DUPLE_DEFAULT, TRIPLE_DEFAULT = 0.44, 0.8   # motion_beat_grid.h
+DUPLE_DEFAULT, TRIPLE_DEFAULT = 0.47, 0.8   # motion_beat_grid.h
 DUPLE_GRID = [round(0.30 + 0.01 * i, 2) for i in range(26)]
 TRIPLE_GRID = [round(0.05 * i, 2) for i in range(20)]
 PRIOR_GRID = [(c, w) for c in (90, 100, 110, 120) for w in (0.5, 0.75, 1.0)]
@@ -64,6 +67,19 @@ def beat_f(found, truth, tol=TOL_S):
             j += 1
     p, r = hit / len(found), hit / len(truth)
     return 2 * p * r / (p + r) if p + r else 0.0
+
+
+def timing_beats(beats, case):
+    """The median signed distance (beats, + = late) of the grid's beats to the nearest true beat,
+    over the beats inside the truth grid: where the grid's beats sit against the true ones."""
+    truth, period = case["truth"], case["period"]
+    d = [((b - truth[0]) / period + 0.5) % 1 - 0.5 for b in beats if truth[0] - period / 2 <= b <= truth[-1] + period / 2]
+    return float(np.median(d)) if d else float("nan")
+
+
+def wrap_beats(x):
+    """A phase in beats, into [-0.5, 0.5)."""
+    return (x + 0.5) % 1 - 0.5
 
 
 def dwm_case(data, name):
@@ -134,6 +150,28 @@ def lodo_phase(cases, follow_grids, default, values):
     return out, f.mean(0)
 
 
+def lodo_duple_phase(train, cases, follow_grids):
+    """Per case: the 4/4 beat-phase constant that centres the beats of the other real dances in
+    `train` (Dance with Melody; never the case itself, the sample or Perfume) on their true beats
+    (the least mean |timing_beats| of the constant grid; ties: the middle of the minimising
+    values), then the follow window that maximises their mean beat F at that constant (ties: the
+    middle). Returns {name: ((window, constant), F, timing in beats)} for the held-out case."""
+    timing0 = {c["name"]: timing_beats(follow_grids[FOLLOW_DEFAULT][c["name"]]["beats"], c) for c in train + cases}
+    out = {}
+    for c in cases:
+        others = [o for o in train if o["name"] != c["name"]]
+        err = [np.mean([abs(wrap_beats(timing0[o["name"]] + v - DUPLE_DEFAULT)) for o in others]) for v in DUPLE_GRID]
+        best = [v for v, e in zip(DUPLE_GRID, err) if e <= min(err) + 1e-12]
+        v = best[len(best) // 2]
+        fw = [np.mean([beat_f(shifted(follow_grids[w][o["name"]], v - DUPLE_DEFAULT), o["truth"]) for o in others])
+              for w in FOLLOW_GRID]
+        bw = [w for w, f in zip(FOLLOW_GRID, fw) if f >= max(fw) - 1e-12]
+        w = bw[len(bw) // 2]
+        g = shifted(follow_grids[w][c["name"]], v - DUPLE_DEFAULT)
+        out[c["name"]] = ((w, v), beat_f(g, c["truth"]), timing_beats(g, c))
+    return out
+
+
 def first_beats_speed(case, beats=4):
     """The summed joint speed (skeleton only) in each of the first true beats, over its median."""
     j = json.load(open(case["path"]))
@@ -188,6 +226,72 @@ def waltz_evidence(data, name, window_frames=48, step_frames=12):
     run_beats = (best - 1) * step_frames / 4.0 if best else 0.0
     drift = run_beats * (frames / total - 4.0)
     return frames, total, phases, run_beats, drift
+
+
+# Dance with Melody skeleton layout (SOURCES.md; one side 3-11, the other 12-20): the bones whose
+# angular speeds sum to weight effort as in motion/features.cpp, and the three points of each foot.
+DWM_BONES = [(3, 4), (4, 5), (12, 13), (13, 14), (7, 8), (8, 9), (16, 17), (17, 18), (9, 11), (18, 20),
+             (3, 12), (7, 16), (2, 3), (2, 12)]
+DWM_FEET = [(9, 10, 11), (18, 19, 20)]
+DWM_PELVIS = 2
+
+
+def dwm_cue_signals(path):
+    """Weight effort (summed bone angular speed), the summed speed of both feet (each the slowest of
+    its points) and the pelvis height, per frame, from a skeletons.json (central differences, per
+    frame: a phase does not need the unit of time)."""
+    j = json.load(open(path))
+    pos = np.array(j["skeletons"]) + np.array(j["center"])[:, None, :]
+    n = len(pos)
+    lo, hi = np.r_[0, np.arange(n - 1)], np.r_[np.arange(1, n), n - 1]
+    span = (hi - lo)[:, None]
+    effort = np.zeros(n)
+    for a, b in DWM_BONES:
+        d = pos[:, b] - pos[:, a]
+        cross = np.linalg.norm(np.cross(d[lo], d[hi]), axis=1)
+        effort += np.arctan2(cross, (d[lo] * d[hi]).sum(1)) / span[:, 0]
+    feet = sum(np.min([np.linalg.norm(pos[hi, k] - pos[lo, k], axis=1) / span[:, 0] for k in foot], axis=0)
+               for foot in DWM_FEET)
+    return {"effort": effort, "feet": feet, "pelvis": pos[:, DWM_PELVIS, 1]}
+
+
+def bvh_cue_signals(path):
+    """From a BVH's channels alone (no forward kinematics): the summed absolute speed of every joint
+    rotation channel (a proxy of weight effort) and the root's height (Y up), per frame, and fps."""
+    lines = open(path).read().split("\n")
+    i = next(k for k, l in enumerate(lines) if l.startswith("Frame Time"))
+    fps = 1.0 / float(lines[i].split()[-1])
+    x = np.array([[float(v) for v in l.split()] for l in lines[i + 1:] if l.strip()])
+    rot = np.unwrap(np.radians(x[:, 6:]), axis=0)
+    n = len(x)
+    lo, hi = np.r_[0, np.arange(n - 1)], np.r_[np.arange(1, n), n - 1]
+    effort = np.abs(rot[hi] - rot[lo]).sum(1) / (hi - lo)
+    return {"effort": effort, "pelvis": x[:, 1]}, fps
+
+
+def cue_peak_beats(x, fps, case, lo_s=None, hi_s=None):
+    """Where the beat-rate component of signal x peaks, in beats after the nearest true beat
+    ([-0.5, 0.5)), over [lo_s, hi_s] (default: the whole take), and its strength (|coefficient| of
+    the standardised signal)."""
+    t = np.arange(len(x)) / fps
+    m = np.ones(len(x), bool) if lo_s is None else (t >= lo_s) & (t <= hi_s)
+    y = x[m] - x[m].mean()
+    y = y / (y.std() or 1.0)
+    z = (y * np.exp(-2j * np.pi * (t[m] - case["truth"][0]) / case["period"])).mean()
+    return wrap_beats(-np.angle(z) / (2 * np.pi)), abs(z)
+
+
+def lag_frames(x, y, max_lag=12):
+    """How many frames signal x lags y (sub-frame: a parabola through the best correlation)."""
+    x, y = (x - x.mean()) / x.std(), (y - y.mean()) / y.std()
+    r = {}
+    for lag in range(-max_lag, max_lag + 1):
+        r[lag] = np.mean(x[lag:] * y[:len(y) - lag]) if lag >= 0 else np.mean(x[:lag] * y[-lag:])
+    k = max(r, key=r.get)
+    if abs(k) == max_lag:
+        return float(k), r[k]
+    a, b, c = r[k - 1], r[k], r[k + 1]
+    return k + 0.5 * (a - c) / (a - 2 * b + c), b
 
 
 def perfume_activity(path, fps=40.0):
@@ -296,12 +400,12 @@ def main():
     follow_grids = {w: ({c["name"]: grids[c["name"]] for c in phased} if w == FOLLOW_DEFAULT else
                         {c["name"]: grid(args, c["path"], c["fps"], follow=w) for c in phased}) for w in FOLLOW_GRID}
     lodo = {}
-    if duple:
-        l, _ = lodo_phase(duple, follow_grids, DUPLE_DEFAULT, DUPLE_GRID)
-        lodo.update(l)
+    duple_train = [c for c in duple if c["name"].startswith("DANCE")]
+    if duple_train:
+        lodo.update(lodo_duple_phase(duple_train, duple, follow_grids))
     if triple:
         l, _ = lodo_phase(triple, follow_grids, TRIPLE_DEFAULT, TRIPLE_GRID)
-        lodo.update(l)
+        lodo.update({n: (wv, f, None) for n, (wv, f) in l.items()})
 
     # Leave-one-dance-out for the tempo prior (tempo within 2%).
     prior_lodo = {}
@@ -318,7 +422,7 @@ def main():
     print(f"{title}motion grid per take (beat F at +-{int(TOL_S * 1000)} ms; LODO = phase constants chosen "
           "without the take)\n")
     cols = ["take", "true BPM", "BPM", "error %", "meter", "8-count phase (share of 8-count starts nearest a true one)", "beat F LODO (window, phase)", "beat F (in-fold)",
-            "first beat - truth (beats)", "confidence"]
+            "first beat - truth (beats)", "beats' median timing LODO / in-fold (beats, + = late)", "confidence"]
     header(cols)
     for c in cases:
         g = grids[c["name"]]
@@ -328,9 +432,13 @@ def main():
         phase = "-" if c["one"] is None else (("right" if eight_phase_right(g, c) else "wrong") +
                                               f" ({eight_count_share(g, c):.2f})")
         f_in = beat_f(g["beats"], c["truth"]) if bpm else 0.0
+        timing = "-"
         if c["name"] in lodo:
-            (w, v), f_lodo = lodo[c["name"]]
+            (w, v), f_lodo, t_lodo = lodo[c["name"]]
             f_lodo = f"{f_lodo:.2f} ({w:g}, {v})"
+            if t_lodo is not None and bpm:
+                t_in = timing_beats(g["beats"], c)
+                timing = f"{t_lodo:+.3f} / {t_in:+.3f} ({t_lodo * c['period'] * 1000:+.0f} / {t_in * c['period'] * 1000:+.0f} ms)"
         else:
             f_lodo = "-"
         if bpm:  # phase of the first beat against the truth grid, in beats, in [-0.5, 0.5)
@@ -341,7 +449,7 @@ def main():
         if "truth4" in c and bpm:
             extra = f" [4 frames/beat grid: F {beat_f(g['beats'], c['truth4']):.2f}]"
         row([c["name"], f"{c['bpm']:.2f}", f"{bpm:.2f}" if bpm else "-", err, meter_ok, phase, f_lodo,
-             f"{f_in:.2f}{extra}", ph, f"{g['tempo']['confidence'] if bpm else 0:.2f}"])
+             f"{f_in:.2f}{extra}", ph, timing, f"{g['tempo']['confidence'] if bpm else 0:.2f}"])
 
     def summary(label, sel):
         if not sel:
@@ -350,13 +458,16 @@ def main():
         tempo = sum(1 for c in sel if grids[c["name"]]["tempo"] and abs(grids[c["name"]]["tempo"]["bpm"] / c["bpm"] - 1) <= 0.02)
         meter = sum(1 for c in sel if grids[c["name"]]["tempo"] and grids[c["name"]]["meter"] == c["meter"])
         fl = [lodo[c["name"]][1] for c in sel if c["name"] in lodo]
+        tl = [abs(lodo[c["name"]][2]) for c in sel if c["name"] in lodo and lodo[c["name"]][2] is not None]
         fi = [beat_f(grids[c["name"]]["beats"], c["truth"]) for c in sel]
         ph = [eight_phase_right(grids[c["name"]], c) for c in sel if c["one"] is not None]
         counted = [eight_count_share(grids[c["name"]], c) >= 0.5 for c in sel if c["one"] is not None]
         pl = [prior_lodo[c["name"]][1] for c in sel if c["name"] in prior_lodo]
         print(f"{label}: tempo within 2% {tempo}/{n}" + (f" (prior LODO {sum(pl)}/{len(pl)})" if pl else "") +
               f", meter {meter}/{n}, beat F >= 0.90 LODO {sum(f >= 0.9 for f in fl)}/{len(fl)} "
-              f"(mean {np.mean(fl) if fl else 0:.2f}; in-fold mean {np.mean(fi):.2f}), 8-count phase right "
+              f"(mean {np.mean(fl) if fl else 0:.2f}; in-fold mean {np.mean(fi):.2f}), "
+              + (f"mean |timing| LODO {np.mean(tl):.3f} beat, median {np.median(tl):.3f}, " if tl else "") +
+              f"8-count phase right "
               f"{sum(ph)}/{len(ph)}, counted from the right one (most 8-count starts nearest a true one) "
               f"{sum(counted)}/{len(counted)}")
 
@@ -369,6 +480,47 @@ def main():
     if prior_lodo:
         chosen = sorted({v for v, _ in prior_lodo.values()})
         print(f"tempo prior chosen per fold (centre BPM, width octaves): {chosen}")
+
+    # Where each motion cue sits against the true beat: is there a constant lead or lag?
+    timed = [c for c in cases if (c["name"].startswith("DANCE") and c["meter"] == 4) or c["name"] == "sample"
+             or c["name"] in ("aachan", "kashiyuka", "nocchi")]
+    if timed:
+        print(f"\n{title}motion cues against the true beat (where each signal's beat-rate component peaks, "
+              "in beats from the beat; - = before)\n")
+        cols = ["take", "BPM", "fps", "weight effort peak (beats / ms)", "foot speed peak (beats)",
+                "pelvis lowest (beats)", "grid beats, median (beats / ms, + = late)"]
+        header(cols)
+        effort_dwm = []
+        bvh = {}
+        for c in timed:
+            g = grids[c["name"]]
+            if c["name"].startswith("DANCE"):
+                sig, fps, win = dwm_cue_signals(c["path"]), c["fps"], (None, None)
+            else:
+                sig, fps = bvh_cue_signals(c["path"])
+                bvh[c["name"]] = sig
+                win = (c["truth"][0], c["truth"][-1]) if c["name"] == "sample" else (None, None)
+            # Peaks before the beat, in [-1, 0): effort peaks about half a beat before, where a
+            # window centred on the beat would split the takes across +-0.5.
+            e = cue_peak_beats(sig["effort"], fps, c, *win)[0] % 1.0 - 1.0
+            feet = f"{cue_peak_beats(sig['feet'], fps, c, *win)[0] % 1.0 - 1.0:+.3f}" if "feet" in sig else "-"
+            pelvis = wrap_beats(cue_peak_beats(sig["pelvis"], fps, c, *win)[0] + 0.5)
+            tb = timing_beats(g["beats"], c) if g["tempo"] else float("nan")
+            if c["name"].startswith("DANCE"):
+                effort_dwm.append((e, e * c["period"]))
+            row([c["name"], f"{c['bpm']:.2f}", f"{fps:.1f}", f"{e:+.3f} / {e * c['period'] * 1000:+.0f}", feet,
+                 f"{pelvis:+.3f}", f"{tb:+.3f} / {tb * c['period'] * 1000:+.0f}"])
+        if effort_dwm:
+            b, ms = np.array(effort_dwm).T
+            print(f"\nDance with Melody 4/4: weight effort's beat-rate peak {b.mean():+.3f} +- {b.std():.3f} beat "
+                  f"(median {np.median(b):+.3f}); in time {ms.mean() * 1000:+.0f} +- {ms.std() * 1000:.0f} ms "
+                  f"(relative spread {b.std() / abs(b.mean()):.2f} in beats, {ms.std() / abs(ms.mean()):.2f} in time)")
+        names = [n for n in ("aachan", "kashiyuka", "nocchi") if n in bvh]
+        for a, b in [(names[i], names[j]) for i in range(len(names)) for j in range(i + 1, len(names))]:
+            for key in ("effort", "pelvis"):
+                lag, r = lag_frames(bvh[a][key], bvh[b][key])
+                print(f"Perfume {key} (BVH channels): {a} lags {b} by {lag:+.2f} frames "
+                      f"({lag / 40.0 * 130 / 60:+.3f} beat at 130 BPM), r {r:.2f}")
 
     # Count one in 4/4: where the dancing starts against where the repeated figures begin.
     fours = [c for c in cases if c["name"].startswith("DANCE") and c["meter"] == 4]

@@ -41,13 +41,17 @@ struct MotionGridParams {
     double refine_half_width_bpm = 0.4;
     double refine_step_bpm = 0.02;
     // Beat phase. In duple meter weight effort has its minima on the beat (Shiratori et al.):
-    // beats sit about half a period after the peak of its beat-rate component; a little less,
-    // because the body is still slowing as the foot lands. In triple meter (the waltzes, whose
-    // bar is one rise-and-fall) the beat-rate component is weak and the bar's strong: beats
-    // follow the bar-rate component's peak by this many beats (modulo one). Both chosen
-    // leave-one-dance-out for beat F (docs/motion-grid.md): every fold's optimum for the
-    // duple value lies on the plateau 0.40-0.45.
-    double duple_phase_after_peak_beats = 0.44;
+    // beats sit about half a period after the peak of its beat-rate component. On the seven
+    // Dance-with-Melody 4/4 takes (exact grids, 67-126 BPM) that peak lies a steady share of a
+    // beat before the beat (0.49 +- 0.05 beat, against 321 +- 92 ms in time), so the lag is a
+    // share of a beat, not a fixed time. Chosen leave-one-dance-out on those takes alone for
+    // where their beats sit (least mean |median timing| against the exact grid): the folds
+    // choose 0.47 or 0.48, which tie within 0.001 beat; 0.47, because at 0.48 the count-one
+    // evidence from repeated figures flips on the stick-figure test dancers (docs/motion-grid.md).
+    // In triple meter (the waltzes, whose bar is one rise-and-fall) the beat-rate component is
+    // weak and the bar's strong: beats follow the bar-rate component's peak by this many beats
+    // (modulo one), chosen leave-one-dance-out for beat F on the waltzes.
+    double duple_phase_after_peak_beats = 0.47;
     double triple_phase_after_bar_peak_beats = 0.8;
     // Count one of a waltz: the beat nearest this many beats after the bar-rate component's peak
     // (modulo a bar); negative = the beat nearest where the dancing starts, as in duple meter.
