@@ -403,6 +403,10 @@ def main():
     duple_train = [c for c in duple if c["name"].startswith("DANCE")]
     if duple_train:
         lodo.update(lodo_duple_phase(duple_train, duple, follow_grids))
+        t0 = [timing_beats(grids[c["name"]]["beats"], c) for c in duple_train]
+        curve = [(v, np.mean([abs(wrap_beats(t + v - DUPLE_DEFAULT)) for t in t0])) for v in DUPLE_GRID]
+        print("4/4 phase constant on all Dance-with-Melody 4/4 takes, mean |timing| (beats): " +
+              ", ".join(f"{v}: {e:.4f}" for v, e in curve if 0.42 <= v <= 0.52), file=sys.stderr)
     if triple:
         l, _ = lodo_phase(triple, follow_grids, TRIPLE_DEFAULT, TRIPLE_GRID)
         lodo.update({n: (wv, f, None) for n, (wv, f) in l.items()})
@@ -554,6 +558,11 @@ def main():
         s = json.loads(run([args.bin, "segment", mocap, "--audio", song] + extra).stdout)["sync"]
         row([n, f"{s['motion_bpm']:.2f}", f"{s['audio_bpm']:.2f}", f"{s['ratio']:.4f}", f"{s['on_beat_fraction']:.2f}",
              f"{s['drift_beats']:.2f}", str(s["follows_audio"]).lower()])
+    heard = json.loads(run([args.bin, "beats", os.path.join(sample, "song.wav")]).stdout)["beats"]
+    song = tj["beats"]
+    dev = [min((b - t for t in song), key=abs) for b in heard if song[0] - 0.25 <= b <= song[-1] + 0.25]
+    print(f"\nsample's heard beats (beats song.wav) against truth.json, {len(dev)} inside the song's grid: "
+          f"median {np.median(dev) * 1000:+.1f} ms, mean {np.mean(dev) * 1000:+.1f} ms, s.d. {np.std(dev) * 1000:.1f} ms")
     j = json.loads(run([args.bin, "segment", os.path.join(sample, "dance.bvh"), "--audio",
                         os.path.join(sample, "song.wav"), "--auto-offset"]).stdout)
     e = j["offset_estimate"]
