@@ -25,9 +25,42 @@ double number(const nlohmann::json& j, const char* key, const std::string& path)
     return j[key].get<double>();
 }
 
+// The whole-take decoder's settings of a model file (boundary_model.h, read_boundary_model).
+void read_sequence_prior(const nlohmann::json& j, const std::string& path, BoundaryModel& m) {
+    if (!j["decoder"].is_string() || (j["decoder"] != "whole_take" && j["decoder"] != "left_to_right"))
+        throw std::invalid_argument(path + ": boundary model \"decoder\" must be \"whole_take\" or \"left_to_right\"");
+    m.whole_take = j["decoder"] == "whole_take";
+    if (!m.whole_take) return;
+    m.sequence.weight = number(j, "length_prior_weight", path);
+    if (!j.contains("length_log_prior") || !j["length_log_prior"].is_object())
+        throw std::invalid_argument(path + ": a whole_take boundary model needs an object \"length_log_prior\"");
+    for (const auto& [key, rows] : j["length_log_prior"].items()) {
+        const int meter = key == "3" ? 3 : key == "4" ? 4 : 0;
+        if (!meter) throw std::invalid_argument(path + ": length_log_prior is given per meter, \"3\" or \"4\"");
+        if (!rows.is_array() || rows.size() != kEightCountHalfBars)
+            throw std::invalid_argument(path + ": length_log_prior \"" + key + "\" needs " +
+                                        std::to_string(kEightCountHalfBars) + " rows");
+        UnitLengthLogPrior& lp = m.sequence.by_meter[meter];
+        for (std::size_t r = 0; r < kEightCountHalfBars; ++r) {
+            if (!rows[r].is_array() || rows[r].size() != kMaxUnitHalfBars + 1)
+                throw std::invalid_argument(path + ": length_log_prior \"" + key + "\" rows need " +
+                                            std::to_string(kMaxUnitHalfBars + 1) + " numbers");
+            for (std::size_t k = 0; k <= kMaxUnitHalfBars; ++k) {
+                if (!rows[r][k].is_number())
+                    throw std::invalid_argument(path + ": length_log_prior holds a non-number");
+                lp[r][k] = rows[r][k].get<double>();
+            }
+        }
+    }
+}
+
 // Decides with a fixed threshold; returns how many were accepted.
 std::size_t decide_at(std::vector<BoundaryCandidate>& c, const BoundaryModel& m, double threshold,
                       const DecisionOptions& o) {
+    if (m.whole_take) {
+        decide_whole_take(c, m, m.sequence, {threshold, o.min_segment_beats, o.meter, o.eight_count_origin});
+        return static_cast<std::size_t>(std::count_if(c.begin(), c.end(), [](const BoundaryCandidate& x) { return x.accepted; }));
+    }
     const double meter = static_cast<double>(std::max(1, o.meter));
     std::size_t accepted = 0;
     double last = -kNoPreviousBoundaryBeats;
@@ -84,6 +117,7 @@ BoundaryModel read_boundary_model(const std::string& path) {
         m.weights[i] = number(j["weights"], std::string(names[i]).c_str(), path);
     if (j["weights"].size() != kBoundaryFeatureCount)
         throw std::invalid_argument(path + ": boundary model names a feature this program does not compute");
+    if (j.contains("decoder")) read_sequence_prior(j, path, m);
     return m;
 }
 

@@ -53,8 +53,9 @@ std::vector<Candidate> learned_decision(const audio::BeatGrid& grid, const motio
         out.repetition_change = ev.repetition;
     }
     out.candidates = boundary_candidates(grid, tl, mc.shape, ev);
+    const std::size_t eight_count_origin = grid.eight_count_indices.empty() ? 0 : grid.eight_count_indices.front();
     decide_boundaries(out.candidates, p.boundary_model,
-                      {p.min_confidence, p.boundaries, p.min_segment_beats, grid.meter});
+                      {p.min_confidence, p.boundaries, p.min_segment_beats, grid.meter, eight_count_origin});
     std::vector<Candidate> kept;
     for (const BoundaryCandidate& x : out.candidates) {
         if (!x.accepted) continue;
