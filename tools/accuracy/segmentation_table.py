@@ -32,7 +32,7 @@ the generated sample as a sanity check.
 
 Usage: /usr/bin/python3 tools/accuracy/segmentation_table.py [--bin build/choreoseg]
        [--data DIR (default: ../shared/data beside the checkout)] [--markdown] [--extra "--min-segment-beats 2 ..."]
-       [--sync span|25fps] [--diagnose] [--perfume] [--lodo] [--phrases]
+       [--sync span|25fps] [--diagnose] [--perfume] [--lodo [--decoder whole_take]] [--phrases]
 """
 import argparse
 import json
@@ -310,7 +310,7 @@ def lodo(args):
     for d in dances:
         tol = 0.5 * d["period"]
         others = [o for o in dances if o is not d]
-        model = fbm.fit(others)
+        model = fbm.fit(others, args.decoder)
         mj = fbm.model_json(model, "lodo-without-" + d["name"])
         path = os.path.join(tmp, d["name"] + ".model.json")
         json.dump(mj, open(path, "w"))
@@ -318,7 +318,7 @@ def lodo(args):
         run([args.bin, "segment"] + d["segment_args"] + ["--boundary-model", path, "-o", out] + extra)
         pred = [b["audio_time_s"] for b in json.load(open(out))["boundaries"]]
         # The fit's decoder must be the C++ one, or the inner choice optimised something else.
-        mirror = fbm.decode(d, model["w"], model["threshold"])
+        mirror = fbm.decode_model(d, model)
         if len(mirror) != len(pred) or any(abs(a - b) > 1e-6 for a, b in zip(mirror, pred)):
             print(f"warning: {d['name']}: the fit's decoder and the C++ disagree "
                   f"({len(mirror)} vs {len(pred)} boundaries)", file=sys.stderr)
@@ -326,8 +326,9 @@ def lodo(args):
         # --min-confidence: the same fold's model at other thresholds (the fit's decoder, which
         # matches the C++, checked above).
         for t in SWEEP:
-            sweep[(d["name"], t)] = score(d["truth"], fbm.decode(d, model["w"], t), tol)
-        folds.append((d["name"], model["lambda"], model["threshold"], len(pred), len(d["truth"])))
+            sweep[(d["name"], t)] = score(d["truth"], fbm.decode_model(d, model, t), tol)
+        folds.append((d["name"], model["lambda"], model["threshold"], len(pred), len(d["truth"]),
+                      model.get("prior_weight")))
         errors[d["name"]] = error_kinds(d, mirror, fbm.FEATURES)
         for name, flags in runs:
             out = os.path.join(tmp, f"{d['name']}.{name}.json")
@@ -371,8 +372,8 @@ def lodo(args):
         cells = [f"{kind} {total.get((kind, 'TP'), 0)}/{total.get((kind, 'FP'), 0)}/{total.get((kind, 'FN'), 0)}/"
                  f"{total.get((kind, 'TN'), 0)}" for kind in ERROR_KINDS]
         print(f"  {meter}/4: " + ", ".join(cells) + f"; truth boundaries no candidate reaches {total.get('missing', 0)}")
-    print("\nFolds (held-out dance: L2, threshold chosen on the other 16):",
-          ", ".join(f"{n[6:]} {l:g}/{t:g}" for n, l, t, _, _ in folds))
+    print("\nFolds (held-out dance: L2, threshold[, prior weight] chosen on the other 16):",
+          ", ".join(f"{n[6:]} {l:g}/{t:g}" + ("" if a is None else f"/{a:g}") for n, l, t, _, _, a in folds))
     # The generated sample, with the shipped model: its own truth grid and the heard grid.
     sample = os.path.join(here, "..", "..", "data", "sample")
     tj = json.load(open(os.path.join(sample, "truth.json")))
@@ -462,6 +463,8 @@ def main():
                     help="print boundary counts and inter-dancer agreement on Perfume instead")
     ap.add_argument("--lodo", action="store_true",
                     help="leave-one-dance-out over the 17 shared dances (annotation grid), instead")
+    ap.add_argument("--decoder", choices=["left_to_right", "whole_take"], default="left_to_right",
+                    help="with --lodo: the decision each fold's model is fitted for (fit_boundary_model.py)")
     ap.add_argument("--phrases", action="store_true",
                     help="phrase structure in the truth and each boundary feature's AUC, instead")
     args = ap.parse_args()

@@ -15,8 +15,14 @@ decision threshold are chosen by leave-one-dance-out over the dances the fit see
 any outer leave-one-dance-out), maximising the mean F1 of the two meters (each meter's dances
 averaged first, so ten waltzes do not outvote seven 4/4 dances).
 
+`--decoder whole_take` fits the same model but decodes the whole take at once
+(fusion/boundary_sequence.h): the boundary set maximising its boundaries' log-odds against the
+threshold plus a weight times the log prior of each unit's length (in half bars, given where in
+the 8-count the unit starts), the prior counted from the fitted dances' truth per meter; the
+weight is chosen by the same nested leave-one-dance-out, with the L2 strength and threshold.
+
 Usage: /usr/bin/python3 tools/train/fit_boundary_model.py [--bin build/choreoseg] [--data DIR]
-       [--json model.json] [--header fusion/src/boundary_model_defaults.h]
+       [--json model.json] [--header fusion/src/boundary_model_defaults.h] [--decoder whole_take]
 """
 import argparse
 import json
@@ -46,6 +52,14 @@ MIN_SEGMENT_BEATS = 2.0                   # SegmentParams::min_segment_beats
 # apart around 1 (features are 0-1 or about 1), thresholds around the even odds.
 LAMBDAS = [0.1, 0.3, 1.0, 3.0, 10.0, 30.0]
 THRESHOLDS = [0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6]
+# The whole-take decoder (boundary_sequence.h). Its prior's weight: none, half, as much as, twice
+# the log-odds; fewer L2 strengths (those the left-to-right fit chooses on this data), since the
+# decode is quadratic in the candidates.
+PRIOR_WEIGHTS = [0.0, 0.5, 1.0, 2.0]
+WHOLE_TAKE_LAMBDAS = [0.1, 0.3, 1.0]
+MAX_UNIT_HALF_BARS = 8       # kMaxUnitHalfBars
+EIGHT_COUNT_HALF_BARS = 4    # kEightCountHalfBars
+LENGTH_SMOOTHING = 0.5       # added to every length's count: no length is impossible
 
 
 def dance_setup(data, dance, meter, tmp):
@@ -75,6 +89,74 @@ def load_candidates(binary, d, tmp, extra=()):
     d["y"] = np.array([any(abs(t - x) <= tol + 1e-9 for t in d["truth"]) for x in d["times"]], dtype=float)
     d["repetition_by_beat"] = np.array([-1.0 if v is None else v for v in j.get("repetition_change", [])])
     return d
+
+
+def unit_length_bin(beats, meter):
+    """As unit_length_bin in boundary_sequence.cpp: half bars, rounded half up, 1..8."""
+    return min(MAX_UNIT_HALF_BARS, max(1, int(math.floor(2.0 * beats / meter + 0.5))))
+
+
+def eight_count_phase(beat, origin, meter):
+    """As eight_count_phase in boundary_sequence.cpp: the half bar of the 8-count the beat lies in."""
+    return min(EIGHT_COUNT_HALF_BARS - 1, (2 * ((int(beat) - int(origin)) % (2 * meter))) // meter)
+
+
+def eight_count_origin(d):
+    e8 = d["beats"][d["X"][:, FEATURES.index("eight_count")] == 1]
+    return int(e8[0]) if len(e8) else 0
+
+
+def length_log_prior(dances, meter):
+    """log P(unit length | start phase) from the truth of `dances` of this meter, centred per phase
+    (its expectation under itself is 0), index [phase][half bars]; index 0 unused (0)."""
+    c = np.full((EIGHT_COUNT_HALF_BARS, MAX_UNIT_HALF_BARS + 1), LENGTH_SMOOTHING)
+    c[:, 0] = 0.0
+    for d in dances:
+        if d["meter"] != meter:
+            continue
+        origin = eight_count_origin(d)
+        beats = d["beats"][0] + (np.asarray(d["truth"]) - d["times"][0]) / d["period"]
+        for a, b in zip(beats[:-1], beats[1:]):
+            c[eight_count_phase(round(a), origin, meter), unit_length_bin(b - a, meter)] += 1
+    p = c / c.sum(axis=1, keepdims=True)
+    lp = np.zeros_like(p)
+    lp[:, 1:] = np.log(p[:, 1:])
+    lp[:, 1:] += -(p[:, 1:] * lp[:, 1:]).sum(axis=1, keepdims=True)
+    return lp
+
+
+def whole_take_decode(d, w, threshold, weight, lp):
+    """The C++ decision with a whole_take model (boundary_sequence.cpp decide_whole_take):
+    accepted candidate times. `lp` the meter's length_log_prior (None: no prior)."""
+    nf = len(w) - 3
+    z = w[0] + d["X"] @ w[1:1 + nf] - math.log(threshold / (1 - threshold))
+    w_long, w_short = w[1 + nf], w[2 + nf]
+    b, m = d["beats"], d["meter"]
+    origin = eight_count_origin(d)
+    phase = np.array([eight_count_phase(x, origin, m) for x in b], dtype=int)
+    n = len(b)
+    best, back = np.full(n, -np.inf), np.full(n, -1)
+    for i in range(n):
+        best[i] = z[i] + w_long
+        if i == 0:
+            continue
+        gaps = b[i] - b[:i]
+        bars = gaps / m
+        tot = best[:i] + z[i] + np.where(bars >= LONG_GAP_BARS, w_long, 0.0) + np.where(bars < SHORT_GAP_BARS, w_short, 0.0)
+        if lp is not None:
+            bins = np.array([unit_length_bin(g, m) for g in gaps])
+            tot = tot + weight * lp[phase[:i], bins]
+        tot = np.where(gaps >= MIN_SEGMENT_BEATS - 1e-6, tot, -np.inf)
+        j = int(np.argmax(tot))
+        if tot[j] > best[i]:
+            best[i], back[i] = tot[j], j
+    if n == 0 or best.max() <= 0:
+        return []
+    i, out = int(np.argmax(best)), []
+    while i >= 0:
+        out.append(d["times"][i])
+        i = back[i]
+    return out[::-1]
 
 
 def gap_columns(gap_beats, meter):
@@ -134,6 +216,14 @@ def dance_f1(d, w, threshold):
     return score(d["truth"], decode(d, w, threshold), 0.5 * d["period"])[2]
 
 
+def decode_model(d, model, threshold=None):
+    """Accepted times of a fitted model (either decoder), at its threshold or `threshold`."""
+    t = model["threshold"] if threshold is None else threshold
+    if model.get("decoder") == "whole_take":
+        return whole_take_decode(d, model["w"], t, model["prior_weight"], model["priors"].get(d["meter"]))
+    return decode(d, model["w"], t)
+
+
 def meter_mean(f1_by_dance, dances):
     by = {}
     for d in dances:
@@ -163,8 +253,33 @@ def choose_hyper(dances):
     return best
 
 
-def fit(dances):
+def choose_whole_take(dances):
+    """(lambda, threshold, prior weight, inner score) by leave-one-dance-out over `dances`."""
+    f1 = {}
+    for held in dances:
+        train = [d for d in dances if d is not held]
+        lp = length_log_prior(train, held["meter"])
+        for lam in WHOLE_TAKE_LAMBDAS:
+            w = fit_fixed(train, lam)
+            for t in THRESHOLDS:
+                for a in PRIOR_WEIGHTS:
+                    pred = whole_take_decode(held, w, t, a, lp)
+                    f1.setdefault((lam, t, a), {})[held["name"]] = score(held["truth"], pred, 0.5 * held["period"])[2]
+    best = None
+    for key in f1:  # in grid order; ties keep the first (smaller L2, threshold, weight)
+        s = meter_mean(f1[key], dances)
+        if best is None or s > best[3] + 1e-12:
+            best = key + (s,)
+    return best
+
+
+def fit(dances, decoder="left_to_right"):
     """The shipped procedure: hyperparameters by LODO over `dances`, then weights on all of them."""
+    if decoder == "whole_take":
+        lam, thr, a, inner = choose_whole_take(dances)
+        priors = {m: length_log_prior(dances, m) for m in sorted({d["meter"] for d in dances})}
+        return {"w": fit_fixed(dances, lam), "lambda": lam, "threshold": thr, "inner_score": inner,
+                "decoder": decoder, "prior_weight": a, "priors": priors}
     lam, thr, inner = choose_hyper(dances)
     return {"w": fit_fixed(dances, lam), "lambda": lam, "threshold": thr, "inner_score": inner}
 
@@ -172,9 +287,14 @@ def fit(dances):
 def model_json(model, name):
     nf = len(FEATURES)
     w = model["w"]
-    return {"name": name, "bias": float(w[0]), "weights": {f: float(w[1 + i]) for i, f in enumerate(FEATURES)},
-            "long_gap": float(w[1 + nf]), "short_gap": float(w[2 + nf]), "threshold": model["threshold"],
-            "l2": model["lambda"]}
+    out = {"name": name, "bias": float(w[0]), "weights": {f: float(w[1 + i]) for i, f in enumerate(FEATURES)},
+           "long_gap": float(w[1 + nf]), "short_gap": float(w[2 + nf]), "threshold": model["threshold"],
+           "l2": model["lambda"]}
+    if model.get("decoder") == "whole_take":
+        out["decoder"] = "whole_take"
+        out["length_prior_weight"] = model["prior_weight"]
+        out["length_log_prior"] = {str(m): lp.tolist() for m, lp in model["priors"].items()}
+    return out
 
 
 def header_text(mj, provenance):
@@ -206,17 +326,20 @@ def main():
     ap.add_argument("--data", default=os.path.join(ROOT, "..", "shared", "data"))
     ap.add_argument("--json", help="write the model fitted on all dances here")
     ap.add_argument("--header", help="write it as the C++ defaults header here")
+    ap.add_argument("--decoder", choices=["left_to_right", "whole_take"], default="left_to_right")
     args = ap.parse_args()
+    if args.header and args.decoder != "left_to_right":
+        sys.exit("--header writes the left-to-right defaults only; use --json for a whole_take model")
     if not os.path.isdir(os.path.join(args.data, "dance_with_melody")):
         sys.exit("no Dance-with-Melody data at " + args.data)
     tmp = tempfile.mkdtemp(prefix="choreoseg-fit-")
     dances = load_all(args.bin, args.data, tmp)
-    model = fit(dances)
+    model = fit(dances, args.decoder)
     commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True,
                             text=True).stdout.strip() or "unknown"
     name = f"dwm17-l2{model['lambda']:g}-t{model['threshold']:g}"
     mj = model_json(model, name)
-    in_fold = {d["name"]: dance_f1(d, model["w"], model["threshold"]) for d in dances}
+    in_fold = {d["name"]: score(d["truth"], decode_model(d, model), 0.5 * d["period"])[2] for d in dances}
     print(json.dumps(mj, indent=2))
     print(f"inner LODO score (mean of meter means) {model['inner_score']:.3f}; in-fold F1 "
           + " ".join(f"{k[6:]} {v:.2f}" for k, v in in_fold.items()), file=sys.stderr)
