@@ -11,7 +11,8 @@ sample (truth grid / heard grid; `tests/cli/segment_sample_test.cpp` requires >=
 Perfume (`--bpm 130 --first-beat 0.42`: boundaries on aachan, kashiyuka, nocchi, where the paper's
 experts found 25 primitives), the two kinds of material the fit never sees.
 
-The table of docs/segmentation-accuracy.md ("What was tried"), about 15 min on two busy cores:
+The tables of docs/segmentation-accuracy.md ("What was tried"), about 15 min on two busy cores
+for the rows without a whole-take decode (each of those about 10 min):
     /usr/bin/python3 tools/train/boundary_variants.py [--only NAME,...] [--bin build/choreoseg]
 Needs build/choreoseg, build/choreoseg-gen and ../shared/data.
 """
@@ -183,6 +184,37 @@ def fit_per_meter_threshold(dances):
     return {"w": w, "threshold": t4, "lambda": lam}
 
 
+# ---- the take's edges: the opening and closing units --------------------------------------
+
+def bars_to_take_end(d):
+    return (d["take_end_s"] - d["times"]) / d["period"] / d["meter"]
+
+
+def bars_from_take_start(d):
+    return (d["times"] - d["take_start_s"]) / d["period"] / d["meter"]
+
+
+CLOSING_BARS, OPENING_BARS = 4.0, 2.0  # a closing 16-count, an opening 8-count
+# Bar lines sit on whole bars from the take's edges; the JSON's rounded fps moves them by 1e-5 bar.
+EDGE_TOLERANCE_BARS = 0.01
+
+
+def closing_ramp(d):
+    """1 at the take's end, falling to 0 CLOSING_BARS before it."""
+    return np.clip(1 - bars_to_take_end(d) / CLOSING_BARS, 0, 1)
+
+
+def opening_ramp(d):
+    """1 just after the take's start (0 on its first beat), falling to 0 OPENING_BARS after it."""
+    b = bars_from_take_start(d)
+    return np.where(b > EDGE_TOLERANCE_BARS, np.clip(1 - b / OPENING_BARS, 0, 1), 0.0)
+
+
+def fit_whole_take(dances):
+    model = fbm.fit(dances, "whole_take")
+    return dict(model, decode=lambda d: fbm.decode_model(d, model))
+
+
 # ---- the variants ----------------------------------------------------------------------------
 
 VARIANTS = [
@@ -212,6 +244,16 @@ VARIANTS = [
      {"x": add(lambda d: [at_bar_offset(d, "repetition", k) for k in (-2, -1, 1, 2)])}),
     ("one threshold per meter (inner choice of both)", {"fit": fit_per_meter_threshold}),
     ("semi-Markov decoding with a unit-length prior (inner choice of its weight)", {"fit": fit_dp}),
+    ("whole-take decode, prior by start phase, centred (fit_boundary_model.py --decoder whole_take)",
+     {"fit": fit_whole_take}),
+    ("+ closing ramp (last 4 bars of the take)", {"x": add(lambda d: [closing_ramp(d)])}),
+    ("+ closing ramp and opening ramp (first 2 bars)", {"x": add(lambda d: [closing_ramp(d), opening_ramp(d)])}),
+    ("+ closing (< 3 bars to the end) and opening (first 2 bars) indicators",
+     {"x": add(lambda d: [(bars_to_take_end(d) < 3 - EDGE_TOLERANCE_BARS).astype(float),
+                          ((bars_from_take_start(d) > EDGE_TOLERANCE_BARS) & (bars_from_take_start(d) < 2 - EDGE_TOLERANCE_BARS)).astype(float)])}),
+    ("+ one indicator per bar of the last 4 to the end",
+     {"x": add(lambda d: [((bars_to_take_end(d) >= k) & (bars_to_take_end(d) < k + 1 - EDGE_TOLERANCE_BARS)).astype(float)
+                          for k in range(4)])}),
 ]
 
 

@@ -88,6 +88,9 @@ def load_candidates(binary, d, tmp, extra=()):
     tol = 0.5 * d["period"]
     d["y"] = np.array([any(abs(t - x) <= tol + 1e-9 for t in d["truth"]) for x in d["times"]], dtype=float)
     d["repetition_by_beat"] = np.array([-1.0 if v is None else v for v in j.get("repetition_change", [])])
+    # The take's extent on the music's clock (for features that look at the take's edges).
+    d["take_start_s"] = float(j["offset_s"])
+    d["take_end_s"] = float(j["offset_s"]) + j["mocap"]["frames"] / j["mocap"]["fps"]
     return d
 
 
