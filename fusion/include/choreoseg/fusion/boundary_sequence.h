@@ -16,7 +16,7 @@
 namespace choreoseg::fusion {
 
 // Unit lengths are counted in half bars, 1 .. kMaxUnitHalfBars (4 bars); longer units share
-// the last bin: on Dance with Melody 95% of the units are at most 4 bars long.
+// the last bin: on Dance with Melody 390 of the 392 units are at most 4 bars long.
 inline constexpr std::size_t kMaxUnitHalfBars = 8;
 // Where a unit starts inside its 8-count, in half bars (0 = on the 8-count, 2 = its middle bar
 // line): a unit starting half way through a bar is nearly always half a bar long.
