@@ -50,7 +50,7 @@ void BassChromaAnalyzer::push(const float* samples, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) {
         // Each sample is stored twice, m apart, so the newest m always lie contiguous.
         history_[history_pos_] = history_[history_pos_ + m] = samples[i];
-        history_pos_ = (history_pos_ + 1) % m;
+        if (++history_pos_ == m) history_pos_ = 0;  // no division: this runs per input sample
         if (++phase_ < factor_) continue;
         phase_ = 0;
         const float* x = history_.data() + history_pos_;  // oldest first

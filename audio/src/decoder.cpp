@@ -11,6 +11,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -84,6 +86,33 @@ void keep_muted_only_for_mpeg(std::optional<StderrMute>& mute, const SF_INFO& sf
     if ((sfinfo.format & SF_FORMAT_TYPEMASK) != SF_FORMAT_MPEG) mute.reset();
 }
 
+// The mean of the channels. It is NaN or infinite exactly when the channels' sum is (the
+// scale, 1/channels, is at most 1), so the finiteness check may look at the mean.
+void mix_to_mono(const float* interleaved, std::size_t n, std::size_t ch, float* mono) {
+    const float scale = 1.0f / static_cast<float>(ch);
+    if (ch == 2) {  // the common case, as a loop the compiler vectorises
+        for (std::size_t i = 0; i < n; ++i)
+            mono[i] = (0.0f + interleaved[2 * i] + interleaved[2 * i + 1]) * scale;
+        return;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        float s = 0;
+        for (std::size_t c = 0; c < ch; ++c) s += interleaved[i * ch + c];
+        mono[i] = s * scale;
+    }
+}
+
+// Index of the first NaN or infinite sample, n when there is none. A branch-free scan first:
+// the check runs over every sample of every file.
+std::size_t first_non_finite(const float* x, std::size_t n) {
+    bool all_finite = true;
+    for (std::size_t i = 0; i < n; ++i) all_finite &= std::abs(x[i]) <= FLT_MAX;
+    if (all_finite) return n;
+    for (std::size_t i = 0; i < n; ++i)
+        if (!std::isfinite(x[i])) return i;
+    return n;
+}
+
 struct SndfileCloser {
     void operator()(SNDFILE* f) const { sf_close(f); }
 };
@@ -107,18 +136,39 @@ ButterworthLowpass::ButterworthLowpass(double cutoff_hz, double rate_hz, int ord
     }
 }
 
+namespace {
+// One step of a biquad cascade, transposed direct form II in double: stable at cutoffs far
+// below the rate.
+template <class Stages>
+inline float cascade_step(Stages& stages, float x) {
+    double v = x;
+    for (auto& s : stages) {
+        const double out = s.b0 * v + s.z1;
+        s.z1 = s.b1 * v - s.a1 * out + s.z2;
+        s.z2 = s.b2 * v - s.a2 * out;
+        v = out;
+    }
+    return static_cast<float>(v);
+}
+
+// The same with the stage count known at compile time and the states in a local array: the
+// compiler keeps them in registers instead of storing and reloading them every sample.
+template <std::size_t N, class Biquad>
+void run_cascade(std::vector<Biquad>& stages, float* x, std::size_t n) {
+    std::array<Biquad, N> local;
+    std::copy_n(stages.begin(), N, local.begin());
+    for (std::size_t i = 0; i < n; ++i) x[i] = cascade_step(local, x[i]);
+    std::copy_n(local.begin(), N, stages.begin());
+}
+}  // namespace
+
 void ButterworthLowpass::process(float* x, std::size_t n) {
     // Sample-outer loop: the stages' recursions are independent chains that the CPU overlaps.
-    // Transposed direct form II in double: stable at cutoffs far below the rate.
-    for (std::size_t i = 0; i < n; ++i) {
-        double v = x[i];
-        for (auto& s : stages_) {
-            const double out = s.b0 * v + s.z1;
-            s.z1 = s.b1 * v - s.a1 * out + s.z2;
-            s.z2 = s.b2 * v - s.a2 * out;
-            v = out;
-        }
-        x[i] = static_cast<float>(v);
+    switch (stages_.size()) {
+        case 2: return run_cascade<2>(stages_, x, n);
+        case 4: return run_cascade<4>(stages_, x, n);  // the default 8th order
+        default:
+            for (std::size_t i = 0; i < n; ++i) x[i] = cascade_step(stages_, x[i]);
     }
 }
 
@@ -252,16 +302,11 @@ AudioInfo decode_open(SNDFILE* opened, SF_INFO sfinfo, const std::string& path, 
                                               static_cast<sf_count_t>(params.block_frames));
         if (got <= 0) break;
         const auto n = static_cast<std::size_t>(got);
-        const float scale = 1.0f / static_cast<float>(ch);
-        for (std::size_t i = 0; i < n; ++i) {
-            float s = 0;
-            for (std::size_t c = 0; c < ch; ++c) s += interleaved[i * ch + c];
-            if (!std::isfinite(s))
-                throw DecodeError(path + ": sample " +
-                                  std::to_string(total + static_cast<sf_count_t>(i)) +
-                                  " is NaN or infinite");
-            mono[i] = s * scale;
-        }
+        mix_to_mono(interleaved.data(), n, ch, mono.data());
+        if (const auto bad = first_non_finite(mono.data(), n); bad < n)
+            throw DecodeError(path + ": sample " +
+                              std::to_string(total + static_cast<sf_count_t>(bad)) +
+                              " is NaN or infinite");
         resampler.push(mono.data(), n, sink);
         if (meter) meter->push(interleaved.data(), n, ch);
         total += got;

@@ -17,7 +17,10 @@ FrameSpectrum::FrameSpectrum(int frame_samples, int hop_samples, Gain gain)
     : ring_(static_cast<std::size_t>(frame_samples), 0.0f),
       window_(static_cast<std::size_t>(frame_samples)),
       hop_(static_cast<std::size_t>(hop_samples)),
-      pushed_(static_cast<std::size_t>(frame_samples / 2)),
+      // The stream starts with frame_samples / 2 zeros already in the ring, so frame 0
+      // completes after the other half and each later frame one hop after the last.
+      write_(static_cast<std::size_t>(frame_samples / 2) % static_cast<std::size_t>(frame_samples)),
+      until_frame_(static_cast<std::size_t>(frame_samples - frame_samples / 2)),
       bins_(static_cast<std::size_t>(frame_samples / 2 + 1)) {
     const int n = frame_samples;
     double sum = 0.0;
@@ -41,24 +44,13 @@ FrameSpectrum::~FrameSpectrum() {
     fftwf_free(out_);
 }
 
-bool FrameSpectrum::push(float sample) {
+void FrameSpectrum::transform() {
     const std::size_t fs = ring_.size();
-    ring_[pushed_ % fs] = sample;
-    ++pushed_;
-    // Frame k covers samples [k*hop - fs/2, k*hop + fs/2); it is complete once pushed_
-    // (counting the fs/2 leading zeros) reaches k*hop + fs.
-    if (pushed_ < fs || (pushed_ - fs) % hop_ != 0) return false;
-    const std::size_t start = pushed_ % fs;  // oldest sample in the ring
-    const std::size_t first = fs - start;    // samples from `start` to the ring's end
+    const std::size_t start = write_;      // oldest sample in the ring
+    const std::size_t first = fs - start;  // samples from `start` to the ring's end
     for (std::size_t i = 0; i < first; ++i) in_[i] = ring_[start + i] * window_[i];
     for (std::size_t i = first; i < fs; ++i) in_[i] = ring_[i - first] * window_[i];
     fftwf_execute(static_cast<fftwf_plan>(plan_));
-    return true;
-}
-
-float FrameSpectrum::power(std::size_t k) const {
-    const float re = out_[2 * k], im = out_[2 * k + 1];
-    return re * re + im * im;
 }
 
 }  // namespace choreoseg::audio

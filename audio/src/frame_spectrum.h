@@ -29,15 +29,30 @@ class FrameSpectrum {
     FrameSpectrum& operator=(const FrameSpectrum&) = delete;
 
     // Adds one sample; true when it completes a frame, whose spectrum power() then reads.
-    bool push(float sample);
-    std::size_t bins() const { return bins_; }              // frame_samples / 2 + 1
-    float power(std::size_t bin) const;                     // |X_bin|^2 of the last frame
+    // Inline and free of divisions: it runs for every sample of the song.
+    bool push(float sample) {
+        ring_[write_] = sample;
+        if (++write_ == ring_.size()) write_ = 0;
+        if (--until_frame_ != 0) return false;
+        until_frame_ = hop_;
+        transform();
+        return true;
+    }
+    std::size_t bins() const { return bins_; }  // frame_samples / 2 + 1
+    // |X_bin|^2 of the last frame.
+    float power(std::size_t bin) const {
+        const float re = out_[2 * bin], im = out_[2 * bin + 1];
+        return re * re + im * im;
+    }
 
   private:
+    void transform();  // windows the ring (oldest sample first) and runs the FFT
+
     std::vector<float> ring_;  // the last frame_samples samples
     std::vector<float> window_;
     std::size_t hop_ = 1;
-    std::size_t pushed_ = 0;  // counting the leading zeros
+    std::size_t write_ = 0;        // next ring slot, which holds the oldest sample
+    std::size_t until_frame_ = 0;  // samples still to push before the next frame completes
     std::size_t bins_ = 0;
     float* in_ = nullptr;
     float* out_ = nullptr;  // fftwf_complex[bins_], as interleaved floats

@@ -50,8 +50,27 @@ OnsetAnalyzer::OnsetAnalyzer(const OnsetParams& params)
             bin_chroma_[static_cast<std::size_t>(k)] = static_cast<int>(((pc % 12) + 12) % 12);
         }
     }
-    low_lo_bin_ = static_cast<int>(std::ceil(params_.low_band_lo_hz / bin_hz));
-    low_hi_bin_ = static_cast<int>(std::floor(params_.low_band_hi_hz / bin_hz));
+    const auto bins_u = static_cast<std::size_t>(bins);
+    const auto low_lo_bin = static_cast<long>(std::ceil(params_.low_band_lo_hz / bin_hz));
+    const auto low_hi_bin = static_cast<long>(std::floor(params_.low_band_hi_hz / bin_hz));
+    low_first_ = static_cast<std::size_t>(std::clamp(low_lo_bin, 0L, static_cast<long>(bins)));
+    low_end_ = std::max(low_first_, static_cast<std::size_t>(std::clamp(low_hi_bin + 1, 0L, static_cast<long>(bins))));
+    // The bins of band b are [band_first_[b], band_first_[b + 1]): bin_band_ never decreases.
+    std::size_t band_end = 0;
+    for (std::size_t k = 0; k < bins_u; ++k)
+        if (bin_band_[k] >= 0) band_end = k + 1;
+    band_first_.assign(kBands + 1, band_end);
+    for (int b = 0; b < kBands; ++b)
+        for (std::size_t k = 0; k < band_end; ++k)
+            if (bin_band_[k] >= b) {
+                band_first_[static_cast<std::size_t>(b)] = k;
+                break;
+            }
+    chroma_first_ = bins_u;
+    chroma_end_ = 0;
+    for (std::size_t k = 0; k < bins_u; ++k)
+        if (bin_chroma_[k] >= 0) chroma_first_ = std::min(chroma_first_, k), chroma_end_ = k + 1;
+    power_.resize(bins_u);
     out_.frame_rate_hz = static_cast<double>(params_.sample_rate_hz) / params_.hop_samples;
 }
 
@@ -71,17 +90,18 @@ OnsetFeatures OnsetAnalyzer::finish() {
 
 void OnsetAnalyzer::process_frame() {
     if (listener_) listener_(spectrum_);
+    // One pass per quantity: the elementwise ones vectorise, and every sum adds the same bins
+    // in the same order as a single loop would, so the features are the same to the bit.
     const std::size_t bins = spectrum_.bins();
+    for (std::size_t k = 0; k < bins; ++k) power_[k] = spectrum_.power(k);
     float energy = 0, low = 0;
+    for (std::size_t k = 0; k < bins; ++k) energy += power_[k];
+    for (std::size_t k = low_first_; k < low_end_; ++k) low += power_[k];
     std::array<float, 12> chroma{};
+    for (std::size_t k = chroma_first_; k < chroma_end_; ++k)
+        if (bin_chroma_[k] >= 0) chroma[static_cast<std::size_t>(bin_chroma_[k])] += power_[k];
     const auto g = static_cast<float>(params_.log_gain);
-    for (std::size_t k = 0; k < bins; ++k) {
-        const float p = spectrum_.power(k);
-        energy += p;
-        if (static_cast<int>(k) >= low_lo_bin_ && static_cast<int>(k) <= low_hi_bin_) low += p;
-        if (bin_chroma_[k] >= 0) chroma[static_cast<std::size_t>(bin_chroma_[k])] += p;
-        logmag_[k] = fast_log(1.0f + g * std::sqrt(p));
-    }
+    for (std::size_t k = 0; k < bins; ++k) logmag_[k] = fast_log(1.0f + g * std::sqrt(power_[k]));
     auto& prev = history_[history_pos_];
     // Max over neighbouring bins of the earlier frame (radius freq_max_filter_bins / 2).
     const int r = params_.freq_max_filter_bins / 2;
@@ -93,14 +113,19 @@ void OnsetAnalyzer::process_frame() {
         for (std::size_t j = a + 1; j <= b; ++j) m = std::max(m, prev[j]);
         maxf_[k] = m;
     }
+    // Each band is a run of consecutive bins; adding 0 for a fall leaves a positive sum as it was.
     std::array<float, kBands> flux{};
-    for (std::size_t k = 0; k < bins; ++k) {
-        const int b = bin_band_[k];
-        const float diff = logmag_[k] - maxf_[k];
-        if (b >= 0 && diff > 0) flux[static_cast<std::size_t>(b)] += diff;
+    for (int b = 0; b < kBands; ++b) {
+        float sum = 0;
+        for (std::size_t k = band_first_[static_cast<std::size_t>(b)];
+             k < band_first_[static_cast<std::size_t>(b) + 1]; ++k) {
+            const float diff = logmag_[k] - maxf_[k];
+            sum += diff > 0 ? diff : 0.0f;
+        }
+        flux[static_cast<std::size_t>(b)] = sum;
     }
     std::copy(logmag_.begin(), logmag_.end(), prev.begin());
-    history_pos_ = (history_pos_ + 1) % history_.size();
+    if (++history_pos_ == history_.size()) history_pos_ = 0;
     out_.band_flux.insert(out_.band_flux.end(), flux.begin(), flux.end());
     out_.low_energy.push_back(low);
     out_.frame_energy.push_back(energy);

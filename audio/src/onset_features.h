@@ -62,9 +62,11 @@ class OnsetAnalyzer {
     FrameSpectrum spectrum_;
     std::vector<std::vector<float>> history_;  // log magnitudes of the last flux_lag_frames frames
     std::size_t history_pos_ = 0;
-    std::vector<float> logmag_, maxf_;
+    std::vector<float> power_, logmag_, maxf_;
     std::vector<int> bin_band_, bin_chroma_;
-    int low_lo_bin_ = 0, low_hi_bin_ = 0;
+    std::vector<std::size_t> band_first_;  // kBands + 1 edges: band b is bins [first[b], first[b+1])
+    std::size_t low_first_ = 0, low_end_ = 0;        // the low band's bins [first, end)
+    std::size_t chroma_first_ = 0, chroma_end_ = 0;  // bins with a pitch class lie in [first, end)
     BassChromaAnalyzer bass_;
     std::function<void(const FrameSpectrum&)> listener_;
     OnsetFeatures out_;
