@@ -7,6 +7,10 @@
 #include <cstdint>
 #include <numbers>
 
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 namespace choreoseg::audio {
 
 namespace {
@@ -19,6 +23,16 @@ inline float fast_log(float x) {
     const float y = static_cast<float>(bits) * 1.1920928955078125e-7f;
     return (y - 124.22551499f - 1.498030302f * mant - 1.72587999f / (0.3520887068f + mant)) *
            0.69314718f;
+}
+
+// out[k] = sqrt(in[k]). SSE's sqrtps where the target has it: libm's sqrt keeps a loop scalar,
+// as it must set errno for a negative input (a power never is); the result is the same IEEE one.
+void sqrt_each(const float* in, float* out, std::size_t n) {
+    std::size_t k = 0;
+#if defined(__SSE2__)
+    for (; k + 4 <= n; k += 4) _mm_storeu_ps(out + k, _mm_sqrt_ps(_mm_loadu_ps(in + k)));
+#endif
+    for (; k < n; ++k) out[k] = std::sqrt(in[k]);
 }
 }  // namespace
 
@@ -101,17 +115,26 @@ void OnsetAnalyzer::process_frame() {
     for (std::size_t k = chroma_first_; k < chroma_end_; ++k)
         if (bin_chroma_[k] >= 0) chroma[static_cast<std::size_t>(bin_chroma_[k])] += power_[k];
     const auto g = static_cast<float>(params_.log_gain);
-    for (std::size_t k = 0; k < bins; ++k) logmag_[k] = fast_log(1.0f + g * std::sqrt(power_[k]));
+    sqrt_each(power_.data(), logmag_.data(), bins);
+    for (std::size_t k = 0; k < bins; ++k) logmag_[k] = fast_log(1.0f + g * logmag_[k]);
     auto& prev = history_[history_pos_];
     // Max over neighbouring bins of the earlier frame (radius freq_max_filter_bins / 2).
-    const int r = params_.freq_max_filter_bins / 2;
-    for (std::size_t k = 0; k < bins; ++k) {
-        const std::size_t a =
-            k >= static_cast<std::size_t>(r) ? k - static_cast<std::size_t>(r) : 0;
-        const std::size_t b = std::min(bins - 1, k + static_cast<std::size_t>(r));
+    const auto r = static_cast<std::size_t>(params_.freq_max_filter_bins / 2);
+    const auto window_max = [&](std::size_t k) {
+        const std::size_t a = k >= r ? k - r : 0;
+        const std::size_t b = std::min(bins - 1, k + r);
         float m = prev[a];
         for (std::size_t j = a + 1; j <= b; ++j) m = std::max(m, prev[j]);
-        maxf_[k] = m;
+        return m;
+    };
+    if (r == 1 && bins >= 3) {
+        // The default radius, unrolled so the inner bins vectorise; the same max, in the same order.
+        maxf_[0] = window_max(0);
+        for (std::size_t k = 1; k + 1 < bins; ++k)
+            maxf_[k] = std::max(std::max(prev[k - 1], prev[k]), prev[k + 1]);
+        maxf_[bins - 1] = window_max(bins - 1);
+    } else {
+        for (std::size_t k = 0; k < bins; ++k) maxf_[k] = window_max(k);
     }
     // Each band is a run of consecutive bins; adding 0 for a fall leaves a positive sum as it was.
     std::array<float, kBands> flux{};

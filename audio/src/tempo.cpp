@@ -2,12 +2,18 @@
 #include "tempo.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
 
 namespace choreoseg::audio {
+
+namespace {
+// Lags summed side by side in one pass (eight sums in flight hide the adder's latency).
+constexpr std::size_t kAcfLagsAtOnce = 8;
+}  // namespace
 
 std::vector<double> autocorrelation(const float* x, std::size_t n, std::size_t max_lag) {
     std::vector<double> acf(max_lag + 1, 0.0);
@@ -17,7 +23,24 @@ std::vector<double> autocorrelation(const float* x, std::size_t n, std::size_t m
     mean /= static_cast<double>(n);
     std::vector<double> y(n);
     for (std::size_t i = 0; i < n; ++i) y[i] = x[i] - mean;
-    for (std::size_t l = 0; l <= max_lag && l < n; ++l) {
+    const std::size_t last = std::min(max_lag, n - 1);
+    std::size_t l = 0;
+    // kAcfLagsAtOnce lags per pass over y: independent sums the CPU adds in parallel, where
+    // one lag at a time waits on each addition. Each lag still adds its products in the order
+    // i = 0, 1, ..., so every value is the same to the bit.
+    for (; l + kAcfLagsAtOnce - 1 <= last; l += kAcfLagsAtOnce) {
+        std::array<double, kAcfLagsAtOnce> s{};
+        const std::size_t common = n - (l + kAcfLagsAtOnce - 1);  // terms every lag of the pass has
+        for (std::size_t i = 0; i < common; ++i) {
+            const double a = y[i];
+            for (std::size_t j = 0; j < kAcfLagsAtOnce; ++j) s[j] += a * y[i + l + j];
+        }
+        for (std::size_t j = 0; j < kAcfLagsAtOnce; ++j) {
+            for (std::size_t i = common; i + l + j < n; ++i) s[j] += y[i] * y[i + l + j];
+            acf[l + j] = s[j] / static_cast<double>(n - l - j);
+        }
+    }
+    for (; l <= last; ++l) {
         double s = 0;
         for (std::size_t i = 0; i + l < n; ++i) s += y[i] * y[i + l];
         acf[l] = s / static_cast<double>(n - l);
@@ -252,16 +275,22 @@ std::vector<double> TempoEstimator::local_period(const std::vector<float>& novel
     const std::size_t W = emis.size(), G = grid.size();
     std::vector<double> score(G), next(G);
     std::vector<std::vector<std::size_t>> back(W, std::vector<std::size_t>(G, 0));
+    // The cost of each change j -> i depends on the grid alone: computed once, not per window.
+    std::vector<double> change_cost(G * G);
+    for (std::size_t i = 0; i < G; ++i)
+        for (std::size_t j = 0; j < G; ++j) {
+            const double pct = std::abs(std::log(grid[i] / grid[j])) * 100;
+            change_cost[i * G + j] = pct <= p_.local_smooth_pct ? p_.local_change_cost_per_pct * pct
+                                                                : p_.local_jump_cost;
+        }
     for (std::size_t i = 0; i < G; ++i) score[i] = emis[0][i];
     for (std::size_t w = 1; w < W; ++w) {
         for (std::size_t i = 0; i < G; ++i) {
             double best = -1e300;
             std::size_t arg = i;
+            const double* cost_to_i = &change_cost[i * G];
             for (std::size_t j = 0; j < G; ++j) {
-                const double pct = std::abs(std::log(grid[i] / grid[j])) * 100;
-                const double cost = pct <= p_.local_smooth_pct ? p_.local_change_cost_per_pct * pct
-                                                               : p_.local_jump_cost;
-                const double s = score[j] - cost;
+                const double s = score[j] - cost_to_i[j];
                 if (s > best) best = s, arg = j;
             }
             next[i] = best + emis[w][i];
