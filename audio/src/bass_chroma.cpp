@@ -2,10 +2,16 @@
 #include "bass_chroma.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
 namespace choreoseg::audio {
+
+namespace {
+// Decimated outputs computed side by side (eight sums in flight hide the adder's latency).
+constexpr std::size_t kFirOutputsAtOnce = 8;
+}  // namespace
 
 BassChromaAnalyzer::BassChromaAnalyzer(int input_rate_hz, const BassChromaParams& params)
     : params_(params), spectrum_(params.frame_samples, params.hop_samples) {
@@ -26,7 +32,7 @@ BassChromaAnalyzer::BassChromaAnalyzer(int input_rate_hz, const BassChromaParams
             sum += sinc * w;
         }
         for (float& t : taps_) t = static_cast<float>(t / sum);
-        history_.assign(2 * taps_.size(), 0.0f);
+        window_.assign(taps_.size() - 1, 0.0f);  // the filter starts on silence
     }
     const int n = params_.frame_samples;
     const int bins = n / 2 + 1;
@@ -46,18 +52,35 @@ void BassChromaAnalyzer::push(const float* samples, std::size_t n) {
         for (std::size_t i = 0; i < n; ++i) push_decimated(samples[i]);
         return;
     }
+    // window_ holds the m - 1 samples before this block, then the block: the FIR output at
+    // window_[e] reads window_[e - m + 1 .. e], oldest first.
     const std::size_t m = taps_.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        // Each sample is stored twice, m apart, so the newest m always lie contiguous.
-        history_[history_pos_] = history_[history_pos_ + m] = samples[i];
-        if (++history_pos_ == m) history_pos_ = 0;  // no division: this runs per input sample
-        if (++phase_ < factor_) continue;
-        phase_ = 0;
-        const float* x = history_.data() + history_pos_;  // oldest first
+    window_.insert(window_.end(), samples, samples + n);
+    std::size_t e = m - 1 + (factor_ - 1 - phase_);  // the first sample that completes a phase
+    const std::size_t ends = window_.size() > e ? (window_.size() - 1 - e) / factor_ + 1 : 0;
+    decimated_.resize(ends);
+    // kFirOutputsAtOnce outputs side by side: independent sums the CPU adds in parallel. Each
+    // adds its products in tap order, as one output at a time would, so every value is the
+    // same to the bit.
+    std::size_t j = 0;
+    for (; j + kFirOutputsAtOnce <= ends; j += kFirOutputsAtOnce) {
+        std::array<float, kFirOutputsAtOnce> acc{};
+        std::array<const float*, kFirOutputsAtOnce> x{};
+        for (std::size_t q = 0; q < kFirOutputsAtOnce; ++q)
+            x[q] = window_.data() + e + (j + q) * factor_ + 1 - m;
+        for (std::size_t k = 0; k < m; ++k)
+            for (std::size_t q = 0; q < kFirOutputsAtOnce; ++q) acc[q] += taps_[k] * x[q][k];
+        std::copy(acc.begin(), acc.end(), decimated_.begin() + static_cast<long>(j));
+    }
+    for (; j < ends; ++j) {
+        const float* x = window_.data() + e + j * factor_ + 1 - m;
         float acc = 0.0f;
         for (std::size_t k = 0; k < m; ++k) acc += taps_[k] * x[k];
-        push_decimated(acc);
+        decimated_[j] = acc;
     }
+    phase_ = (phase_ + n) % factor_;
+    window_.erase(window_.begin(), window_.end() - static_cast<long>(m - 1));
+    for (float v : decimated_) push_decimated(v);
 }
 
 void BassChromaAnalyzer::push_decimated(float v) {

@@ -48,9 +48,9 @@ class BassChromaAnalyzer {
     // Decimation: a polyphase-free FIR evaluated only at every factor_-th input sample.
     std::size_t factor_ = 1;
     std::vector<float> taps_;
-    std::vector<float> history_;  // the last taps_.size() input samples, twice (no wrap in the MAC)
-    std::size_t history_pos_ = 0;
-    std::size_t phase_ = 0;
+    std::vector<float> window_;     // the last taps_.size() - 1 input samples, then a new block
+    std::vector<float> decimated_;  // the block's FIR outputs
+    std::size_t phase_ = 0;         // input samples since the last output, mod factor_
     FrameSpectrum spectrum_;   // of the decimated samples
     std::vector<int> bin_pc_;  // pitch class per FFT bin, -1 outside [lo_hz, hi_hz]
     BassChroma out_;
