@@ -10,6 +10,10 @@
 #include <sndfile.h>
 #include <unistd.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cfloat>
@@ -137,17 +141,20 @@ ButterworthLowpass::ButterworthLowpass(double cutoff_hz, double rate_hz, int ord
 }
 
 namespace {
-// One step of a biquad cascade, transposed direct form II in double: stable at cutoffs far
-// below the rate.
+// One biquad step, transposed direct form II in double: stable at cutoffs far below the rate.
+template <class Biquad>
+inline double cascade_step_one(Biquad& s, double v) {
+    const double out = s.b0 * v + s.z1;
+    s.z1 = s.b1 * v - s.a1 * out + s.z2;
+    s.z2 = s.b2 * v - s.a2 * out;
+    return out;
+}
+
+// One sample through the whole cascade.
 template <class Stages>
 inline float cascade_step(Stages& stages, float x) {
     double v = x;
-    for (auto& s : stages) {
-        const double out = s.b0 * v + s.z1;
-        s.z1 = s.b1 * v - s.a1 * out + s.z2;
-        s.z2 = s.b2 * v - s.a2 * out;
-        v = out;
-    }
+    for (auto& s : stages) v = cascade_step_one(s, v);
     return static_cast<float>(v);
 }
 
@@ -160,13 +167,73 @@ void run_cascade(std::vector<Biquad>& stages, float* x, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) x[i] = cascade_step(local, x[i]);
     std::copy_n(local.begin(), N, stages.begin());
 }
+
+#if defined(__SSE2__)
+// The default four stages as two pairs, one SSE2 register of two doubles per pair, skewed:
+// in step t the pair (0, 1) filters samples t and t - 1, the pair (2, 3) samples t - 2 and
+// t - 3. Each lane does the scalar step's operations in its order (no fused multiply-add), and
+// every stage still sees its samples in order, so the output is the same to the bit at half
+// the instructions.
+template <class Biquad>
+void run_four_stages_paired(std::vector<Biquad>& stages, float* x, std::size_t n) {
+    if (n < 4) return run_cascade<4>(stages, x, n);
+    auto& s = stages;
+    double y0 = cascade_step_one(s[0], x[0]);  // the latest outputs of stages 0, 1 and 2
+    double y1 = cascade_step_one(s[1], y0);
+    y0 = cascade_step_one(s[0], x[1]);
+    double y2 = cascade_step_one(s[2], y1);
+    y1 = cascade_step_one(s[1], y0);
+    y0 = cascade_step_one(s[0], x[2]);
+    const auto pair = [&](double Biquad::*field, std::size_t first) {
+        return _mm_set_pd(s[first + 1].*field, s[first].*field);  // lane 0: the first stage
+    };
+    const __m128d pb0 = pair(&Biquad::b0, 0), pb1 = pair(&Biquad::b1, 0), pb2 = pair(&Biquad::b2, 0),
+                  pa1 = pair(&Biquad::a1, 0), pa2 = pair(&Biquad::a2, 0);
+    const __m128d qb0 = pair(&Biquad::b0, 2), qb1 = pair(&Biquad::b1, 2), qb2 = pair(&Biquad::b2, 2),
+                  qa1 = pair(&Biquad::a1, 2), qa2 = pair(&Biquad::a2, 2);
+    __m128d pz1 = pair(&Biquad::z1, 0), pz2 = pair(&Biquad::z2, 0);
+    __m128d qz1 = pair(&Biquad::z1, 2), qz2 = pair(&Biquad::z2, 2);
+    __m128d p_out = _mm_set_pd(y1, y0), q_out = _mm_set_pd(0.0, y2);
+    for (std::size_t t = 3; t < n; ++t) {
+        const __m128d pv = _mm_unpacklo_pd(_mm_set_sd(static_cast<double>(x[t])), p_out);
+        const __m128d qv = _mm_shuffle_pd(p_out, q_out, 0b01);  // (stage 1's, stage 2's)
+        p_out = _mm_add_pd(_mm_mul_pd(pb0, pv), pz1);
+        pz1 = _mm_add_pd(_mm_sub_pd(_mm_mul_pd(pb1, pv), _mm_mul_pd(pa1, p_out)), pz2);
+        pz2 = _mm_sub_pd(_mm_mul_pd(pb2, pv), _mm_mul_pd(pa2, p_out));
+        q_out = _mm_add_pd(_mm_mul_pd(qb0, qv), qz1);
+        qz1 = _mm_add_pd(_mm_sub_pd(_mm_mul_pd(qb1, qv), _mm_mul_pd(qa1, q_out)), qz2);
+        qz2 = _mm_sub_pd(_mm_mul_pd(qb2, qv), _mm_mul_pd(qa2, q_out));
+        x[t - 3] = static_cast<float>(_mm_cvtsd_f64(_mm_unpackhi_pd(q_out, q_out)));
+    }
+    const auto unpair = [&](double Biquad::*field, std::size_t first, __m128d v) {
+        s[first].*field = _mm_cvtsd_f64(v);
+        s[first + 1].*field = _mm_cvtsd_f64(_mm_unpackhi_pd(v, v));
+    };
+    unpair(&Biquad::z1, 0, pz1), unpair(&Biquad::z2, 0, pz2);
+    unpair(&Biquad::z1, 2, qz1), unpair(&Biquad::z2, 2, qz2);
+    y0 = _mm_cvtsd_f64(p_out);
+    y1 = _mm_cvtsd_f64(_mm_unpackhi_pd(p_out, p_out));
+    y2 = _mm_cvtsd_f64(q_out);
+    // Draining: the last three samples through the stages still behind.
+    x[n - 3] = static_cast<float>(cascade_step_one(s[3], y2));
+    y2 = cascade_step_one(s[2], y1);
+    y1 = cascade_step_one(s[1], y0);
+    x[n - 2] = static_cast<float>(cascade_step_one(s[3], y2));
+    y2 = cascade_step_one(s[2], y1);
+    x[n - 1] = static_cast<float>(cascade_step_one(s[3], y2));
+}
+#endif
 }  // namespace
 
 void ButterworthLowpass::process(float* x, std::size_t n) {
     // Sample-outer loop: the stages' recursions are independent chains that the CPU overlaps.
     switch (stages_.size()) {
         case 2: return run_cascade<2>(stages_, x, n);
+#if defined(__SSE2__)
+        case 4: return run_four_stages_paired(stages_, x, n);  // the default 8th order
+#else
         case 4: return run_cascade<4>(stages_, x, n);  // the default 8th order
+#endif
         default:
             for (std::size_t i = 0; i < n; ++i) x[i] = cascade_step(stages_, x[i]);
     }
