@@ -108,8 +108,7 @@ void OnsetAnalyzer::process_frame() {
     // in the same order as a single loop would, so the features are the same to the bit.
     const std::size_t bins = spectrum_.bins();
     for (std::size_t k = 0; k < bins; ++k) power_[k] = spectrum_.power(k);
-    float energy = 0, low = 0;
-    for (std::size_t k = 0; k < bins; ++k) energy += power_[k];
+    float low = 0;
     for (std::size_t k = low_first_; k < low_end_; ++k) low += power_[k];
     std::array<float, 12> chroma{};
     for (std::size_t k = chroma_first_; k < chroma_end_; ++k)
@@ -136,17 +135,22 @@ void OnsetAnalyzer::process_frame() {
     } else {
         for (std::size_t k = 0; k < bins; ++k) maxf_[k] = window_max(k);
     }
-    // Each band is a run of consecutive bins; adding 0 for a fall leaves a positive sum as it was.
+    // Each band is a run of consecutive bins; adding 0 for a fall leaves a positive sum as it
+    // was. The frame energy adds up in the same pass: two independent sums side by side.
+    float energy = 0;
+    for (std::size_t k = 0; k < band_first_.front(); ++k) energy += power_[k];
     std::array<float, kBands> flux{};
     for (int b = 0; b < kBands; ++b) {
         float sum = 0;
         for (std::size_t k = band_first_[static_cast<std::size_t>(b)];
              k < band_first_[static_cast<std::size_t>(b) + 1]; ++k) {
+            energy += power_[k];
             const float diff = logmag_[k] - maxf_[k];
             sum += diff > 0 ? diff : 0.0f;
         }
         flux[static_cast<std::size_t>(b)] = sum;
     }
+    for (std::size_t k = band_first_.back(); k < bins; ++k) energy += power_[k];
     std::copy(logmag_.begin(), logmag_.end(), prev.begin());
     if (++history_pos_ == history_.size()) history_pos_ = 0;
     out_.band_flux.insert(out_.band_flux.end(), flux.begin(), flux.end());
