@@ -45,6 +45,6 @@ while [ "$i" -lt "${ROUNDS:-10}" ]; do
 done
 awk '$1 == "choreoseg" { c = $2 + $3; cs += c; if ($4 > cm) cm = $4 }
      $1 == "aubiotrack" { a = $2 + $3; as += a; if ($4 > am) am = $4; n++
-                          printf "round %2d: choreoseg %.2f s, aubiotrack %.2f s CPU, ratio %.2f\n", n, c, a, a > 0 ? c / a : 0 }
+                          printf "round %2d: choreoseg %.2f s, aubiotrack %.2f s CPU, ratio %.2f\n", n, c, a, (a > 0 ? c / a : 0) }
      END { printf "mean CPU per run: choreoseg %.3f s, aubiotrack %.3f s, ratio of the means %.2f\n", cs / n, as / n, cs / as
            printf "peak RSS: choreoseg %.1f MB, aubiotrack %.1f MB\n", cm / 1024, am / 1024 }' "$tmp/cpu"
