@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "novelty.h"
 
@@ -33,23 +34,37 @@ std::vector<double> track_beats(const std::vector<float>& novelty,
     if (n == 0) return {};
     std::vector<double> score(n, 0.0);
     std::vector<long> back(n, -1);
+    // The penalty of each interval d for the period T, kept while T stays the same: a flat
+    // stretch of the local tempo path repeats T exactly, and `log` was most of this loop.
+    std::vector<double> penalty;  // penalty[d - first_d]
+    double penalty_T = std::numeric_limits<double>::quiet_NaN();
+    long first_d = 1, shortest = 0, longest = 0;
     for (std::size_t t = 0; t < n; ++t) {
         const double T = period[t];
-        // Whole-frame intervals inside [min, max] x T (a narrow window keeps at least the
-        // frames either side of T), so a held tempo's beats cannot round their way off it.
-        auto shortest = static_cast<long>(std::ceil(p.min_interval_ratio * T - 1e-9));
-        auto longest = static_cast<long>(std::floor(p.max_interval_ratio * T + 1e-9));
-        if (shortest > longest) {
-            shortest = static_cast<long>(std::floor(T));
-            longest = static_cast<long>(std::ceil(T));
+        if (!(T == penalty_T)) {
+            // Whole-frame intervals inside [min, max] x T (a narrow window keeps at least the
+            // frames either side of T), so a held tempo's beats cannot round their way off it.
+            shortest = static_cast<long>(std::ceil(p.min_interval_ratio * T - 1e-9));
+            longest = static_cast<long>(std::floor(p.max_interval_ratio * T + 1e-9));
+            if (shortest > longest) {
+                shortest = static_cast<long>(std::floor(T));
+                longest = static_cast<long>(std::ceil(T));
+            }
+            first_d = std::max(1L, shortest);
+            penalty.clear();
+            for (long d = first_d; d <= longest; ++d) {
+                const double r = std::log(static_cast<double>(d) / T);
+                penalty.push_back(p.tightness * r * r);
+            }
+            penalty_T = T;
         }
         const long a = static_cast<long>(t) - longest;
-        const long b = static_cast<long>(t) - std::max(1L, shortest);
+        const long b = static_cast<long>(t) - first_d;
         double best = 0;  // starting a new chain here costs nothing: beats may begin anywhere
         long arg = -1;
         for (long q = std::max(0L, a); q <= b; ++q) {
-            const double r = std::log(static_cast<double>(static_cast<long>(t) - q) / T);
-            const double s = score[static_cast<std::size_t>(q)] - p.tightness * r * r;
+            const double s = score[static_cast<std::size_t>(q)] -
+                             penalty[static_cast<std::size_t>(static_cast<long>(t) - q - first_d)];
             if (s > best) best = s, arg = q;
         }
         score[t] = novelty[t] + best;
