@@ -187,10 +187,12 @@ void run_four_stages_paired(std::vector<Biquad>& stages, float* x, std::size_t n
     const auto pair = [&](double Biquad::*field, std::size_t first) {
         return _mm_set_pd(s[first + 1].*field, s[first].*field);  // lane 0: the first stage
     };
-    const __m128d pb0 = pair(&Biquad::b0, 0), pb1 = pair(&Biquad::b1, 0), pb2 = pair(&Biquad::b2, 0),
-                  pa1 = pair(&Biquad::a1, 0), pa2 = pair(&Biquad::a2, 0);
-    const __m128d qb0 = pair(&Biquad::b0, 2), qb1 = pair(&Biquad::b1, 2), qb2 = pair(&Biquad::b2, 2),
-                  qa1 = pair(&Biquad::a1, 2), qa2 = pair(&Biquad::a2, 2);
+    const __m128d pb0 = pair(&Biquad::b0, 0), pb1 = pair(&Biquad::b1, 0),
+                  pb2 = pair(&Biquad::b2, 0), pa1 = pair(&Biquad::a1, 0),
+                  pa2 = pair(&Biquad::a2, 0);
+    const __m128d qb0 = pair(&Biquad::b0, 2), qb1 = pair(&Biquad::b1, 2),
+                  qb2 = pair(&Biquad::b2, 2), qa1 = pair(&Biquad::a1, 2),
+                  qa2 = pair(&Biquad::a2, 2);
     __m128d pz1 = pair(&Biquad::z1, 0), pz2 = pair(&Biquad::z2, 0);
     __m128d qz1 = pair(&Biquad::z1, 2), qz2 = pair(&Biquad::z2, 2);
     __m128d p_out = _mm_set_pd(y1, y0), q_out = _mm_set_pd(0.0, y2);
@@ -228,11 +230,14 @@ void run_four_stages_paired(std::vector<Biquad>& stages, float* x, std::size_t n
 void ButterworthLowpass::process(float* x, std::size_t n) {
     // Sample-outer loop: the stages' recursions are independent chains that the CPU overlaps.
     switch (stages_.size()) {
-        case 2: return run_cascade<2>(stages_, x, n);
+        case 2:
+            return run_cascade<2>(stages_, x, n);
 #if defined(__SSE2__)
-        case 4: return run_four_stages_paired(stages_, x, n);  // the default 8th order
+        case 4:
+            return run_four_stages_paired(stages_, x, n);  // the default 8th order
 #else
-        case 4: return run_cascade<4>(stages_, x, n);  // the default 8th order
+        case 4:
+            return run_cascade<4>(stages_, x, n);  // the default 8th order
 #endif
         default:
             for (std::size_t i = 0; i < n; ++i) x[i] = cascade_step(stages_, x[i]);

@@ -68,7 +68,9 @@ OnsetAnalyzer::OnsetAnalyzer(const OnsetParams& params)
     const auto low_lo_bin = static_cast<long>(std::ceil(params_.low_band_lo_hz / bin_hz));
     const auto low_hi_bin = static_cast<long>(std::floor(params_.low_band_hi_hz / bin_hz));
     low_first_ = static_cast<std::size_t>(std::clamp(low_lo_bin, 0L, static_cast<long>(bins)));
-    low_end_ = std::max(low_first_, static_cast<std::size_t>(std::clamp(low_hi_bin + 1, 0L, static_cast<long>(bins))));
+    low_end_ =
+        std::max(low_first_,
+                 static_cast<std::size_t>(std::clamp(low_hi_bin + 1, 0L, static_cast<long>(bins))));
     // The bins of band b are [band_first_[b], band_first_[b + 1]): bin_band_ never decreases.
     std::size_t band_end = 0;
     for (std::size_t k = 0; k < bins_u; ++k)
@@ -127,7 +129,7 @@ void OnsetAnalyzer::process_frame() {
         return m;
     };
     if (r == 1 && bins >= 3) {
-        // The default radius, unrolled so the inner bins vectorise; the same max, in the same order.
+        // The default radius, unrolled so the inner bins vectorise: the same max, same order.
         maxf_[0] = window_max(0);
         for (std::size_t k = 1; k + 1 < bins; ++k)
             maxf_[k] = std::max(std::max(prev[k - 1], prev[k]), prev[k + 1]);

@@ -64,7 +64,8 @@ class OnsetAnalyzer {
     std::size_t history_pos_ = 0;
     std::vector<float> power_, logmag_, maxf_;
     std::vector<int> bin_band_, bin_chroma_;
-    std::vector<std::size_t> band_first_;  // kBands + 1 edges: band b is bins [first[b], first[b+1])
+    // kBands + 1 edges: band b is the bins [band_first_[b], band_first_[b + 1]).
+    std::vector<std::size_t> band_first_;
     std::size_t low_first_ = 0, low_end_ = 0;        // the low band's bins [first, end)
     std::size_t chroma_first_ = 0, chroma_end_ = 0;  // bins with a pitch class lie in [first, end)
     BassChromaAnalyzer bass_;

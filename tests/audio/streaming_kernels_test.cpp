@@ -32,7 +32,9 @@ std::vector<float> kernel_noise(std::size_t n, unsigned seed) {
 std::vector<float> kernel_music(double seconds) {
     auto x = kernel_noise(static_cast<std::size_t>(seconds * kKernelRateHz), 7);
     for (std::size_t i = 0; i < x.size(); ++i)
-        x[i] = 0.1f * x[i] + static_cast<float>(0.6 * std::sin(2 * std::numbers::pi * 110.0 * static_cast<double>(i) / kKernelRateHz));
+        x[i] = 0.1f * x[i] +
+               static_cast<float>(0.6 * std::sin(2 * std::numbers::pi * 110.0 *
+                                                 static_cast<double>(i) / kKernelRateHz));
     return x;
 }
 
@@ -49,7 +51,8 @@ void push_in_blocks(const std::vector<float>& x, const std::vector<std::size_t>&
 
 // The textbook cascade: RBJ low-pass biquads at the Butterworth qualities, transposed
 // direct form II in double, one sample through all stages at a time.
-std::vector<float> reference_butterworth(std::vector<float> x, double cutoff_hz, double rate_hz, int order) {
+std::vector<float> reference_butterworth(std::vector<float> x, double cutoff_hz, double rate_hz,
+                                         int order) {
     struct Stage {
         double b0, b1, b2, a1, a2, z1 = 0, z2 = 0;
     };
@@ -58,7 +61,8 @@ std::vector<float> reference_butterworth(std::vector<float> x, double cutoff_hz,
     for (int k = 0; k < order / 2; ++k) {
         const double q = 1.0 / (2.0 * std::sin((2 * k + 1) * std::numbers::pi / (2.0 * order)));
         const double alpha = std::sin(w0) / (2 * q), a0 = 1 + alpha, c = std::cos(w0);
-        stages.push_back({(1 - c) / 2 / a0, (1 - c) / a0, (1 - c) / 2 / a0, -2 * c / a0, (1 - alpha) / a0});
+        stages.push_back(
+            {(1 - c) / 2 / a0, (1 - c) / a0, (1 - c) / 2 / a0, -2 * c / a0, (1 - alpha) / a0});
     }
     for (auto& v : x) {
         double s = v;
@@ -175,7 +179,8 @@ TEST(OnsetFrameFeatures, SameFeaturesInAnyBlockSize) {
     whole.push(x.data(), x.size());
     const auto want = whole.finish();
     ASSERT_GT(want.frames(), 250u);
-    for (const std::vector<std::size_t>& blocks : {std::vector<std::size_t>{1}, {159, 161}, {8192}}) {
+    for (const std::vector<std::size_t>& blocks :
+         {std::vector<std::size_t>{1}, {159, 161}, {8192}}) {
         OnsetAnalyzer a;
         push_in_blocks(x, blocks, [&](const float* s, std::size_t n) { a.push(s, n); });
         const auto got = a.finish();
