@@ -152,19 +152,19 @@ inline double cascade_step_one(Biquad& s, double v) {
 
 // One sample through the whole cascade.
 template <class Stages>
-inline float cascade_step(Stages& stages, float x) {
+inline double cascade_step(Stages& stages, float x) {
     double v = x;
     for (auto& s : stages) v = cascade_step_one(s, v);
-    return static_cast<float>(v);
+    return v;
 }
 
 // The same with the stage count known at compile time and the states in a local array: the
 // compiler keeps them in registers instead of storing and reloading them every sample.
 template <std::size_t N, class Biquad>
-void run_cascade(std::vector<Biquad>& stages, float* x, std::size_t n) {
+void run_cascade(std::vector<Biquad>& stages, const float* x, double* y, std::size_t n) {
     std::array<Biquad, N> local;
     std::copy_n(stages.begin(), N, local.begin());
-    for (std::size_t i = 0; i < n; ++i) x[i] = cascade_step(local, x[i]);
+    for (std::size_t i = 0; i < n; ++i) y[i] = cascade_step(local, x[i]);
     std::copy_n(local.begin(), N, stages.begin());
 }
 
@@ -175,8 +175,8 @@ void run_cascade(std::vector<Biquad>& stages, float* x, std::size_t n) {
 // every stage still sees its samples in order, so the output is the same to the bit at half
 // the instructions.
 template <class Biquad>
-void run_four_stages_paired(std::vector<Biquad>& stages, float* x, std::size_t n) {
-    if (n < 4) return run_cascade<4>(stages, x, n);
+void run_four_stages_paired(std::vector<Biquad>& stages, const float* x, double* y, std::size_t n) {
+    if (n < 4) return run_cascade<4>(stages, x, y, n);
     auto& s = stages;
     double y0 = cascade_step_one(s[0], x[0]);  // the latest outputs of stages 0, 1 and 2
     double y1 = cascade_step_one(s[1], y0);
@@ -205,7 +205,7 @@ void run_four_stages_paired(std::vector<Biquad>& stages, float* x, std::size_t n
         q_out = _mm_add_pd(_mm_mul_pd(qb0, qv), qz1);
         qz1 = _mm_add_pd(_mm_sub_pd(_mm_mul_pd(qb1, qv), _mm_mul_pd(qa1, q_out)), qz2);
         qz2 = _mm_sub_pd(_mm_mul_pd(qb2, qv), _mm_mul_pd(qa2, q_out));
-        x[t - 3] = static_cast<float>(_mm_cvtsd_f64(_mm_unpackhi_pd(q_out, q_out)));
+        y[t - 3] = _mm_cvtsd_f64(_mm_unpackhi_pd(q_out, q_out));
     }
     const auto unpair = [&](double Biquad::*field, std::size_t first, __m128d v) {
         s[first].*field = _mm_cvtsd_f64(v);
@@ -217,31 +217,68 @@ void run_four_stages_paired(std::vector<Biquad>& stages, float* x, std::size_t n
     y1 = _mm_cvtsd_f64(_mm_unpackhi_pd(p_out, p_out));
     y2 = _mm_cvtsd_f64(q_out);
     // Draining: the last three samples through the stages still behind.
-    x[n - 3] = static_cast<float>(cascade_step_one(s[3], y2));
+    y[n - 3] = cascade_step_one(s[3], y2);
     y2 = cascade_step_one(s[2], y1);
     y1 = cascade_step_one(s[1], y0);
-    x[n - 2] = static_cast<float>(cascade_step_one(s[3], y2));
+    y[n - 2] = cascade_step_one(s[3], y2);
     y2 = cascade_step_one(s[2], y1);
-    x[n - 1] = static_cast<float>(cascade_step_one(s[3], y2));
+    y[n - 1] = cascade_step_one(s[3], y2);
 }
 #endif
 }  // namespace
 
-void ButterworthLowpass::process(float* x, std::size_t n) {
-    // Sample-outer loop: the stages' recursions are independent chains that the CPU overlaps.
-    switch (stages_.size()) {
-        case 2:
-            return run_cascade<2>(stages_, x, n);
+namespace {
 #if defined(__SSE2__)
-        case 4:
-            return run_four_stages_paired(stages_, x, n);  // the default 8th order
-#else
-        case 4:
-            return run_cascade<4>(stages_, x, n);  // the default 8th order
-#endif
-        default:
-            for (std::size_t i = 0; i < n; ++i) x[i] = cascade_step(stages_, x[i]);
+// Subnormal doubles flushed to zero while the filter runs (this thread's SSE control word,
+// restored after). In digital silence the filter's states decay into the subnormal range,
+// where every operation costs ~100 cycles: a song with silent gaps took three times as long.
+// A subnormal double (< 2.2e-308) is 0 as a float anyway, and it is too small to change a
+// sum with anything a float input brings, so once the doubles are converted to floats
+// (after the control word is restored: it would flush subnormal floats too) every output
+// sample has the same value.
+class FlushSubnormals {
+  public:
+    FlushSubnormals() : saved_(_mm_getcsr()) {
+        _mm_setcsr(saved_ | kFlushToZero | kDenormalsAreZero);
     }
+    ~FlushSubnormals() { _mm_setcsr(saved_); }
+    FlushSubnormals(const FlushSubnormals&) = delete;
+    FlushSubnormals& operator=(const FlushSubnormals&) = delete;
+
+  private:
+    static constexpr unsigned kFlushToZero = 0x8000;       // MXCSR.FTZ: subnormal results -> 0
+    static constexpr unsigned kDenormalsAreZero = 0x0040;  // MXCSR.DAZ: subnormal inputs -> 0
+    unsigned saved_;
+};
+#else
+struct FlushSubnormals {};  // elsewhere the filter runs as it is
+#endif
+}  // namespace
+
+void ButterworthLowpass::process(float* x, std::size_t n) {
+    filtered_.resize(n);
+    double* y = filtered_.data();
+    {
+        const FlushSubnormals flush;
+        // Sample-outer loop: the stages' recursions are independent chains the CPU overlaps.
+        switch (stages_.size()) {
+            case 2:
+                run_cascade<2>(stages_, x, y, n);
+                break;
+#if defined(__SSE2__)
+            case 4:  // the default 8th order
+                run_four_stages_paired(stages_, x, y, n);
+                break;
+#else
+            case 4:         // the default 8th order
+                run_cascade<4>(stages_, x, y, n);
+                break;
+#endif
+            default:
+                for (std::size_t i = 0; i < n; ++i) y[i] = cascade_step(stages_, x[i]);
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) x[i] = static_cast<float>(y[i]);
 }
 
 StreamResampler::StreamResampler(int from_rate_hz, int to_rate_hz, const ResampleParams& p) {

@@ -35,6 +35,7 @@ class ButterworthLowpass {
         double b0, b1, b2, a1, a2, z1 = 0, z2 = 0;
     };
     std::vector<Biquad> stages_;
+    std::vector<double> filtered_;  // a block's output before its conversion to float
 };
 
 struct ResampleParams {

@@ -138,6 +138,21 @@ TEST(AntiAliasLowpass, EqualsTheTextbookCascadeInAnyBlockSize) {
     }
 }
 
+TEST(AntiAliasLowpass, DigitalSilenceAfterSoundGivesTheTextbookValues) {
+    // After a burst, the states decay through the subnormal doubles, which the filter flushes
+    // to zero for speed: the float output must not change (value for value).
+    auto x = kernel_noise(4000, 2);
+    x.resize(4000 + 3 * 44100, 0.0f);
+    const auto want = reference_butterworth(x, 7200.0, 44100.0, 8);
+    ButterworthLowpass lp(7200.0, 44100.0, 8);
+    auto got = x;
+    lp.process(got.data(), got.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < got.size(); ++i) differing += !(got[i] == want[i]);
+    EXPECT_EQ(differing, 0u);
+    EXPECT_EQ(got.back(), 0.0f) << "silence ends as silence";
+}
+
 TEST(Autocorrelation, EqualsThePlainSumToTheBitForEveryLag) {
     for (std::size_t n : {2u, 7u, 9u, 17u, 300u, 1001u}) {
         const auto x = kernel_noise(n, static_cast<unsigned>(n));
