@@ -10,7 +10,13 @@
 #include <sndfile.h>
 #include <unistd.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
+#include <array>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -84,6 +90,33 @@ void keep_muted_only_for_mpeg(std::optional<StderrMute>& mute, const SF_INFO& sf
     if ((sfinfo.format & SF_FORMAT_TYPEMASK) != SF_FORMAT_MPEG) mute.reset();
 }
 
+// The mean of the channels. It is NaN or infinite exactly when the channels' sum is (the
+// scale, 1/channels, is at most 1), so the finiteness check may look at the mean.
+void mix_to_mono(const float* interleaved, std::size_t n, std::size_t ch, float* mono) {
+    const float scale = 1.0f / static_cast<float>(ch);
+    if (ch == 2) {  // the common case, as a loop the compiler vectorises
+        for (std::size_t i = 0; i < n; ++i)
+            mono[i] = (0.0f + interleaved[2 * i] + interleaved[2 * i + 1]) * scale;
+        return;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        float s = 0;
+        for (std::size_t c = 0; c < ch; ++c) s += interleaved[i * ch + c];
+        mono[i] = s * scale;
+    }
+}
+
+// Index of the first NaN or infinite sample, n when there is none. A branch-free scan first:
+// the check runs over every sample of every file.
+std::size_t first_non_finite(const float* x, std::size_t n) {
+    bool all_finite = true;
+    for (std::size_t i = 0; i < n; ++i) all_finite &= std::abs(x[i]) <= FLT_MAX;
+    if (all_finite) return n;
+    for (std::size_t i = 0; i < n; ++i)
+        if (!std::isfinite(x[i])) return i;
+    return n;
+}
+
 struct SndfileCloser {
     void operator()(SNDFILE* f) const { sf_close(f); }
 };
@@ -107,19 +140,145 @@ ButterworthLowpass::ButterworthLowpass(double cutoff_hz, double rate_hz, int ord
     }
 }
 
-void ButterworthLowpass::process(float* x, std::size_t n) {
-    // Sample-outer loop: the stages' recursions are independent chains that the CPU overlaps.
-    // Transposed direct form II in double: stable at cutoffs far below the rate.
-    for (std::size_t i = 0; i < n; ++i) {
-        double v = x[i];
-        for (auto& s : stages_) {
-            const double out = s.b0 * v + s.z1;
-            s.z1 = s.b1 * v - s.a1 * out + s.z2;
-            s.z2 = s.b2 * v - s.a2 * out;
-            v = out;
-        }
-        x[i] = static_cast<float>(v);
+namespace {
+// One biquad step, transposed direct form II in double: stable at cutoffs far below the rate.
+template <class Biquad>
+inline double cascade_step_one(Biquad& s, double v) {
+    const double out = s.b0 * v + s.z1;
+    s.z1 = s.b1 * v - s.a1 * out + s.z2;
+    s.z2 = s.b2 * v - s.a2 * out;
+    return out;
+}
+
+// One sample through the whole cascade.
+template <class Stages>
+inline double cascade_step(Stages& stages, float x) {
+    double v = x;
+    for (auto& s : stages) v = cascade_step_one(s, v);
+    return v;
+}
+
+// The same with the stage count known at compile time and the states in a local array: the
+// compiler keeps them in registers instead of storing and reloading them every sample.
+template <std::size_t N, class Biquad>
+void run_cascade(std::vector<Biquad>& stages, const float* x, double* y, std::size_t n) {
+    std::array<Biquad, N> local;
+    std::copy_n(stages.begin(), N, local.begin());
+    for (std::size_t i = 0; i < n; ++i) y[i] = cascade_step(local, x[i]);
+    std::copy_n(local.begin(), N, stages.begin());
+}
+
+#if defined(__SSE2__)
+// The default four stages as two pairs, one SSE2 register of two doubles per pair, skewed:
+// in step t the pair (0, 1) filters samples t and t - 1, the pair (2, 3) samples t - 2 and
+// t - 3. Each lane does the scalar step's operations in its order (no fused multiply-add), and
+// every stage still sees its samples in order, so the output is the same to the bit at half
+// the instructions.
+template <class Biquad>
+void run_four_stages_paired(std::vector<Biquad>& stages, const float* x, double* y, std::size_t n) {
+    if (n < 4) return run_cascade<4>(stages, x, y, n);
+    auto& s = stages;
+    double y0 = cascade_step_one(s[0], x[0]);  // the latest outputs of stages 0, 1 and 2
+    double y1 = cascade_step_one(s[1], y0);
+    y0 = cascade_step_one(s[0], x[1]);
+    double y2 = cascade_step_one(s[2], y1);
+    y1 = cascade_step_one(s[1], y0);
+    y0 = cascade_step_one(s[0], x[2]);
+    const auto pair = [&](double Biquad::*field, std::size_t first) {
+        return _mm_set_pd(s[first + 1].*field, s[first].*field);  // lane 0: the first stage
+    };
+    const __m128d pb0 = pair(&Biquad::b0, 0), pb1 = pair(&Biquad::b1, 0),
+                  pb2 = pair(&Biquad::b2, 0), pa1 = pair(&Biquad::a1, 0),
+                  pa2 = pair(&Biquad::a2, 0);
+    const __m128d qb0 = pair(&Biquad::b0, 2), qb1 = pair(&Biquad::b1, 2),
+                  qb2 = pair(&Biquad::b2, 2), qa1 = pair(&Biquad::a1, 2),
+                  qa2 = pair(&Biquad::a2, 2);
+    __m128d pz1 = pair(&Biquad::z1, 0), pz2 = pair(&Biquad::z2, 0);
+    __m128d qz1 = pair(&Biquad::z1, 2), qz2 = pair(&Biquad::z2, 2);
+    __m128d p_out = _mm_set_pd(y1, y0), q_out = _mm_set_pd(0.0, y2);
+    for (std::size_t t = 3; t < n; ++t) {
+        const __m128d pv = _mm_unpacklo_pd(_mm_set_sd(static_cast<double>(x[t])), p_out);
+        const __m128d qv = _mm_shuffle_pd(p_out, q_out, 0b01);  // (stage 1's, stage 2's)
+        p_out = _mm_add_pd(_mm_mul_pd(pb0, pv), pz1);
+        pz1 = _mm_add_pd(_mm_sub_pd(_mm_mul_pd(pb1, pv), _mm_mul_pd(pa1, p_out)), pz2);
+        pz2 = _mm_sub_pd(_mm_mul_pd(pb2, pv), _mm_mul_pd(pa2, p_out));
+        q_out = _mm_add_pd(_mm_mul_pd(qb0, qv), qz1);
+        qz1 = _mm_add_pd(_mm_sub_pd(_mm_mul_pd(qb1, qv), _mm_mul_pd(qa1, q_out)), qz2);
+        qz2 = _mm_sub_pd(_mm_mul_pd(qb2, qv), _mm_mul_pd(qa2, q_out));
+        y[t - 3] = _mm_cvtsd_f64(_mm_unpackhi_pd(q_out, q_out));
     }
+    const auto unpair = [&](double Biquad::*field, std::size_t first, __m128d v) {
+        s[first].*field = _mm_cvtsd_f64(v);
+        s[first + 1].*field = _mm_cvtsd_f64(_mm_unpackhi_pd(v, v));
+    };
+    unpair(&Biquad::z1, 0, pz1), unpair(&Biquad::z2, 0, pz2);
+    unpair(&Biquad::z1, 2, qz1), unpair(&Biquad::z2, 2, qz2);
+    y0 = _mm_cvtsd_f64(p_out);
+    y1 = _mm_cvtsd_f64(_mm_unpackhi_pd(p_out, p_out));
+    y2 = _mm_cvtsd_f64(q_out);
+    // Draining: the last three samples through the stages still behind.
+    y[n - 3] = cascade_step_one(s[3], y2);
+    y2 = cascade_step_one(s[2], y1);
+    y1 = cascade_step_one(s[1], y0);
+    y[n - 2] = cascade_step_one(s[3], y2);
+    y2 = cascade_step_one(s[2], y1);
+    y[n - 1] = cascade_step_one(s[3], y2);
+}
+#endif
+}  // namespace
+
+namespace {
+#if defined(__SSE2__)
+// Subnormal doubles flushed to zero while the filter runs (this thread's SSE control word,
+// restored after). In digital silence the filter's states decay into the subnormal range,
+// where every operation costs ~100 cycles: a song with silent gaps took three times as long.
+// A subnormal double (< 2.2e-308) is 0 as a float anyway, and it is too small to change a
+// sum with anything a float input brings, so once the doubles are converted to floats
+// (after the control word is restored: it would flush subnormal floats too) every output
+// sample has the same value.
+class FlushSubnormals {
+  public:
+    FlushSubnormals() : saved_(_mm_getcsr()) {
+        _mm_setcsr(saved_ | kFlushToZero | kDenormalsAreZero);
+    }
+    ~FlushSubnormals() { _mm_setcsr(saved_); }
+    FlushSubnormals(const FlushSubnormals&) = delete;
+    FlushSubnormals& operator=(const FlushSubnormals&) = delete;
+
+  private:
+    static constexpr unsigned kFlushToZero = 0x8000;       // MXCSR.FTZ: subnormal results -> 0
+    static constexpr unsigned kDenormalsAreZero = 0x0040;  // MXCSR.DAZ: subnormal inputs -> 0
+    unsigned saved_;
+};
+#else
+struct FlushSubnormals {};  // elsewhere the filter runs as it is
+#endif
+}  // namespace
+
+void ButterworthLowpass::process(float* x, std::size_t n) {
+    filtered_.resize(n);
+    double* y = filtered_.data();
+    {
+        const FlushSubnormals flush;
+        // Sample-outer loop: the stages' recursions are independent chains the CPU overlaps.
+        switch (stages_.size()) {
+            case 2:
+                run_cascade<2>(stages_, x, y, n);
+                break;
+#if defined(__SSE2__)
+            case 4:  // the default 8th order
+                run_four_stages_paired(stages_, x, y, n);
+                break;
+#else
+            case 4:         // the default 8th order
+                run_cascade<4>(stages_, x, y, n);
+                break;
+#endif
+            default:
+                for (std::size_t i = 0; i < n; ++i) y[i] = cascade_step(stages_, x[i]);
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) x[i] = static_cast<float>(y[i]);
 }
 
 StreamResampler::StreamResampler(int from_rate_hz, int to_rate_hz, const ResampleParams& p) {
@@ -252,16 +411,11 @@ AudioInfo decode_open(SNDFILE* opened, SF_INFO sfinfo, const std::string& path, 
                                               static_cast<sf_count_t>(params.block_frames));
         if (got <= 0) break;
         const auto n = static_cast<std::size_t>(got);
-        const float scale = 1.0f / static_cast<float>(ch);
-        for (std::size_t i = 0; i < n; ++i) {
-            float s = 0;
-            for (std::size_t c = 0; c < ch; ++c) s += interleaved[i * ch + c];
-            if (!std::isfinite(s))
-                throw DecodeError(path + ": sample " +
-                                  std::to_string(total + static_cast<sf_count_t>(i)) +
-                                  " is NaN or infinite");
-            mono[i] = s * scale;
-        }
+        mix_to_mono(interleaved.data(), n, ch, mono.data());
+        if (const auto bad = first_non_finite(mono.data(), n); bad < n)
+            throw DecodeError(path + ": sample " +
+                              std::to_string(total + static_cast<sf_count_t>(bad)) +
+                              " is NaN or infinite");
         resampler.push(mono.data(), n, sink);
         if (meter) meter->push(interleaved.data(), n, ch);
         total += got;
