@@ -84,6 +84,18 @@ TEST(SegmentConfidence, ABoundaryModelFileReplacesTheShippedWeights) {
     std::ofstream(path) << m.dump();
     const auto j = segment(d, {"--boundary-model", path.string()});
     EXPECT_EQ(j["parameters"]["boundary_model"].get<std::string>(), "eight-counts-only");
+    EXPECT_EQ(j["parameters"]["boundary_decoder"], "left_to_right");
+    // The same weights decoded over the whole take (a prior of weight 0 changes no boundary).
+    json whole = m;
+    whole["decoder"] = "whole_take";
+    whole["length_prior_weight"] = 0.0;
+    const json rows = json::array({json::array({0, 0, 0, 0, 0, 0, 0, 0, 0}), json::array({0, 0, 0, 0, 0, 0, 0, 0, 0}),
+                                   json::array({0, 0, 0, 0, 0, 0, 0, 0, 0}), json::array({0, 0, 0, 0, 0, 0, 0, 0, 0})});
+    whole["length_log_prior"] = {{"4", rows}, {"3", rows}};
+    std::ofstream(d / "whole.json") << whole.dump();
+    const auto w = segment(d, {"--boundary-model", (d / "whole.json").string()});
+    EXPECT_EQ(w["parameters"]["boundary_decoder"], "whole_take");
+    EXPECT_EQ(w["boundaries"].size(), j["boundaries"].size());
     const auto b8 = segment(d, {"--method", "beats8"});
     ASSERT_EQ(j["boundaries"].size(), b8["boundaries"].size());
     for (std::size_t i = 0; i < j["boundaries"].size(); ++i)

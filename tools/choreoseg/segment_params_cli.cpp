@@ -89,6 +89,7 @@ nlohmann::json segment_params_json(const fusion::SegmentParams& p) {
     nlohmann::json j = param_json(kSegmentParamTable, p);
     j["min_confidence"] = p.min_confidence >= 0.0 ? p.min_confidence : p.boundary_model.threshold;
     j["boundary_model"] = p.boundary_model.name;
+    j["boundary_decoder"] = p.boundary_model.whole_take ? "whole_take" : "left_to_right";
     return j;
 }
 
