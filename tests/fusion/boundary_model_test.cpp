@@ -16,6 +16,7 @@ using namespace choreoseg;
 using fusion::BoundaryCandidate;
 using fusion::BoundaryFeature;
 using fusion::BoundaryModel;
+using test::accepted_beats;
 
 namespace {
 constexpr auto idx(BoundaryFeature f) { return static_cast<std::size_t>(f); }
@@ -40,12 +41,6 @@ BoundaryModel hand_model() {
     return m;
 }
 
-std::vector<std::size_t> accepted(const std::vector<BoundaryCandidate>& c) {
-    std::vector<std::size_t> out;
-    for (const auto& x : c)
-        if (x.accepted) out.push_back(x.beat);
-    return out;
-}
 
 std::vector<BoundaryCandidate> eight_bars() {  // 4/4 bar lines 0..28, 8-counts on 0, 8, 16, 24
     std::vector<BoundaryCandidate> c;
@@ -73,7 +68,7 @@ TEST(BoundaryModel, ProbabilityIsTheLogisticOfTheWeightedFeaturesAndGap) {
 TEST(BoundaryModel, DecidesLeftToRightWithTheGapSinceTheLastAcceptedBoundary) {
     auto c = eight_bars();
     fusion::decide_boundaries(c, hand_model(), {});
-    EXPECT_EQ(accepted(c), (std::vector<std::size_t>{0, 8, 12, 16, 24}));
+    EXPECT_EQ(accepted_beats(c), (std::vector<std::size_t>{0, 8, 12, 16, 24}));
     EXPECT_DOUBLE_EQ(c[0].beats_since_boundary, fusion::kNoPreviousBoundaryBeats);
     EXPECT_DOUBLE_EQ(c[3].beats_since_boundary, 4.0);  // beat 12 after 8
     EXPECT_DOUBLE_EQ(c[5].beats_since_boundary, 4.0);  // beat 20 after 16
@@ -88,7 +83,7 @@ TEST(BoundaryModel, DecidesLeftToRightWithTheGapSinceTheLastAcceptedBoundary) {
     due.long_gap_weight = 3.5;
     auto d = eight_bars();
     fusion::decide_boundaries(d, due, {});
-    EXPECT_EQ(accepted(d), (std::vector<std::size_t>{0, 8, 12, 20, 28}));
+    EXPECT_EQ(accepted_beats(d), (std::vector<std::size_t>{0, 8, 12, 20, 28}));
 }
 
 TEST(BoundaryModel, MinConfidenceAndBoundaryCountTradePrecisionForRecall) {
@@ -96,20 +91,20 @@ TEST(BoundaryModel, MinConfidenceAndBoundaryCountTradePrecisionForRecall) {
     fusion::DecisionOptions strict;
     strict.min_confidence = 0.95;  // the 8-counts and beat 12 have z 2.5, p 0.924
     fusion::decide_boundaries(c, hand_model(), strict);
-    EXPECT_TRUE(accepted(c).empty());
+    EXPECT_TRUE(accepted_beats(c).empty());
     strict.min_confidence = 0.85;
     fusion::decide_boundaries(c, hand_model(), strict);
-    EXPECT_EQ(accepted(c), (std::vector<std::size_t>{0, 8, 12, 16, 24}));
+    EXPECT_EQ(accepted_beats(c), (std::vector<std::size_t>{0, 8, 12, 16, 24}));
     fusion::DecisionOptions loose;
     loose.min_confidence = 0.1;  // every bar line (z -1.5, p 0.182)
     fusion::decide_boundaries(c, hand_model(), loose);
-    EXPECT_EQ(accepted(c).size(), 8u);
+    EXPECT_EQ(accepted_beats(c).size(), 8u);
     for (std::size_t want : {1u, 4u, 5u, 8u}) {
         fusion::DecisionOptions n;
         n.boundaries = static_cast<int>(want);
         fusion::decide_boundaries(c, hand_model(), n);
         // The counts on offer are 0, 5 and 8: the nearest reachable at or above the request.
-        EXPECT_EQ(accepted(c).size(), want <= 5u ? 5u : 8u) << want;
+        EXPECT_EQ(accepted_beats(c).size(), want <= 5u ? 5u : 8u) << want;
     }
 }
 
@@ -118,7 +113,7 @@ TEST(BoundaryModel, NoBoundarySoonerThanMinSegmentBeats) {
     fusion::DecisionOptions o;
     o.min_segment_beats = 2.0;
     fusion::decide_boundaries(c, hand_model(), o);
-    EXPECT_EQ(accepted(c), (std::vector<std::size_t>{8, 10}));
+    EXPECT_EQ(accepted_beats(c), (std::vector<std::size_t>{8, 10}));
     EXPECT_GT(c[1].probability, 0.5);  // it was likely, but one beat after 8
 }
 

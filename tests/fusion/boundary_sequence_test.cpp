@@ -7,11 +7,13 @@
 #include <fstream>
 
 #include "choreoseg/fusion/boundary_model.h"
+#include "fusion_fixtures.h"
 
 using namespace choreoseg;
 using fusion::BoundaryCandidate;
 using fusion::BoundaryFeature;
 using fusion::BoundaryModel;
+using test::accepted_beats;
 
 namespace {
 constexpr auto feature_index(BoundaryFeature f) { return static_cast<std::size_t>(f); }
@@ -60,12 +62,6 @@ BoundaryModel whole_take(BoundaryModel m, double prior_weight) {
     return m;
 }
 
-std::vector<std::size_t> accepted_beats(const std::vector<BoundaryCandidate>& c) {
-    std::vector<std::size_t> out;
-    for (const auto& x : c)
-        if (x.accepted) out.push_back(x.beat);
-    return out;
-}
 
 std::string write_sequence_model(const std::string& name, const std::string& decoder_fields) {
     std::string weights;

@@ -8,9 +8,18 @@
 
 #include "choreoseg/core/beat_grid.h"
 #include "choreoseg/fusion/boundary.h"
+#include "choreoseg/fusion/boundary_features.h"
 #include "choreoseg/motion/candidates.h"
 
 namespace choreoseg::test {
+
+// The grid beats of the candidates a decision accepted, in order.
+inline std::vector<std::size_t> accepted_beats(const std::vector<fusion::BoundaryCandidate>& c) {
+    std::vector<std::size_t> out;
+    for (const auto& x : c)
+        if (x.accepted) out.push_back(x.beat);
+    return out;
+}
 
 // 120 bpm (0.5 s beats) from first_beat_s, 4/4, 8-counts on beats 0, 8, 16, ...
 inline audio::BeatGrid grid_120(std::size_t beats = 64, double first_beat_s = 0.0) {

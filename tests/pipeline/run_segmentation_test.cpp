@@ -38,6 +38,17 @@ bool has_time_near(const std::vector<double>& ts, double t, double tol_s) {
     return std::any_of(ts.begin(), ts.end(), [&](double x) { return std::abs(x - t) <= tol_s; });
 }
 
+// A generated song (22.05 kHz mono, 40 s) written into dir: the sample's dancer is played
+// against music other than its own.
+std::string write_song(gen::MusicSpec spec, const test::TempDir& dir, const std::string& name) {
+    spec.duration_s = 40.0;
+    spec.sample_rate = 22050;
+    const auto song = gen::render_music(spec);
+    const auto wav = dir.path() / (name + ".wav");
+    test::write_wav_pcm16(wav, song.samples, spec.sample_rate);
+    return wav.string();
+}
+
 TEST(RunSegmentation, HeardGridOnTheSampleFindsItsBoundaries) {
     const auto r = run_segmentation(request_with_song());
     EXPECT_EQ(r.music.source, GridSource::Audio);
@@ -176,16 +187,10 @@ TEST(RunSegmentation, CountsTheEightCountsFromTheDancersOneWhereTheDancerFollows
     gen::MusicSpec spec;
     spec.tempo = gen::TempoCurve::constant(take.options.bpm);
     spec.first_beat_s = take.options.first_beat_s - period_s;
-    spec.duration_s = 40.0;
     spec.chord_pad = true;
-    spec.sample_rate = 22050;
-    const auto song = gen::render_music(spec);
     test::TempDir dir;
-    const auto wav = dir.path() / "early_bars.wav";
-    test::write_wav_pcm16(wav, song.samples, spec.sample_rate);
-
     auto r = request_with_song();
-    r.audio = wav.string();
+    r.audio = write_song(spec, dir, "early_bars");
     r.count_with_dancer = false;
     const auto as_heard = run_segmentation(r);
     const auto heard_ones = as_heard.music.grid.eight_count_times();
@@ -222,15 +227,9 @@ TEST(RunSegmentation, HearsTheSongAgainAtTheDancersTempoLevel) {
     gen::MusicSpec spec;
     spec.tempo = gen::TempoCurve::constant(take.options.bpm / 2);
     spec.first_beat_s = take.options.first_beat_s;
-    spec.duration_s = 40.0;
-    spec.sample_rate = 22050;
-    const auto song = gen::render_music(spec);
     test::TempDir dir;
-    const auto wav = dir.path() / "half_time.wav";
-    test::write_wav_pcm16(wav, song.samples, spec.sample_rate);
-
     auto r = request_with_song();
-    r.audio = wav.string();
+    r.audio = write_song(spec, dir, "half_time");
     r.count_with_dancer = false;
     const auto as_heard = run_segmentation(r);
     ASSERT_TRUE(as_heard.music.grid.tempo);

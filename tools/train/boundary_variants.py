@@ -133,13 +133,7 @@ def dp_decode(d, w, threshold, alpha, lp):
             j = int(np.argmax(tot))
             if tot[j] > best[i]:
                 best[i], back[i] = tot[j], j
-    if not len(b) or best.max() <= 0:
-        return []
-    i, out = int(np.argmax(best)), []
-    while i >= 0:
-        out.append(d["times"][i])
-        i = back[i]
-    return out[::-1]
+    return fbm.best_path(best, back, d["times"])
 
 
 def fit_dp(dances):

@@ -153,11 +153,17 @@ def whole_take_decode(d, w, threshold, weight, lp):
         j = int(np.argmax(tot))
         if tot[j] > best[i]:
             best[i], back[i] = tot[j], j
-    if n == 0 or best.max() <= 0:
+    return best_path(best, back, d["times"])
+
+
+def best_path(best, back, times):
+    """The boundary times of a whole-take decode: from the best-scoring last boundary back
+    through its predecessors (back[i] = -1: none). No boundary when nothing scores above 0."""
+    if len(best) == 0 or best.max() <= 0:
         return []
     i, out = int(np.argmax(best)), []
     while i >= 0:
-        out.append(d["times"][i])
+        out.append(times[i])
         i = back[i]
     return out[::-1]
 
