@@ -274,7 +274,6 @@ def cv_corpus(data, synthetic):
         clips.append(dict(name=name, genre=name.split('.')[0], audio=wav, limit=None))
     for c in clips:
         g, i = c['name'].split('.')
-        base = os.path.join(ann, f'gtzan_{g}_{i}')
         beats, downs = read_beats(os.path.join(ann, 'beats', f'gtzan_{g}_{i}.beats'))
         if c['limit'] is not None:  # a copy holding only the first seconds: score inside it
             if downs is not None:
