@@ -60,6 +60,14 @@ std::vector<double> true_period_frames(const std::vector<double>& clicks_s, std:
     return p;
 }
 
+// Flat features whose frames are silent (frame energy 0) outside first..last.
+audio::OnsetFeatures audible_between(std::size_t frames, std::size_t first, std::size_t last) {
+    auto f = flat_onset_features(frames, kTrackerFps);
+    for (std::size_t k = 0; k < frames; ++k)
+        if (k < first || k > last) f.frame_energy[k] = 0.0f;
+    return f;
+}
+
 std::vector<double> frames_to_s(const std::vector<double>& frames) {
     std::vector<double> s;
     for (double f : frames) s.push_back(f / kTrackerFps);
@@ -101,11 +109,8 @@ TEST(BeatTracker, NoBeatsRunOnIntoSilence) {
     // run on at the tempo for free, but beats there have no onset of their own.
     const auto clicks = clicks_with_tempo_change(3.0, 100.0, 12.0, 120.0, 120.0);
     const std::size_t frames = 1500;
-    auto f = flat_onset_features(frames, kTrackerFps);
-    for (std::size_t k = 0; k < frames; ++k)
-        if (k < 290 || k > 1210) f.frame_energy[k] = 0.0f;
-    const auto beats = frames_to_s(track_beats(click_novelty(clicks, frames),
-                                               std::vector<double>(frames, 50.0), f));
+    const auto beats = frames_to_s(track_beats(click_novelty(clicks, frames), std::vector<double>(frames, 50.0),
+                                               audible_between(frames, 290, 1210)));
     ASSERT_FALSE(beats.empty());
     EXPECT_NEAR(beats.front(), clicks.front(), kTrackerTolS);
     EXPECT_NEAR(beats.back(), clicks.back(), kTrackerTolS);
@@ -117,11 +122,8 @@ TEST(BeatTracker, ClicksFarBelowTheLoudPartAreNotBeats) {
     // floor: the clicks outside are onsets of something inaudible, and get no beat.
     const auto clicks = clicks_with_tempo_change(0.5, 100.0, 14.6, 120.0, 120.0);
     const std::size_t frames = 1500;
-    auto f = flat_onset_features(frames, kTrackerFps);
-    for (std::size_t k = 0; k < frames; ++k)
-        if (k < 290 || k > 1210) f.frame_energy[k] = 0.0f;
-    const auto beats = frames_to_s(track_beats(click_novelty(clicks, frames),
-                                               std::vector<double>(frames, 50.0), f));
+    const auto beats = frames_to_s(track_beats(click_novelty(clicks, frames), std::vector<double>(frames, 50.0),
+                                               audible_between(frames, 290, 1210)));
     ASSERT_FALSE(beats.empty());
     // A beat is audible when sound lies within half a period of it: 3.0 s and 12.0 s are.
     EXPECT_NEAR(beats.front(), 3.0, kTrackerTolS);
