@@ -210,6 +210,15 @@ def evaluate(args, dance, track, model, tmp):
     row["heard_bpm"] = (bj.get("tempo") or {}).get("bpm")
     row["beat_f"] = beat_f(track["beats"], bj["beats"])
     row["eight_ok"] = eight_count_at(bj.get("eight_counts"), t0)
+    # What the dancer alone shows (`beats --mocap`, on the mocap clock): the tempo within 2%,
+    # and 8-counts in phase with the units (their median distance from a whole number of
+    # 8-counts after frame 0 under a quarter beat).
+    mj = json.loads(run([args.bin, "beats", "--mocap", dance["skeleton"], "--fps", f"{fps:.6f}"]).stdout)
+    motion_bpm = (mj.get("tempo") or {}).get("bpm")
+    cycle = 2 * dance["meter"]
+    off = [(t / period + cycle / 2) % cycle - cycle / 2 for t in mj.get("eight_counts") or []]
+    row["dancer_ok"] = bool(motion_bpm) and abs(motion_bpm / track["bpm"] - 1) <= 0.02 and bool(off) and \
+        float(np.median(np.abs(off))) < 0.25
     return row
 
 
@@ -262,7 +271,8 @@ def main():
 def report(rows, args):
     md = args.markdown
     model = "shipped model" if args.shipped_model else "leave-one-dance-out model"
-    cols = ["dance", "music", "BPM", "heard BPM", "beat F", "heard 8-count", "segmented at BPM", "its 8-count",
+    cols = ["dance", "music", "BPM", "heard BPM", "beat F", "heard 8-count", "dancer's tempo and 8-count",
+            "segmented at BPM", "its 8-count",
             f"okada heard ({model})", "okada exact grid", "beats4 heard", "beats4 exact grid"]
     print("| " + " | ".join(cols) + " |" if md else "  ".join(cols))
     if md:
@@ -272,7 +282,7 @@ def report(rows, args):
         hb = f"{r['heard_bpm']:.1f}" if r["heard_bpm"] else "no beat"
         ub = f"{r['used_bpm']:.1f}" if r["used_bpm"] else "no beat"
         return [r["dance"][6:], r["music"], f"{r['bpm']:.1f}", hb, f"{r['beat_f']:.3f}",
-                "right" if r["eight_ok"] else "wrong", ub,
+                "right" if r["eight_ok"] else "wrong", "right" if r["dancer_ok"] else "wrong", ub,
                 "right" if r["used_eight_ok"] else "wrong"] + [f"{r[k][2]:.3f}" for k in KEYS]
     for r in rows:
         print("| " + " | ".join(cells_of(r)) + " |" if md else "  ".join(cells_of(r)))
@@ -280,8 +290,9 @@ def report(rows, args):
         mean = [f"{np.mean([r[k][2] for r in sel]):.3f}" for k in KEYS]
         right = sum(r["eight_ok"] for r in sel)
         used = sum(r["used_eight_ok"] for r in sel)
-        cells = [f"**{label}**" if md else label, "", "", "",
-                 f"{np.mean([r['beat_f'] for r in sel]):.3f}", f"{right}/{len(sel)}", "", f"{used}/{len(sel)}"] + mean
+        dancer = sum(r["dancer_ok"] for r in sel)
+        cells = [f"**{label}**" if md else label, "", "", "", f"{np.mean([r['beat_f'] for r in sel]):.3f}",
+                 f"{right}/{len(sel)}", f"{dancer}/{len(sel)}", "", f"{used}/{len(sel)}"] + mean
         print("| " + " | ".join(cells) + " |" if md else "  ".join(cells))
 
 
